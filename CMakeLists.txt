@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.22)
+project(selfmodel VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Self-modelling robots: learned dynamics models, PPO and Dyna on Bullet")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SELFMODEL_WERROR "Treat compiler warnings as errors" OFF)
+option(SELFMODEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SELFMODEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SELFMODEL_BUILD_APPS "Build the command-line apps" ON)
+option(SELFMODEL_NATIVE "Compile for the build machine's CPU (-march=native); needed for AVX2/AVX-512 speed" ON)
+option(BUILD_SHARED_LIBS "Build libselfmodel as a shared library" ON)
+
+include(GNUInstallDirs)
+include(cmake/dependencies.cmake)
+
+# SELFMODEL_WARNINGS holds the warning and architecture flags of every target we build
+# (library, apps, tests, benchmarks); consumers only see the public definitions below.
+set(SELFMODEL_WARNINGS -Wall -Wextra -Wpedantic)
+if(SELFMODEL_WERROR)
+  list(APPEND SELFMODEL_WARNINGS -Werror)
+endif()
+if(SELFMODEL_NATIVE)
+  list(APPEND SELFMODEL_WARNINGS -march=native)
+endif()
+
+# Git revision, baked in at configure time and saved with every run's results.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE SELFMODEL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR SELFMODEL_GIT_REVISION STREQUAL "")
+  set(SELFMODEL_GIT_REVISION "unknown")
+endif()
+execute_process(COMMAND git status --porcelain --untracked-files=no
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE _git_dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT _git_dirty STREQUAL "" AND NOT SELFMODEL_GIT_REVISION STREQUAL "unknown")
+  string(APPEND SELFMODEL_GIT_REVISION "-dirty")
+endif()
+configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/selfmodel/build_info.hpp @ONLY)
+
+# ---------------------------------------------------------------------------------------------
+# The library: one target, every module. Sources are globbed per module so that adding a file
+# to src/<module>/ needs no edit here.
+file(GLOB_RECURSE SELFMODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(selfmodel ${SELFMODEL_SOURCES})
+add_library(selfmodel::selfmodel ALIAS selfmodel)
+set_target_properties(selfmodel PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME selfmodel)
+target_include_directories(selfmodel
+  PUBLIC  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+          ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_options(selfmodel PRIVATE ${SELFMODEL_WARNINGS})
+# Eigen's heap alignment must agree between the library (built for AVX-512) and code that
+# links it (possibly built without): fix it for everyone. Public headers use only dynamic-size
+# Eigen types, so no struct layout depends on the consumer's instruction set.
+target_compile_definitions(selfmodel PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
+# Public dependencies (appear in installed headers): Eigen, Bullet (double precision), urdfdom.
+# Private ones (yaml-cpp, spdlog, fmt, nlohmann-json) stay behind the library's ABI.
+target_link_libraries(selfmodel
+  PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom
+  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(selfmodel PRIVATE
+  SELFMODEL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/selfmodel"
+  SELFMODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Helper library for the apps only (flag parsing, terminal output). Not installed as an API.
+if(SELFMODEL_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(SELFMODEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SELFMODEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

@@ -1,0 +1,10 @@
+# Each bench/*.cpp is one Google Benchmark program (results in docs/benchmarks.md).
+file(GLOB SELFMODEL_BENCH_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${SELFMODEL_BENCH_SRCS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE selfmodel::selfmodel benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE ${SELFMODEL_WARNINGS})
+  target_compile_definitions(${name} PRIVATE SELFMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

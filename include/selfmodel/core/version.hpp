@@ -1,0 +1,17 @@
+#pragma once
+/// @file
+/// Versions of selfmodel and of the libraries it was built against, saved with every run.
+#include <map>
+#include <string>
+
+namespace selfmodel {
+
+/// selfmodel's version string, e.g. "0.1.0".
+std::string version();
+/// The git revision the library was configured from ("<12 hex>[-dirty]" or "unknown").
+std::string git_revision();
+/// Name → version of selfmodel, the compiler, Bullet, Eigen, urdfdom, yaml-cpp, spdlog, fmt and
+/// nlohmann-json, plus the build type and whether btScalar is double.
+std::map<std::string, std::string> library_versions();
+
+}  // namespace selfmodel

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs every build and run dependency of selfmodel from Debian 12 packages.
+# Usage: bash scripts/install-deps.sh      (as root, or with sudo available)
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
+)
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"

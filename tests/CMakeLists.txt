@@ -1,0 +1,53 @@
+# Each tests/<module>/*_test.cpp is one GoogleTest executable labelled `unit`;
+# *_itest.cpp files are labelled `integration`; *_repro.cpp files `repro`.
+# Tests link selfmodel::selfmodel exactly as users do.
+set(SELFMODEL_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+get_filename_component(SELFMODEL_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+
+function(selfmodel_add_test_file src label)
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(module ${dir} NAME)
+  set(target test_${module}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE selfmodel::selfmodel GTest::gtest GTest::gtest_main
+                                          nlohmann_json::nlohmann_json yaml-cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${SELFMODEL_WARNINGS})
+  target_compile_definitions(${target} PRIVATE
+    SELFMODEL_TEST_DATA_DIR="${SELFMODEL_TEST_DATA_DIR}"
+    SELFMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SELFMODEL_SHARED_DIR="${SELFMODEL_SHARED_DIR}"
+    SELFMODEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} ENVIRONMENT "SELFMODEL_BINARY_DIR=${CMAKE_BINARY_DIR}")
+endfunction()
+
+file(GLOB SELFMODEL_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d ${SELFMODEL_TEST_DIRS})
+  if(NOT IS_DIRECTORY ${d} OR d MATCHES "/(consumer|data)$")
+    continue()
+  endif()
+  file(GLOB unit_srcs CONFIGURE_DEPENDS ${d}/*_test.cpp)
+  file(GLOB integ_srcs CONFIGURE_DEPENDS ${d}/*_itest.cpp)
+  file(GLOB repro_srcs CONFIGURE_DEPENDS ${d}/*_repro.cpp)
+  foreach(s ${unit_srcs})
+    selfmodel_add_test_file(${s} unit)
+  endforeach()
+  foreach(s ${integ_srcs})
+    selfmodel_add_test_file(${s} integration)
+  endforeach()
+  foreach(s ${repro_srcs})
+    selfmodel_add_test_file(${s} repro)
+  endforeach()
+endforeach()
+
+# The consumer test: install into a temporary prefix, then configure, build and run a tiny
+# external project that uses find_package(selfmodel CONFIG REQUIRED).
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND}
+                 -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 900)
