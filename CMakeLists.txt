@@ -66,11 +66,12 @@ target_compile_options(selfmodel PRIVATE ${SELFMODEL_WARNINGS})
 # links it (possibly built without): fix it for everyone. Public headers use only dynamic-size
 # Eigen types, so no struct layout depends on the consumer's instruction set.
 target_compile_definitions(selfmodel PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
-# Public dependencies (appear in installed headers): Eigen, Bullet (double precision), urdfdom.
-# Private ones (yaml-cpp, spdlog, fmt, nlohmann-json) stay behind the library's ABI.
+# Public dependencies (may appear in installed headers): Eigen, Bullet (double precision),
+# urdfdom and nlohmann-json (summaries and metrics are returned as JSON objects).
+# Private ones (yaml-cpp, spdlog, fmt) stay behind the library's ABI.
 target_link_libraries(selfmodel
-  PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom
-  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)
+  PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt)
 target_compile_definitions(selfmodel PRIVATE
   SELFMODEL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/selfmodel"
   SELFMODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

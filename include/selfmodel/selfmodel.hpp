@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Umbrella header: includes the whole public API of selfmodel.
+#include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"

@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// A robot definition: a URDF file (loaded with urdfdom) plus a small YAML file naming the motors,
+/// feet, torso, initial pose, reset noise and alive rule. Parsed and validated once into an
+/// immutable RobotModel; every World (one per environment instance) is built from it.
+///
+/// Robot YAML format (documented with a worked example in docs/robots.md):
+/// ```yaml
+/// name: hopper                      # optional, defaults to the file stem
+/// urdf: hopper.urdf                 # relative to this YAML file
+/// torso: torso                      # link whose COM/orientation define the torso state
+/// motors:                           # action order = observation order
+///   - {joint: thigh_joint, max_torque: 75.0}
+///   - {joint: leg_joint,   max_torque: 75.0}
+/// locked: []                        # joints held at a fixed angle (lighter DoF variants)
+/// feet: [foot]                      # links reported as foot contacts, in this order
+/// base: {position: [0, 0, 0], rpy: [0, 0, 0]}   # initial base pose (floating base only)
+/// reset_noise: 0.1                  # joint angles ~ U(-noise, noise) at reset
+/// alive: {min_z: 0.8, max_abs_pitch: 1.0, bonus: 1.0, forbidden_contacts: []}
+/// collision: {self_collision: true, exclude_all_parents: true}
+/// friction: {default: 0.8, links: {}}   # lateral friction per link
+/// pybullet: {electricity_cost: -2.0, stall_torque_cost: -0.1, initial_z: null}
+/// ```
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace selfmodel {
+
+/// Joint kinds supported by the builder (URDF planar and floating joints are rejected).
+enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
+
+/// One link of the multibody, in Bullet's order (parents before children). Units: kg, m, kg·m².
+struct LinkInfo {
+  std::string name;
+  int parent = -1;                           ///< index into RobotModel::links(), -1 for the base
+  double mass = 0.0;                         ///< may be 0 for massless intermediate links
+  std::array<double, 3> com{};               ///< inertial-frame origin in the link frame (m)
+  std::array<double, 3> inertia_diagonal{};  ///< principal inertia in the inertial frame
+};
+
+/// One joint (connecting a link to its parent). Angles in rad, positions in m.
+struct JointInfo {
+  std::string name;
+  JointType type = JointType::kFixed;
+  int child_link = -1;                   ///< index into RobotModel::links()
+  std::array<double, 3> axis{0, 0, 1};   ///< as written in the URDF, not normalised (PyBullet)
+  bool limited = false;
+  double lower = 0.0, upper = 0.0;
+  int dof_index = -1;                    ///< index into the multibody's joint coordinates, -1 if fixed
+};
+
+/// A motor: an actuated 1-DoF joint with a torque limit; action a in [-1, 1] gives
+/// torque = max_torque * clip(a, -1, 1) (N·m, or N for prismatic joints).
+struct MotorInfo {
+  std::string joint;
+  int joint_index = -1;  ///< index into RobotModel::joints()
+  double max_torque = 0.0;
+};
+
+/// PyBullet's alive rule: +bonus while torso z > min_z and |pitch| < max_abs_pitch and none of
+/// forbidden_contacts touches the ground, else -1 (and the pybullet task ends the episode).
+struct AliveRule {
+  std::optional<double> min_z;
+  std::optional<double> max_abs_pitch;
+  double bonus = 1.0;
+  std::vector<std::string> forbidden_contacts;
+};
+
+/// The PyBullet reward's robot-specific constants (spec §5).
+struct PybulletRewardParams {
+  double electricity_cost = -2.0;
+  double stall_torque_cost = -0.1;
+  std::optional<double> initial_z;  ///< fixed initial_z (Humanoid: 0.8); else measured at reset
+};
+
+/// Immutable, validated robot description.
+class RobotModel {
+ public:
+  const std::string& name() const;
+  const std::filesystem::path& urdf_path() const;
+  const std::filesystem::path& yaml_path() const;  ///< empty if built from a URDF alone
+  bool fixed_base() const;
+  const std::vector<LinkInfo>& links() const;    ///< links()[0] is the base
+  const std::vector<JointInfo>& joints() const;  ///< every non-base link's joint, link order
+  const std::vector<MotorInfo>& motors() const;  ///< action order
+  int num_motors() const;
+  std::vector<std::string> motor_names() const;
+  const std::vector<std::string>& foot_links() const;
+  int num_feet() const;
+  const std::string& torso_link() const;
+  int torso_link_index() const;
+  std::array<double, 3> base_position() const;   ///< initial base position (m)
+  std::array<double, 4> base_orientation() const;  ///< initial base quaternion (x, y, z, w)
+  double reset_noise() const;                    ///< joint-angle noise half-width (rad)
+  const AliveRule& alive_rule() const;
+  const PybulletRewardParams& pybullet_reward() const;
+  /// Total mass of all links (kg).
+  double total_mass() const;
+
+  struct Impl;
+  explicit RobotModel(std::shared_ptr<const Impl> impl);
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+/// Loads a robot. `name_or_path` is either the name of a shipped robot ("hopper", "ant",
+/// "quadruped12", ... resolved under the data directory's configs/robots/<name>.yaml) or a path to
+/// a robot YAML file, or a path to a bare URDF file (then every non-fixed joint is a motor with
+/// max_torque 1 and no feet). Throws RobotError naming the file, element and rule violated.
+std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_path);
+
+/// Names of the shipped robots, in DoF order.
+std::vector<std::string> shipped_robot_names();
+
+}  // namespace selfmodel
