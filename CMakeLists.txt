@@ -71,7 +71,7 @@ target_compile_definitions(selfmodel PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 # Private ones (yaml-cpp, spdlog, fmt) stay behind the library's ABI.
 target_link_libraries(selfmodel
   PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt)
+  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(selfmodel PRIVATE
   SELFMODEL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/selfmodel"
   SELFMODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

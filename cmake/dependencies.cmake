@@ -8,6 +8,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# Parallel loops over independent environments/episodes (results never depend on the count).
+find_package(OpenMP REQUIRED)
 
 # Stable, exportable interface targets wrapping the pkg-config imports (the package config
 # re-creates them on the consumer's side, see cmake/selfmodelConfig.cmake.in).

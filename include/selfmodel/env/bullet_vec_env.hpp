@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// N independent Bullet worlds of one robot as a VecEnv, stepped in parallel threads.
+#include <memory>
+
+#include "selfmodel/env/task.hpp"
+#include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/sim/world.hpp"
+
+namespace selfmodel {
+
+/// Options of BulletVecEnv.
+struct BulletEnvOptions {
+  int num_envs = 1;
+  int threads = 1;   ///< worker threads stepping the worlds (results do not depend on it)
+  StateOptions state;
+  PhysicsOptions physics;
+  ResetMode reset_mode = ResetMode::kNoisy;
+  /// Throws ConfigError naming the bad field.
+  void validate() const;
+};
+
+/// The real (simulated) robot as a batched environment.
+class BulletVecEnv : public VecEnv {
+ public:
+  /// `task` must have been built for the same layout (make_task with this env's layout()).
+  BulletVecEnv(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& options,
+               std::shared_ptr<const Task> task);
+  ~BulletVecEnv() override;
+
+  int num_envs() const override;
+  int obs_dim() const override;
+  int action_dim() const override;
+  const StateLayout& layout() const override;
+  double control_dt() const override;
+  void reset(std::uint64_t seed, Eigen::Ref<Eigen::MatrixXd> obs) override;
+  void step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep& out) override;
+
+  /// The world of environment i (for trajectories, plots and tests).
+  const World& world(int i) const;
+  /// Total control steps taken since construction (over all environments).
+  std::int64_t total_steps() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace selfmodel

@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// The state vector: which named channels it holds and where. One StateLayout serves the real
+/// env, the self-model (which predicts it) and the tasks (which compute rewards from it).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "selfmodel/sim/robot_model.hpp"
+#include "selfmodel/sim/world.hpp"
+
+namespace selfmodel {
+
+/// Which base state vector an environment emits.
+enum class StateKind {
+  /// The paper's self-model state, 2m+5 values: channels "q" (m joint positions, rad),
+  /// "qd" (m joint velocities, rad/s), "v" (torso COM velocity x, y, z in the yaw-aligned frame,
+  /// m/s), "roll", "pitch" (rad).
+  kSelfModel,
+  /// PyBullet's WalkerBase observation, 8+2m+f values, clipped to ±5 (spec §4): "dz" (z −
+  /// initial z), "sin_target", "cos_target", "v_scaled" (0.3 × yaw-frame velocity), "roll",
+  /// "pitch", "joints" (interleaved scaled position and 0.1 × velocity), "contacts" (feet,
+  /// one step late as in PyBullet).
+  kPybullet,
+};
+
+/// Options of the state vector. Extras are appended after the base channels.
+struct StateOptions {
+  StateKind kind = StateKind::kSelfModel;
+  bool torso_height = false;   ///< append channel "z": torso COM height (m)
+  bool foot_contacts = false;  ///< append channel "feet": current foot contact flags (0/1)
+};
+
+/// Parses "selfmodel" / "pybullet" (throws ConfigError listing the valid names).
+StateKind parse_state_kind(std::string_view name);
+/// The name of a StateKind as parse_state_kind accepts it.
+std::string to_string(StateKind kind);
+
+/// A named, contiguous group of values in the state vector.
+struct StateChannel {
+  std::string name;
+  int offset = 0;
+  int size = 0;
+};
+
+/// Names and offsets of the channels of a robot's state vector.
+class StateLayout {
+ public:
+  StateLayout(const RobotModel& robot, const StateOptions& options);
+
+  /// Number of values in the state vector.
+  int dim() const { return dim_; }
+  const std::vector<StateChannel>& channels() const { return channels_; }
+  const StateOptions& options() const { return options_; }
+  int num_motors() const { return num_motors_; }
+  int num_feet() const { return num_feet_; }
+  /// Offset of a channel, or nullopt if the layout has no such channel.
+  std::optional<int> find(std::string_view channel) const;
+  /// Offset of a channel; throws ConfigError naming the channel and the available ones.
+  int offset(std::string_view channel) const;
+  /// One name per value, e.g. "q/thigh_joint", "v/x", "roll" (for CSV headers and metrics).
+  const std::vector<std::string>& value_names() const { return value_names_; }
+  /// A string that identifies the layout (robot, kind, extras, value names): two layouts with
+  /// equal signatures are interchangeable. Saved in datasets and models.
+  const std::string& signature() const { return signature_; }
+
+ private:
+  void add(const std::string& name, const std::vector<std::string>& value_names);
+
+  StateOptions options_;
+  int num_motors_ = 0;
+  int num_feet_ = 0;
+  int dim_ = 0;
+  std::vector<StateChannel> channels_;
+  std::vector<std::string> value_names_;
+  std::string signature_;
+};
+
+/// Per-episode memory of the observer (PyBullet's initial_z and the one-step contact lag).
+struct ObserverMemory {
+  double initial_z = 0.0;
+  bool started = false;
+  Eigen::VectorXd prev_contacts;  ///< (num_feet)
+};
+
+/// Reads a World into a state vector of a given layout. Holds preallocated scratch space, so
+/// observe() does not allocate.
+class StateObserver {
+ public:
+  StateObserver(const RobotModel& robot, const StateLayout& layout);
+  /// Starts an episode: records initial_z and clears the contact lag. Call right after reset.
+  void begin_episode(const World& world, ObserverMemory& memory);
+  /// Writes the current state of `world` into `out` (layout.dim()).
+  void observe(const World& world, ObserverMemory& memory, Eigen::Ref<Eigen::VectorXd> out);
+  /// PyBullet's walk_target_dist (m) to the target at (1000, 0), from the parts mean (spec §4).
+  static double walk_target_distance(const World& world);
+
+ private:
+  StateLayout layout_;
+  std::vector<double> lower_, upper_;
+  std::optional<double> fixed_initial_z_;
+  Eigen::VectorXd q_, qd_, contacts_;
+};
+
+}  // namespace selfmodel

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The batched environment interface PPO trains against. Bullet (BulletVecEnv) and the learned
+/// self-model (ModelVecEnv) both implement it: the self-model is just another environment.
+/// Layout: one column per environment (obs: dim × N, actions: action_dim × N).
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "selfmodel/env/state_layout.hpp"
+
+namespace selfmodel {
+
+/// Outputs of one VecEnv::step, sized by the env on the first call (reuse it across steps).
+struct VecStep {
+  /// Next observations (dim × N). Where an episode ended, the first observation of the next
+  /// episode (environments reset themselves), and the last one is in final_obs.
+  Eigen::MatrixXd obs;
+  /// Last observation of the episode that just ended (dim × N), valid where done(i).
+  Eigen::MatrixXd final_obs;
+  Eigen::VectorXd reward;                     ///< (N)
+  std::vector<std::uint8_t> terminated;       ///< (N) task termination or numerical failure
+  std::vector<std::uint8_t> truncated;        ///< (N) time limit reached (bootstrap the value)
+  std::vector<std::uint8_t> numerical_failure;  ///< (N) the physics or model produced non-finite values
+  Eigen::VectorXd episode_return;             ///< (N) return of the finished episode, where done
+  std::vector<int> episode_length;            ///< (N) its length in steps, where done
+  /// True if environment i's episode ended at this step.
+  bool done(int i) const { return terminated[i] != 0 || truncated[i] != 0; }
+  /// Sizes every member for `num_envs` environments of `obs_dim` values.
+  void resize(int obs_dim, int num_envs);
+};
+
+/// A batch of N independent environments stepped together.
+class VecEnv {
+ public:
+  virtual ~VecEnv() = default;
+  virtual int num_envs() const = 0;
+  virtual int obs_dim() const = 0;
+  virtual int action_dim() const = 0;
+  virtual const StateLayout& layout() const = 0;
+  /// Control time step in seconds.
+  virtual double control_dt() const = 0;
+  /// Resets every environment; environment i draws its randomness from
+  /// Rng(seed).derive("env").derive(i). obs: (obs_dim × N).
+  virtual void reset(std::uint64_t seed, Eigen::Ref<Eigen::MatrixXd> obs) = 0;
+  /// Steps every environment with its column of `actions` (action_dim × N, in [−1, 1]; values
+  /// outside are clipped). Environments whose episode ends reset themselves.
+  virtual void step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep& out) = 0;
+};
+
+}  // namespace selfmodel
