@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Replaying a fixed action sequence on a robot and recording its trajectory with the columns of
+/// the PyBullet reference trajectories (shared/reference/pybullet_trajectories/README.md), so
+/// that any user can compare the port with PyBullet or with a real robot's log.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "selfmodel/sim/world.hpp"
+
+namespace selfmodel {
+
+/// A table of numbers with named columns (one row per control step).
+struct Trajectory {
+  std::vector<std::string> columns;
+  Eigen::MatrixXd rows;  ///< (num_rows × columns.size())
+  /// Index of a column; throws ConfigError naming it if absent.
+  int column(const std::string& name) const;
+};
+
+/// Applies `actions` (T × num_motors, row t = action of control step t, motor order) from a reset
+/// in `mode` (kZero: all joints zero as the reference runs; kNoisy: the robot's seeded reset) and
+/// records T+1 rows: step, x, y, z (torso COM, m), roll, pitch, yaw (rad), vx, vy, vz (torso COM
+/// world velocity, m/s), q_<motor>, qd_<motor>, contact_<foot>, tau_<motor> (torque applied in
+/// the step ending at that row). A non-finite state stops the replay early (fewer rows).
+Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::MatrixXd& actions,
+                          ResetMode mode, std::uint64_t seed, const PhysicsOptions& physics = {});
+
+/// Reads an action CSV: a header row of motor names in the robot's motor order, then one row per
+/// control step with values in [−1, 1]. Throws ConfigError naming the file, line and column of
+/// the first problem (wrong header, wrong count, non-number, non-finite, out of range).
+Eigen::MatrixXd read_action_csv(const std::filesystem::path& path, const RobotModel& robot);
+
+/// Writes a trajectory as CSV (header, then rows with 9 significant digits), atomically.
+void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory);
+
+/// Reads a numeric CSV with a header row (e.g. a reference trajectory). Throws FormatError
+/// naming the file and line of the first malformed row.
+Trajectory read_trajectory_csv(const std::filesystem::path& path);
+
+}  // namespace selfmodel
