@@ -6,3 +6,5 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/version.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+#include "selfmodel/sim/world.hpp"

@@ -1,0 +1,678 @@
+// Robot loading: robot YAML (yaml-cpp) + URDF (urdfdom), validated before anything reaches Bullet.
+#include "selfmodel/sim/robot_model.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include "selfmodel/core/error.hpp"
+#include "sim/robot_model_impl.hpp"
+
+namespace selfmodel {
+namespace fs = std::filesystem;
+
+// ------------------------------------------------------------------------------------------------
+// RobotModel accessors
+const std::string& RobotModel::name() const { return impl_->name; }
+const fs::path& RobotModel::urdf_path() const { return impl_->urdf_path; }
+const fs::path& RobotModel::yaml_path() const { return impl_->yaml_path; }
+bool RobotModel::fixed_base() const { return impl_->fixed_base; }
+const std::vector<LinkInfo>& RobotModel::links() const { return impl_->links; }
+const std::vector<JointInfo>& RobotModel::joints() const { return impl_->joints; }
+const std::vector<MotorInfo>& RobotModel::motors() const { return impl_->motors; }
+int RobotModel::num_motors() const { return static_cast<int>(impl_->motors.size()); }
+std::vector<std::string> RobotModel::motor_names() const {
+  std::vector<std::string> out;
+  for (const auto& m : impl_->motors) out.push_back(m.joint);
+  return out;
+}
+const std::vector<std::string>& RobotModel::foot_links() const { return impl_->feet; }
+int RobotModel::num_feet() const { return static_cast<int>(impl_->feet.size()); }
+const std::string& RobotModel::torso_link() const { return impl_->torso; }
+int RobotModel::torso_link_index() const { return impl_->torso_index; }
+std::array<double, 3> RobotModel::base_position() const { return impl_->base_position; }
+std::array<double, 4> RobotModel::base_orientation() const { return impl_->base_orientation; }
+double RobotModel::reset_noise() const { return impl_->reset_noise; }
+const AliveRule& RobotModel::alive_rule() const { return impl_->alive; }
+const PybulletRewardParams& RobotModel::pybullet_reward() const { return impl_->reward; }
+double RobotModel::total_mass() const { return impl_->total_mass; }
+RobotModel::RobotModel(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;  // 16 MiB
+constexpr int kMaxLinks = 1024;
+
+[[noreturn]] void fail(const fs::path& file, const std::string& where, const std::string& rule) {
+  throw RobotError(file.string() + ": " + where + ": " + rule);
+}
+
+std::string read_text(const fs::path& file, const char* what) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw RobotError(file.string() + ": " + what + " file not found");
+  if (fs::is_directory(file, ec)) throw RobotError(file.string() + ": " + what + " path is a directory");
+  const auto size = fs::file_size(file, ec);
+  if (ec) throw RobotError(file.string() + ": cannot read " + what + " file: " + ec.message());
+  if (size > kMaxFileBytes)
+    throw RobotError(file.string() + ": " + what + " file too large (" + std::to_string(size) +
+                     " bytes, limit " + std::to_string(kMaxFileBytes) + ")");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw RobotError(file.string() + ": cannot open " + what + " file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw RobotError(file.string() + ": " + what + " file is empty");
+  return text;
+}
+
+// ---- console_bridge capture (urdfdom reports problems there and may still return a model) ----
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+  }
+  std::vector<std::string> errors;
+};
+std::mutex g_console_mutex;
+
+bool finite3(double a, double b, double c) {
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
+}
+
+std::array<double, 4> quat_of(const urdf::Rotation& r) { return {r.x, r.y, r.z, r.w}; }
+
+Eigen::Quaterniond eq(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[3], q[0], q[1], q[2]); }
+
+void check_pose(const fs::path& file, const std::string& where, const urdf::Pose& p) {
+  if (!finite3(p.position.x, p.position.y, p.position.z))
+    fail(file, where, "origin xyz must be finite numbers");
+  if (!std::isfinite(p.rotation.x) || !std::isfinite(p.rotation.y) || !std::isfinite(p.rotation.z) ||
+      !std::isfinite(p.rotation.w))
+    fail(file, where, "origin rpy must be finite numbers");
+}
+
+// Joint names in the order they appear in the file (urdfdom keeps them in a std::map).
+std::vector<std::string> joint_file_order(const std::string& xml) {
+  std::vector<std::string> names;
+  static const std::regex re(R"(<joint\b[^>]*?\bname\s*=\s*["']([^"']*)["'])");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it)
+    names.push_back((*it)[1].str());
+  return names;
+}
+
+struct ParsedUrdf {
+  std::string robot_name;
+  bool fixed_base = false;
+  std::vector<LinkInfo> links;
+  std::vector<JointInfo> joints;
+  std::vector<LinkDesc> desc;
+  double total_mass = 0.0;
+  int num_dofs = 0;
+};
+
+void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& info, LinkDesc& desc) {
+  const std::string where = "link '" + link.name + "'";
+  if (link.inertial) {
+    const auto& in = *link.inertial;
+    check_pose(file, where + " <inertial><origin>", in.origin);
+    if (!std::isfinite(in.mass)) fail(file, where + " <mass>", "mass must be a finite number");
+    if (in.mass < 0) fail(file, where + " <mass>", "mass must be >= 0 (found " + std::to_string(in.mass) + ")");
+    const double v[6] = {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
+    for (double x : v)
+      if (!std::isfinite(x)) fail(file, where + " <inertia>", "inertia entries must be finite numbers");
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    info.mass = in.mass;
+    desc.inertial_xyz = {in.origin.position.x, in.origin.position.y, in.origin.position.z};
+    Eigen::Quaterniond q = eq(quat_of(in.origin.rotation));
+    if (in.mass == 0.0) {
+      if (I.cwiseAbs().maxCoeff() != 0.0)
+        fail(file, where + " <inertia>",
+             "a massless link (mass 0) must have zero inertia (massless links are allowed only as "
+             "joint intermediates)");
+      info.inertia_diagonal = {0, 0, 0};
+    } else {
+      Eigen::Vector3d d;
+      const bool diagonal = in.ixy == 0.0 && in.ixz == 0.0 && in.iyz == 0.0;
+      if (diagonal) {
+        d = I.diagonal();
+      } else {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+        d = es.eigenvalues();
+        Eigen::Matrix3d R = es.eigenvectors();
+        if (R.determinant() < 0) R.col(2) = -R.col(2);
+        q = q * Eigen::Quaterniond(R);
+      }
+      if (d.minCoeff() <= 0.0)
+        fail(file, where + " <inertia>", "inertia must be positive definite (principal moments > 0)");
+      const double tol = 1e-9 * d.sum();
+      if (d[0] + d[1] < d[2] - tol || d[0] + d[2] < d[1] - tol || d[1] + d[2] < d[0] - tol)
+        fail(file, where + " <inertia>",
+             "principal moments violate the triangle inequality (each must be <= the sum of the others)");
+      info.inertia_diagonal = {d[0], d[1], d[2]};
+    }
+    q.normalize();
+    desc.inertial_quat = {q.x(), q.y(), q.z(), q.w()};
+    info.com = desc.inertial_xyz;
+  }
+  for (const auto& col : link.collision_array) {
+    if (!col || !col->geometry) fail(file, where + " <collision>", "collision without geometry");
+    const std::string cw = where + " <collision" + (col->name.empty() ? "" : " name='" + col->name + "'") + ">";
+    check_pose(file, cw + " <origin>", col->origin);
+    ShapeDesc s;
+    s.xyz = {col->origin.position.x, col->origin.position.y, col->origin.position.z};
+    s.quat = quat_of(col->origin.rotation);
+    switch (col->geometry->type) {
+      case urdf::Geometry::SPHERE: {
+        const auto& g = static_cast<const urdf::Sphere&>(*col->geometry);
+        if (!std::isfinite(g.radius) || g.radius <= 0) fail(file, cw, "sphere radius must be a finite number > 0");
+        s.kind = ShapeDesc::Kind::kSphere;
+        s.radius = g.radius;
+        break;
+      }
+      case urdf::Geometry::BOX: {
+        const auto& g = static_cast<const urdf::Box&>(*col->geometry);
+        if (!finite3(g.dim.x, g.dim.y, g.dim.z) || g.dim.x <= 0 || g.dim.y <= 0 || g.dim.z <= 0)
+          fail(file, cw, "box size must be three finite numbers > 0");
+        s.kind = ShapeDesc::Kind::kBox;
+        s.half_extents = {0.5 * g.dim.x, 0.5 * g.dim.y, 0.5 * g.dim.z};
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& g = static_cast<const urdf::Cylinder&>(*col->geometry);
+        const bool capsule = col->name == "capsule" || col->name == "capsule_z";
+        if (!std::isfinite(g.radius) || g.radius <= 0) fail(file, cw, "cylinder radius must be a finite number > 0");
+        if (!std::isfinite(g.length) || g.length < 0 || (!capsule && g.length == 0))
+          fail(file, cw, "cylinder length must be a finite number > 0 (>= 0 for capsules)");
+        s.kind = col->name == "capsule"     ? ShapeDesc::Kind::kMultiSphere
+                 : col->name == "capsule_z" ? ShapeDesc::Kind::kCapsuleZ
+                                            : ShapeDesc::Kind::kCylinder;
+        s.radius = g.radius;
+        s.length = g.length;
+        break;
+      }
+      case urdf::Geometry::MESH:
+        fail(file, cw,
+             "mesh collision geometry is not supported (use sphere, box, cylinder, or a cylinder named "
+             "'capsule' / 'capsule_z')");
+      default:
+        fail(file, cw, "unknown collision geometry type");
+    }
+    desc.shapes.push_back(s);
+  }
+}
+
+ParsedUrdf parse_urdf(const fs::path& file) {
+  const std::string xml = read_text(file, "URDF");
+  urdf::ModelInterfaceSharedPtr model;
+  std::vector<std::string> errors;
+  {
+    std::lock_guard<std::mutex> lock(g_console_mutex);
+    CaptureHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      handler.errors.push_back(e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+    errors = handler.errors;
+  }
+  if (xml.find("<capsule") != std::string::npos)
+    fail(file, "<geometry><capsule>",
+         "urdfdom does not parse <capsule> (it silently drops every collision of that link); use a "
+         "<cylinder> collision named 'capsule' or 'capsule_z' (docs/robots.md)");
+  if (!model || !errors.empty()) {
+    std::string msg = errors.empty() ? "not a valid URDF" : errors.front();
+    for (std::size_t i = 1; i < errors.size() && i < 4; ++i) msg += "; " + errors[i];
+    fail(file, "URDF parser", "rejected: " + msg);
+  }
+  if (model->links_.empty()) fail(file, "<robot>", "no links");
+  if (static_cast<int>(model->links_.size()) > kMaxLinks)
+    fail(file, "<robot>", "too many links (" + std::to_string(model->links_.size()) + ", limit " +
+                              std::to_string(kMaxLinks) + ")");
+
+  // Our own tree, from the joints in file order (never trusting urdfdom's parent pointers).
+  std::map<std::string, std::vector<urdf::JointConstSharedPtr>> children;
+  std::map<std::string, int> parent_count;
+  std::vector<std::string> order = joint_file_order(xml);
+  std::set<std::string> seen;
+  std::vector<urdf::JointConstSharedPtr> joints;
+  for (const auto& n : order) {
+    auto it = model->joints_.find(n);
+    if (it != model->joints_.end() && seen.insert(n).second) joints.push_back(it->second);
+  }
+  for (const auto& [n, j] : model->joints_)
+    if (seen.insert(n).second) joints.push_back(j);
+  for (const auto& j : joints) {
+    const std::string where = "joint '" + j->name + "'";
+    if (!model->getLink(j->parent_link_name)) fail(file, where, "parent link '" + j->parent_link_name + "' does not exist");
+    if (!model->getLink(j->child_link_name)) fail(file, where, "child link '" + j->child_link_name + "' does not exist");
+    if (j->parent_link_name == j->child_link_name) fail(file, where, "a joint's parent and child must differ (cycle)");
+    if (++parent_count[j->child_link_name] > 1)
+      fail(file, where, "link '" + j->child_link_name + "' has more than one parent joint (not a tree)");
+    children[j->parent_link_name].push_back(j);
+  }
+  std::vector<std::string> roots;
+  for (const auto& [n, l] : model->links_)
+    if (!parent_count.count(n)) roots.push_back(n);
+  if (roots.size() != 1) {
+    std::string list;
+    for (const auto& r : roots) list += (list.empty() ? "" : ", ") + r;
+    fail(file, "<robot>", "the links must form one tree with exactly one root (found " +
+                              std::to_string(roots.size()) + " roots" + (list.empty() ? " (cycle)" : ": " + list) + ")");
+  }
+
+  ParsedUrdf out;
+  out.robot_name = model->getName();
+  // Iterative pre-order DFS (children in file order): Bullet's link order.
+  struct Item {
+    std::string link;
+    int parent;
+    urdf::JointConstSharedPtr joint;
+  };
+  std::vector<Item> stack{{roots[0], -1, nullptr}};
+  std::set<std::string> visited;
+  while (!stack.empty()) {
+    Item it = stack.back();
+    stack.pop_back();
+    if (!visited.insert(it.link).second) fail(file, "link '" + it.link + "'", "reached twice (cycle)");
+    const auto link = model->getLink(it.link);
+    LinkInfo info;
+    info.name = it.link;
+    info.parent = it.parent;
+    LinkDesc desc;
+    read_link_physics(file, *link, info, desc);
+    const int index = static_cast<int>(out.links.size());
+    if (it.joint) {
+      const auto& j = *it.joint;
+      const std::string where = "joint '" + j.name + "'";
+      check_pose(file, where + " <origin>", j.parent_to_joint_origin_transform);
+      const auto& o = j.parent_to_joint_origin_transform;
+      desc.joint_xyz = {o.position.x, o.position.y, o.position.z};
+      desc.joint_quat = quat_of(o.rotation);
+      JointInfo ji;
+      ji.name = j.name;
+      ji.child_link = index;
+      switch (j.type) {
+        case urdf::Joint::FIXED: ji.type = JointType::kFixed; break;
+        case urdf::Joint::REVOLUTE: ji.type = JointType::kRevolute; break;
+        case urdf::Joint::CONTINUOUS: ji.type = JointType::kContinuous; break;
+        case urdf::Joint::PRISMATIC: ji.type = JointType::kPrismatic; break;
+        case urdf::Joint::PLANAR: fail(file, where, "planar joints are not supported");
+        case urdf::Joint::FLOATING: fail(file, where, "floating joints are not supported (a free root is implied)");
+        default: fail(file, where, "unknown joint type");
+      }
+      if (ji.type != JointType::kFixed) {
+        if (!finite3(j.axis.x, j.axis.y, j.axis.z)) fail(file, where + " <axis>", "axis must be finite numbers");
+        if (j.axis.x == 0 && j.axis.y == 0 && j.axis.z == 0) fail(file, where + " <axis>", "axis must be non-zero");
+        ji.axis = {j.axis.x, j.axis.y, j.axis.z};  // not normalised (PyBullet)
+        ji.dof_index = out.num_dofs++;
+      }
+      if (ji.type == JointType::kRevolute || ji.type == JointType::kPrismatic) {
+        if (!j.limits) fail(file, where, "revolute and prismatic joints need a <limit>");
+        const auto& L = *j.limits;
+        if (!std::isfinite(L.lower) || !std::isfinite(L.upper))
+          fail(file, where + " <limit>", "lower and upper must be finite numbers");
+        if (L.lower > L.upper)
+          fail(file, where + " <limit>", "lower must be <= upper (found lower " + std::to_string(L.lower) +
+                                             " > upper " + std::to_string(L.upper) + ")");
+        if (!std::isfinite(L.effort) || L.effort < 0) fail(file, where + " <limit>", "effort must be a finite number >= 0");
+        if (!std::isfinite(L.velocity) || L.velocity < 0)
+          fail(file, where + " <limit>", "velocity must be a finite number >= 0");
+        ji.limited = true;
+        ji.lower = L.lower;
+        ji.upper = L.upper;
+      }
+      out.joints.push_back(ji);
+    }
+    out.total_mass += info.mass;
+    out.links.push_back(info);
+    out.desc.push_back(desc);
+    auto cit = children.find(it.link);
+    if (cit != children.end())
+      for (auto r = cit->second.rbegin(); r != cit->second.rend(); ++r)
+        stack.push_back({(*r)->child_link_name, index, *r});
+  }
+  if (visited.size() != model->links_.size())
+    fail(file, "<robot>", "some links are not connected to the root (cycle or disconnected part)");
+
+  out.fixed_base = out.links[0].mass == 0.0;
+  // A massless link on a movable joint needs mass somewhere below it, else its articulated
+  // inertia is singular (Bullet would produce NaN).
+  std::vector<double> subtree(out.links.size(), 0.0);
+  for (int i = static_cast<int>(out.links.size()) - 1; i >= 0; --i) {
+    subtree[i] += out.links[i].mass;
+    if (out.links[i].parent >= 0) subtree[out.links[i].parent] += subtree[i];
+  }
+  for (std::size_t i = 1; i < out.links.size(); ++i) {
+    const auto& j = out.joints[i - 1];
+    if (j.type != JointType::kFixed && subtree[i] <= 0.0)
+      fail(file, "link '" + out.links[i].name + "'",
+           "massless link with nothing massive below it on movable joint '" + j.name +
+               "' (massless links are allowed only as intermediates)");
+  }
+  if (out.total_mass <= 0.0) fail(file, "<robot>", "the robot has no mass");
+  return out;
+}
+
+// -------------------------------------------------------------------------------- YAML helpers
+std::string at(const fs::path& file, const YAML::Node& n) {
+  const auto m = n.Mark();
+  if (m.line < 0) return file.string();
+  return file.string() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+[[noreturn]] void yfail(const fs::path& file, const YAML::Node& n, const std::string& msg) {
+  throw RobotError(at(file, n) + ": " + msg);
+}
+
+void check_keys(const fs::path& file, const YAML::Node& map, const std::string& what,
+                const std::set<std::string>& allowed) {
+  if (!map.IsMap()) yfail(file, map, what + " must be a mapping");
+  for (const auto& kv : map) {
+    const auto key = kv.first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      yfail(file, kv.first, "unknown key '" + key + "' in " + what + " (allowed: " + list + ")");
+    }
+  }
+}
+
+double get_double(const fs::path& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) yfail(file, n, key + " must be a number");
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    yfail(file, n, key + " must be a number (found '" + n.Scalar() + "')");
+  }
+  if (!std::isfinite(v)) yfail(file, n, key + " must be a finite number");
+  return v;
+}
+
+std::string get_string(const fs::path& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) yfail(file, n, key + " must be a string");
+  return n.as<std::string>();
+}
+
+bool get_bool(const fs::path& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) yfail(file, n, key + " must be true or false");
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    yfail(file, n, key + " must be true or false (found '" + n.Scalar() + "')");
+  }
+}
+
+std::array<double, 3> get_vec3(const fs::path& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence() || n.size() != 3) yfail(file, n, key + " must be a list of 3 numbers");
+  return {get_double(file, n[0], key), get_double(file, n[1], key), get_double(file, n[2], key)};
+}
+
+std::vector<std::string> get_string_list(const fs::path& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsSequence()) yfail(file, n, key + " must be a list of names");
+  std::vector<std::string> out;
+  for (const auto& e : n) out.push_back(get_string(file, e, key + " entry"));
+  return out;
+}
+
+int find_link(const ParsedUrdf& u, const std::string& name) {
+  for (std::size_t i = 0; i < u.links.size(); ++i)
+    if (u.links[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+int find_joint(const ParsedUrdf& u, const std::string& name) {
+  for (std::size_t i = 0; i < u.joints.size(); ++i)
+    if (u.joints[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+// Turns a locked joint into a fixed one at its lock angle (child frame = origin * motion(q)).
+void lock_joint(ParsedUrdf& u, int j, double angle) {
+  auto& ji = u.joints[j];
+  auto& d = u.desc[ji.child_link];
+  Eigen::Quaterniond q0 = eq(d.joint_quat);
+  Eigen::Vector3d a(ji.axis[0], ji.axis[1], ji.axis[2]);
+  if (ji.type == JointType::kPrismatic) {
+    Eigen::Vector3d p = Eigen::Vector3d(d.joint_xyz[0], d.joint_xyz[1], d.joint_xyz[2]) + q0 * (a * angle);
+    d.joint_xyz = {p.x(), p.y(), p.z()};
+  } else {
+    Eigen::Quaterniond q = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(angle, a.normalized()));
+    d.joint_quat = {q.x(), q.y(), q.z(), q.w()};
+  }
+  ji.type = JointType::kFixed;
+  ji.dof_index = -1;
+}
+
+std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::path& yaml_file) {
+  auto impl = std::make_shared<RobotModel::Impl>();
+  impl->urdf_path = urdf_file;
+  impl->yaml_path = yaml_file;
+  YAML::Node root;
+  ParsedUrdf u;
+  if (yaml_file.empty()) {
+    u = parse_urdf(urdf_file);
+    impl->name = urdf_file.stem().string();
+    for (const auto& j : u.joints)
+      if (j.type != JointType::kFixed) impl->motors.push_back({j.name, -1, 1.0});
+    impl->torso = u.links[0].name;
+    impl->self_collision = false;
+  } else {
+    const std::string text = read_text(yaml_file, "robot YAML");
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw RobotError(yaml_file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    }
+    if (!root.IsMap()) throw RobotError(yaml_file.string() + ": the robot YAML must be a mapping");
+    check_keys(yaml_file, root, "robot YAML",
+               {"name", "urdf", "torso", "motors", "locked", "feet", "base", "reset_noise", "alive", "collision",
+                "friction", "pybullet"});
+    if (!root["urdf"]) throw RobotError(yaml_file.string() + ": missing required key 'urdf'");
+    const fs::path up = get_string(yaml_file, root["urdf"], "urdf");
+    impl->urdf_path = up.is_absolute() ? up : (yaml_file.parent_path() / up).lexically_normal();
+    u = parse_urdf(impl->urdf_path);
+    impl->name = root["name"] ? get_string(yaml_file, root["name"], "name") : yaml_file.stem().string();
+    // locked joints first (they leave the motor set)
+    if (root["locked"]) {
+      const auto& L = root["locked"];
+      if (!L.IsSequence()) yfail(yaml_file, L, "locked must be a list of {joint, angle} or joint names");
+      for (const auto& e : L) {
+        LockedJoint lj;
+        if (e.IsScalar()) {
+          lj.joint = e.as<std::string>();
+        } else {
+          check_keys(yaml_file, e, "locked entry", {"joint", "angle"});
+          if (!e["joint"]) yfail(yaml_file, e, "locked entry needs 'joint'");
+          lj.joint = get_string(yaml_file, e["joint"], "locked.joint");
+          if (e["angle"]) lj.angle = get_double(yaml_file, e["angle"], "locked.angle");
+        }
+        const int j = find_joint(u, lj.joint);
+        if (j < 0) yfail(yaml_file, e, "locked joint '" + lj.joint + "' does not exist in " + impl->urdf_path.string());
+        if (u.joints[j].type == JointType::kFixed) yfail(yaml_file, e, "locked joint '" + lj.joint + "' is not movable");
+        const auto& ji = u.joints[j];
+        if (ji.limited && (lj.angle < ji.lower || lj.angle > ji.upper))
+          yfail(yaml_file, e, "locked angle of '" + lj.joint + "' is outside the joint limits [" +
+                                  std::to_string(ji.lower) + ", " + std::to_string(ji.upper) + "]");
+        for (const auto& o : impl->locked)
+          if (o.joint == lj.joint) yfail(yaml_file, e, "joint '" + lj.joint + "' is locked twice");
+        impl->locked.push_back(lj);
+      }
+      for (const auto& lj : impl->locked) lock_joint(u, find_joint(u, lj.joint), lj.angle);
+      int dof = 0;
+      for (auto& j : u.joints)
+        if (j.type != JointType::kFixed) j.dof_index = dof++;
+      u.num_dofs = dof;
+    }
+    if (!root["motors"]) throw RobotError(yaml_file.string() + ": missing required key 'motors'");
+    const auto& M = root["motors"];
+    if (!M.IsSequence()) yfail(yaml_file, M, "motors must be a list of {joint, max_torque}");
+    for (const auto& e : M) {
+      check_keys(yaml_file, e, "motor entry", {"joint", "max_torque"});
+      if (!e["joint"] || !e["max_torque"]) yfail(yaml_file, e, "a motor entry needs 'joint' and 'max_torque'");
+      MotorInfo m;
+      m.joint = get_string(yaml_file, e["joint"], "motors.joint");
+      m.max_torque = get_double(yaml_file, e["max_torque"], "motors.max_torque");
+      if (m.max_torque <= 0) yfail(yaml_file, e["max_torque"], "max_torque of '" + m.joint + "' must be > 0");
+      for (const auto& lj : impl->locked)
+        if (lj.joint == m.joint) yfail(yaml_file, e, "joint '" + m.joint + "' is both a motor and locked");
+      const int j = find_joint(u, m.joint);
+      if (j < 0) yfail(yaml_file, e, "motor joint '" + m.joint + "' does not exist in " + impl->urdf_path.string());
+      if (u.joints[j].type == JointType::kFixed) yfail(yaml_file, e, "motor joint '" + m.joint + "' is a fixed joint");
+      for (const auto& o : impl->motors)
+        if (o.joint == m.joint) yfail(yaml_file, e, "motor joint '" + m.joint + "' is listed twice");
+      impl->motors.push_back(m);
+    }
+    impl->torso = root["torso"] ? get_string(yaml_file, root["torso"], "torso") : u.links[0].name;
+    if (find_link(u, impl->torso) < 0)
+      yfail(yaml_file, root["torso"], "torso link '" + impl->torso + "' does not exist in " + impl->urdf_path.string());
+    if (root["feet"]) {
+      impl->feet = get_string_list(yaml_file, root["feet"], "feet");
+      for (std::size_t i = 0; i < impl->feet.size(); ++i)
+        if (find_link(u, impl->feet[i]) < 0)
+          yfail(yaml_file, root["feet"][i], "foot link '" + impl->feet[i] + "' does not exist in " + impl->urdf_path.string());
+    }
+    if (root["base"]) {
+      const auto& B = root["base"];
+      check_keys(yaml_file, B, "base", {"position", "rpy"});
+      if (B["position"]) impl->base_position = get_vec3(yaml_file, B["position"], "base.position");
+      if (B["rpy"]) {
+        const auto r = get_vec3(yaml_file, B["rpy"], "base.rpy");
+        Eigen::Quaterniond q = Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX());
+        impl->base_orientation = {q.x(), q.y(), q.z(), q.w()};
+      }
+    }
+    if (root["reset_noise"]) {
+      impl->reset_noise = get_double(yaml_file, root["reset_noise"], "reset_noise");
+      if (impl->reset_noise < 0) yfail(yaml_file, root["reset_noise"], "reset_noise must be >= 0");
+    }
+    if (root["alive"]) {
+      const auto& A = root["alive"];
+      check_keys(yaml_file, A, "alive", {"min_z", "max_abs_pitch", "bonus", "forbidden_contacts"});
+      if (A["min_z"] && !A["min_z"].IsNull()) impl->alive.min_z = get_double(yaml_file, A["min_z"], "alive.min_z");
+      if (A["max_abs_pitch"] && !A["max_abs_pitch"].IsNull()) {
+        impl->alive.max_abs_pitch = get_double(yaml_file, A["max_abs_pitch"], "alive.max_abs_pitch");
+        if (*impl->alive.max_abs_pitch <= 0) yfail(yaml_file, A["max_abs_pitch"], "alive.max_abs_pitch must be > 0");
+      }
+      if (A["bonus"]) impl->alive.bonus = get_double(yaml_file, A["bonus"], "alive.bonus");
+      if (A["forbidden_contacts"]) {
+        impl->alive.forbidden_contacts = get_string_list(yaml_file, A["forbidden_contacts"], "alive.forbidden_contacts");
+        for (std::size_t i = 0; i < impl->alive.forbidden_contacts.size(); ++i) {
+          const int l = find_link(u, impl->alive.forbidden_contacts[i]);
+          if (l < 0)
+            yfail(yaml_file, A["forbidden_contacts"][i],
+                  "forbidden contact link '" + impl->alive.forbidden_contacts[i] + "' does not exist");
+          impl->forbidden_contact_links.push_back(l);
+        }
+      }
+    }
+    if (root["collision"]) {
+      const auto& C = root["collision"];
+      check_keys(yaml_file, C, "collision", {"self_collision", "exclude_all_parents"});
+      if (C["self_collision"]) impl->self_collision = get_bool(yaml_file, C["self_collision"], "collision.self_collision");
+      if (C["exclude_all_parents"])
+        impl->exclude_all_parents = get_bool(yaml_file, C["exclude_all_parents"], "collision.exclude_all_parents");
+    }
+    if (root["friction"]) {
+      const auto& F = root["friction"];
+      check_keys(yaml_file, F, "friction", {"default", "links"});
+      double def = 0.8;
+      if (F["default"]) def = get_double(yaml_file, F["default"], "friction.default");
+      if (def < 0) yfail(yaml_file, F["default"], "friction.default must be >= 0");
+      for (auto& d : u.desc) d.friction = def;
+      if (F["links"]) {
+        if (!F["links"].IsMap()) yfail(yaml_file, F["links"], "friction.links must be a mapping link: friction");
+        for (const auto& kv : F["links"]) {
+          const auto ln = kv.first.as<std::string>();
+          const int l = find_link(u, ln);
+          if (l < 0) yfail(yaml_file, kv.first, "friction link '" + ln + "' does not exist");
+          const double f = get_double(yaml_file, kv.second, "friction of " + ln);
+          if (f < 0) yfail(yaml_file, kv.second, "friction of '" + ln + "' must be >= 0");
+          u.desc[l].friction = f;
+        }
+      }
+    }
+    if (root["pybullet"]) {
+      const auto& P = root["pybullet"];
+      check_keys(yaml_file, P, "pybullet", {"electricity_cost", "stall_torque_cost", "initial_z"});
+      if (P["electricity_cost"]) impl->reward.electricity_cost = get_double(yaml_file, P["electricity_cost"], "electricity_cost");
+      if (P["stall_torque_cost"])
+        impl->reward.stall_torque_cost = get_double(yaml_file, P["stall_torque_cost"], "stall_torque_cost");
+      if (P["initial_z"] && !P["initial_z"].IsNull())
+        impl->reward.initial_z = get_double(yaml_file, P["initial_z"], "initial_z");
+    }
+  }
+  for (auto& m : impl->motors) m.joint_index = find_joint(u, m.joint);
+  impl->torso_index = find_link(u, impl->torso);
+  for (const auto& f : impl->feet) impl->foot_link_indices.push_back(find_link(u, f));
+  impl->fixed_base = u.fixed_base;
+  impl->links = std::move(u.links);
+  impl->joints = std::move(u.joints);
+  impl->link_desc = std::move(u.desc);
+  impl->total_mass = u.total_mass;
+  impl->num_dofs = u.num_dofs;
+  if (impl->fixed_base && root && root["base"] && root["base"]["position"]) {
+    // allowed: places the fixed base
+  }
+  return std::make_shared<RobotModel>(impl);
+}
+
+std::vector<fs::path> data_dirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("SELFMODEL_DATA_DIR"); env && *env) dirs.emplace_back(env);
+#ifdef SELFMODEL_SOURCE_DIR
+  dirs.emplace_back(SELFMODEL_SOURCE_DIR);
+#endif
+#ifdef SELFMODEL_INSTALL_DATADIR
+  dirs.emplace_back(SELFMODEL_INSTALL_DATADIR);
+#endif
+  return dirs;
+}
+
+}  // namespace
+
+std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_path) {
+  if (name_or_path.empty()) throw RobotError("load_robot: empty robot name or path");
+  const fs::path p(name_or_path);
+  const auto ext = p.extension().string();
+  if (ext == ".urdf" || ext == ".URDF" || ext == ".xml") return build(p, {});
+  if (ext == ".yaml" || ext == ".yml") return build(p, p);
+  if (name_or_path.find('/') != std::string::npos) {
+    throw RobotError(name_or_path + ": expected a .yaml robot definition or a .urdf file");
+  }
+  std::string tried;
+  for (const auto& d : data_dirs()) {
+    const fs::path y = d / "configs" / "robots" / (name_or_path + ".yaml");
+    std::error_code ec;
+    if (fs::exists(y, ec)) return build(y, y);
+    tried += (tried.empty() ? "" : ", ") + y.string();
+  }
+  std::string names;
+  for (const auto& n : shipped_robot_names()) names += (names.empty() ? "" : ", ") + n;
+  throw RobotError("unknown robot '" + name_or_path + "' (shipped robots: " + names + "; looked for " + tried +
+                   "); pass a path to a .yaml or .urdf file for your own robot");
+}
+
+std::vector<std::string> shipped_robot_names() {
+  return {"hopper", "quadruped4", "walker2d", "half_cheetah", "ant", "quadruped8", "quadruped12", "humanoid"};
+}
+
+}  // namespace selfmodel

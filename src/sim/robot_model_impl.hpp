@@ -1,0 +1,63 @@
+#pragma once
+// Private: the parsed robot behind RobotModel (shared by robot_model.cpp and world.cpp).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace selfmodel {
+
+/// One collision shape of a link, posed in the link frame.
+struct ShapeDesc {
+  enum class Kind { kSphere, kBox, kCylinder, kMultiSphere, kCapsuleZ };
+  Kind kind = Kind::kSphere;
+  double radius = 0.0;
+  double length = 0.0;                      ///< cylinder / capsule: distance between the end centres
+  std::array<double, 3> half_extents{};     ///< box
+  std::array<double, 3> xyz{};              ///< collision origin in the link frame
+  std::array<double, 4> quat{0, 0, 0, 1};   ///< (x, y, z, w)
+};
+
+/// Builder data of one link (links()[i] <-> link_desc[i]).
+struct LinkDesc {
+  std::array<double, 3> joint_xyz{};            ///< parent link frame -> this link frame (URDF origin)
+  std::array<double, 4> joint_quat{0, 0, 0, 1};
+  std::array<double, 3> inertial_xyz{};         ///< inertial frame in the link frame
+  std::array<double, 4> inertial_quat{0, 0, 0, 1};
+  std::vector<ShapeDesc> shapes;
+  double friction = 0.8;
+};
+
+struct LockedJoint {
+  std::string joint;
+  double angle = 0.0;
+};
+
+struct RobotModel::Impl {
+  std::string name;
+  std::filesystem::path urdf_path;
+  std::filesystem::path yaml_path;
+  bool fixed_base = false;
+  std::vector<LinkInfo> links;
+  std::vector<JointInfo> joints;  // joints[i] belongs to links[i + 1]
+  std::vector<MotorInfo> motors;
+  std::vector<std::string> feet;
+  std::vector<int> foot_link_indices;
+  std::string torso;
+  int torso_index = 0;
+  std::array<double, 3> base_position{};
+  std::array<double, 4> base_orientation{0, 0, 0, 1};
+  double reset_noise = 0.0;
+  AliveRule alive;
+  PybulletRewardParams reward;
+  std::vector<LinkDesc> link_desc;
+  bool self_collision = false;
+  bool exclude_all_parents = true;
+  std::vector<LockedJoint> locked;
+  std::vector<int> forbidden_contact_links;
+  double total_mass = 0.0;
+  int num_dofs = 0;
+};
+
+}  // namespace selfmodel
