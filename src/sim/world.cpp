@@ -3,6 +3,7 @@
 #include "selfmodel/sim/world.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -45,7 +46,71 @@ struct OverlapFilter : public btOverlapFilterCallback {
 btVector3 bv(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]); }
 btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1], q[2], q[3]); }
 
-constexpr double kBlowUp = 1e8;  // any state magnitude beyond this is treated as a blow-up
+constexpr double kBlowUp = 1e8;
+
+// Joint limit as in the bullet3 snapshot PyBullet's reference runs came from: both rows (lower and
+// upper) are created every substep, also while the joint is inside its range; a row that is not
+// yet violated gets the velocity target -distance/dt, so the joint may reach but not cross the
+// limit within the substep (speculative limit). Debian's Bullet 3.24 skips rows that are not
+// violated, which lets fast joints overshoot by a whole substep and then (beyond the
+// split-impulse threshold) never be pushed back. Otherwise identical to
+// btMultiBodyJointLimitConstraint (ERP m_erp within the threshold, velocity-only beyond it).
+class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    setPosition(0, m_bodyA->getJointPos(m_linkA) - m_lowerBound);
+    setPosition(1, m_upperBound - m_bodyA->getJointPos(m_linkA));
+    for (int row = 0; row < getNumRows(); ++row) {
+      const btScalar penetration = getPosition(row);
+      const btScalar direction = row ? -1 : 1;
+      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+      c.m_orgConstraint = this;
+      c.m_orgDofIndex = row;
+      c.m_multiBodyA = m_bodyA;
+      c.m_multiBodyB = m_bodyB;
+      const btVector3 zero(0, 0, 0);
+      const btScalar rel_vel = fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero,
+                                                       0, info, 0, m_maxAppliedImpulse);
+      const auto& link = m_bodyA->getLink(m_linkA);
+      if (link.m_jointType == btMultibodyLink::eRevolute) {
+        c.m_contactNormal1.setZero();
+        c.m_contactNormal2.setZero();
+        const btVector3 axis = direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
+        c.m_relpos1CrossNormal = axis;
+        c.m_relpos2CrossNormal = -axis;
+      } else {
+        const btVector3 axis =
+            direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
+        c.m_contactNormal1 = axis;
+        c.m_contactNormal2 = -axis;
+        c.m_relpos1CrossNormal.setZero();
+        c.m_relpos2CrossNormal.setZero();
+      }
+      btScalar positional_error = 0;
+      btScalar velocity_error = -rel_vel;
+      const bool split = info.m_splitImpulse && penetration <= info.m_splitImpulsePenetrationThreshold;
+      const btScalar erp = split ? info.m_erp2 : info.m_erp;
+      if (penetration > 0) {
+        velocity_error = -penetration / info.m_timeStep;
+      } else {
+        positional_error = -penetration * erp / info.m_timeStep;
+      }
+      const btScalar penetration_impulse = positional_error * c.m_jacDiagABInv;
+      const btScalar velocity_impulse = velocity_error * c.m_jacDiagABInv;
+      if (!split) {
+        c.m_rhs = penetration_impulse + velocity_impulse;
+        c.m_rhsPenetration = 0;
+      } else {
+        c.m_rhs = velocity_impulse;
+        c.m_rhsPenetration = penetration_impulse;
+      }
+    }
+  }
+};  // any state magnitude beyond this is treated as a blow-up
 
 }  // namespace
 
@@ -70,7 +135,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<SpeculativeJointLimit>> limits;
 
   // per-step caches (preallocated; links() order, index 0 = base)
   std::vector<btQuaternion> world_to_local;
@@ -169,9 +234,13 @@ void World::Impl::build() {
   mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
   world->addMultiBody(mb.get());
 
-  // Colliders, in link order (PyBullet creates them during the same depth-first pass).
+  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Every
+  // link gets one, also shapeless massless links (as PyBullet): Bullet assigns a joint-limit
+  // constraint to the simulation island of its link's or its parent's collider and silently
+  // drops constraints between two collider-less links. Shapeless colliders get group and mask 0,
+  // so they never enter a broadphase pair.
   for (int l = 0; l <= n; ++l) {
-    if (desc[l].shapes.empty()) continue;
+    if (l == 0 && desc[l].shapes.empty()) continue;
     const btTransform inv_inertial = inertial_frame(l).inverse();
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
@@ -209,9 +278,13 @@ void World::Impl::build() {
     col->setRollingFriction(0);
     col->setSpinningFriction(0);
     const bool is_static = l == 0 && model->fixed_base;
-    const int group = is_static ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter);
-    const int mask = is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                               : int(btBroadphaseProxy::AllFilter);
+    const bool shapeless = desc[l].shapes.empty();
+    const int group = shapeless  ? 0
+                      : is_static ? int(btBroadphaseProxy::StaticFilter)
+                                  : int(btBroadphaseProxy::DefaultFilter);
+    const int mask = shapeless  ? 0
+                     : is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                 : int(btBroadphaseProxy::AllFilter);
     if (l == 0)
       mb->setBaseCollider(col.get());
     else
@@ -223,7 +296,7 @@ void World::Impl::build() {
   for (int l = 1; l <= n; ++l) {
     const auto& j = joints[l - 1];
     if (!j.limited || j.type == JointType::kFixed) continue;
-    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb.get(), l - 1, j.lower, j.upper);
+    auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), l - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
     world->addMultiBodyConstraint(c.get());
     limits.push_back(std::move(c));
