@@ -29,6 +29,11 @@ if(SELFMODEL_WERROR)
 endif()
 if(SELFMODEL_NATIVE)
   list(APPEND SELFMODEL_WARNINGS -march=native)
+  # GCC 12's avx512fintrin.h raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
+  # reductions (GCC bug 105593, fixed in GCC 13).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND SELFMODEL_WARNINGS -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Git revision, baked in at configure time and saved with every run's results.

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 
+#include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 

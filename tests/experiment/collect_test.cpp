@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 using namespace selfmodel;
