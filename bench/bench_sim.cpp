@@ -1,0 +1,51 @@
+// Control steps per second per robot, single thread, including reading the full observation
+// state (motor positions and velocities, torso position/orientation/Euler/velocity, foot
+// contacts, parts mean) after every step. PyBullet's env.step rates (spec) for comparison:
+// Hopper 5.3k, Walker2D 3.45k, HalfCheetah 3.28k, Ant 2.47k, Humanoid 1.65k steps/s.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "selfmodel/sim/world.hpp"
+
+using namespace selfmodel;
+
+static void BM_Step(benchmark::State& state, const char* robot) {
+  auto model = load_robot(robot);
+  World w(model);
+  Rng rng(1);
+  w.reset(ResetMode::kNoisy, rng);
+  const int m = model->num_motors();
+  Eigen::VectorXd a(m), q(m), qd(m), c(model->num_feet());
+  double sink = 0;
+  int t = 0;
+  for (auto _ : state) {
+    for (int j = 0; j < m; ++j) a[j] = rng.uniform(-1, 1);
+    w.step(a);
+    w.motor_positions(q);
+    w.motor_velocities(qd);
+    w.foot_contacts(c);
+    const auto p = w.torso_position();
+    const auto rpy = w.torso_rpy();
+    const auto v = w.torso_linear_velocity();
+    const auto xy = w.parts_mean_xy();
+    sink += p[2] + rpy[1] + v[0] + xy[0] + q[0] + qd[0] + (c.size() ? c[0] : 0.0);
+    if (++t >= 1000 || !w.numerically_ok()) {  // episodes of at most 1000 steps (reset not timed)
+      state.PauseTiming();
+      w.reset(ResetMode::kNoisy, rng);
+      t = 0;
+      state.ResumeTiming();
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_Step, hopper, "hopper");
+BENCHMARK_CAPTURE(BM_Step, walker2d, "walker2d");
+BENCHMARK_CAPTURE(BM_Step, half_cheetah, "half_cheetah");
+BENCHMARK_CAPTURE(BM_Step, ant, "ant");
+BENCHMARK_CAPTURE(BM_Step, humanoid, "humanoid");
+BENCHMARK_CAPTURE(BM_Step, quadruped12, "quadruped12");
+
+BENCHMARK_MAIN();
