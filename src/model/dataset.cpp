@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/npy.hpp"
 
 namespace selfmodel {
 
@@ -42,6 +43,124 @@ void Dataset::validate(const std::string& where) const {
   check_finite(actions, "actions");
   check_finite(next_states, "next_states");
   if (!(control_dt > 0.0)) fail("expected control_dt > 0, found " + std::to_string(control_dt));
+}
+
+}  // namespace selfmodel
+
+namespace selfmodel {
+
+namespace {
+
+constexpr const char* kDatasetFormat = "selfmodel-dataset";
+constexpr int kDatasetVersion = 1;
+
+NpyArray columns_as_rows(const Eigen::MatrixXd& m) {
+  // Our matrices are (dim × N) column-major, which is exactly numpy's row-major (N, dim).
+  return NpyArray::from<double>({static_cast<std::int64_t>(m.cols()), static_cast<std::int64_t>(m.rows())},
+                                m.data());
+}
+
+Eigen::MatrixXd rows_as_columns(const NpyArray& a, const std::string& where, std::int64_t n,
+                                std::int64_t dim) {
+  if (a.dtype != "f8" || a.shape.size() != 2 || a.shape[0] != n || a.shape[1] != dim)
+    throw FormatError(where + ": expected a float64 array of shape (" + std::to_string(n) + ", " +
+                      std::to_string(dim) + ")");
+  Eigen::MatrixXd m(dim, n);
+  const std::vector<double> v = a.values<double>();
+  std::copy(v.begin(), v.end(), m.data());
+  return m;
+}
+
+const NpyArray& member(const std::map<std::string, NpyArray>& z, const std::string& name,
+                       const std::string& file) {
+  auto it = z.find(name);
+  if (it == z.end())
+    throw FormatError(file + ": not a selfmodel dataset (expected an array '" + name + "')");
+  return it->second;
+}
+
+nlohmann::json parse_meta(const std::map<std::string, NpyArray>& z, const std::string& file) {
+  const NpyArray& m = member(z, "meta", file);
+  if (m.dtype != "u1" || m.shape.size() != 1)
+    throw FormatError(file + ": expected 'meta' as a 1-d uint8 array of JSON text");
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(std::string(m.data.begin(), m.data.end()));
+  } catch (const std::exception& e) {
+    throw FormatError(file + ": 'meta' is not valid JSON: " + e.what());
+  }
+  if (!meta.is_object() || meta.value("format", "") != kDatasetFormat)
+    throw FormatError(file + ": expected meta.format '" + std::string(kDatasetFormat) + "'");
+  if (meta.value("version", -1) != kDatasetVersion)
+    throw FormatError(file + ": unsupported dataset version " + meta.value("version", nlohmann::json()).dump() +
+                      " (this build reads version " + std::to_string(kDatasetVersion) + ")");
+  return meta;
+}
+
+}  // namespace
+
+void save_dataset(const std::filesystem::path& path, const Dataset& data,
+                  const nlohmann::json& provenance) {
+  data.validate("dataset for '" + path.string() + "'");
+  nlohmann::json meta = {{"format", kDatasetFormat},
+                         {"version", kDatasetVersion},
+                         {"robot", data.robot},
+                         {"layout_signature", data.layout_signature},
+                         {"state_names", data.state_names},
+                         {"action_names", data.action_names},
+                         {"control_dt", data.control_dt},
+                         {"seed", data.seed},
+                         {"provenance", provenance}};
+  const std::string text = meta.dump();
+  std::vector<std::pair<std::string, NpyArray>> members;
+  members.emplace_back("states", columns_as_rows(data.states));
+  members.emplace_back("actions", columns_as_rows(data.actions));
+  members.emplace_back("next_states", columns_as_rows(data.next_states));
+  members.emplace_back("episode_begin", NpyArray::from<std::int64_t>(data.episode_begin));
+  members.emplace_back("terminated", NpyArray::from<std::uint8_t>(data.terminated));
+  members.emplace_back(
+      "meta", NpyArray::from<std::uint8_t>({static_cast<std::int64_t>(text.size())},
+                                           reinterpret_cast<const std::uint8_t*>(text.data())));
+  write_npz(path, members);
+}
+
+nlohmann::json read_dataset_meta(const std::filesystem::path& path) {
+  return parse_meta(read_npz(path), path.string());
+}
+
+Dataset load_dataset(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const auto z = read_npz(path);
+  const nlohmann::json meta = parse_meta(z, file);
+  Dataset d;
+  try {
+    d.robot = meta.at("robot").get<std::string>();
+    d.layout_signature = meta.at("layout_signature").get<std::string>();
+    d.state_names = meta.at("state_names").get<std::vector<std::string>>();
+    d.action_names = meta.at("action_names").get<std::vector<std::string>>();
+    d.control_dt = meta.at("control_dt").get<double>();
+    d.seed = meta.at("seed").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw FormatError(file + ": bad dataset meta: " + e.what());
+  }
+  const auto dim = static_cast<std::int64_t>(d.state_names.size());
+  const auto m = static_cast<std::int64_t>(d.action_names.size());
+  const NpyArray& s = member(z, "states", file);
+  if (s.shape.size() != 2) throw FormatError(file + ": expected 'states' to be 2-d");
+  const std::int64_t n = s.shape[0];
+  d.states = rows_as_columns(s, file + ": states", n, dim);
+  d.actions = rows_as_columns(member(z, "actions", file), file + ": actions", n, m);
+  d.next_states = rows_as_columns(member(z, "next_states", file), file + ": next_states", n, dim);
+  const NpyArray& eb = member(z, "episode_begin", file);
+  if (eb.dtype != "i8" || eb.shape.size() != 1)
+    throw FormatError(file + ": expected 'episode_begin' as a 1-d int64 array");
+  d.episode_begin = eb.values<std::int64_t>();
+  const NpyArray& term = member(z, "terminated", file);
+  if (term.dtype != "u1" || term.shape.size() != 1)
+    throw FormatError(file + ": expected 'terminated' as a 1-d uint8 array");
+  d.terminated = term.values<std::uint8_t>();
+  d.validate(file);  // shapes, boundaries and finiteness: refuse non-finite data at load
+  return d;
 }
 
 }  // namespace selfmodel

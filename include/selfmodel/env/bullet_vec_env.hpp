@@ -18,6 +18,14 @@ struct BulletEnvOptions {
   ResetMode reset_mode = ResetMode::kNoisy;
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("num_envs", num_envs, "environments stepped together", Range::at_least(1));
+    v("threads", threads, "worker threads (results do not depend on it)", Range::at_least(1));
+    v("reset_mode", reset_mode, "zero: all joints at 0; noisy: PyBullet's random joint reset");
+    v.section("state", state, "the state vector");
+    v.section("physics", physics, "physics settings (PyBullet's by default)");
+  }
 };
 
 /// The real (simulated) robot as a batched environment.

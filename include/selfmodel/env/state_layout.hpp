@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 #include "selfmodel/sim/world.hpp"
 
@@ -26,11 +27,24 @@ enum class StateKind {
   kPybullet,
 };
 
+/// YAML names of StateKind values ("selfmodel", "pybullet").
+inline const EnumNames<StateKind>& enum_names(StateKind) {
+  static const EnumNames<StateKind> names{{StateKind::kSelfModel, "selfmodel"},
+                                          {StateKind::kPybullet, "pybullet"}};
+  return names;
+}
+
 /// Options of the state vector. Extras are appended after the base channels.
 struct StateOptions {
   StateKind kind = StateKind::kSelfModel;
   bool torso_height = false;   ///< append channel "z": torso COM height (m)
   bool foot_contacts = false;  ///< append channel "feet": current foot contact flags (0/1)
+  template <class V>
+  void visit(V& v) {
+    v("kind", kind, "selfmodel: the paper's 2m+5 state; pybullet: PyBullet's 8+2m+f observation");
+    v("torso_height", torso_height, "append the torso height z (m)");
+    v("foot_contacts", foot_contacts, "append the current foot contact flags");
+  }
 };
 
 /// Parses "selfmodel" / "pybullet" (throws ConfigError listing the valid names).

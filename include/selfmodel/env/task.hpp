@@ -70,6 +70,11 @@ struct WalkTaskOptions {
   bool terminate_on_fall = false;  ///< end the episode when the robot's alive rule fails
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
+    v("terminate_on_fall", terminate_on_fall, "end the episode when the robot's alive rule fails");
+  }
 };
 
 /// Forward locomotion: reward = forward velocity (yaw-aligned frame, m/s) × dt, so a return is
@@ -95,6 +100,12 @@ struct JumpTaskOptions {
   int episode_steps = 100;
   double target_height = 0.5;  ///< m above the start height at which the episode ends
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
+    v("target_height", target_height, "height above the start (m) that ends the episode",
+      Range::positive());
+  }
 };
 
 /// Vertical locomotion: reward = max(v_z, 0) × dt; the episode terminates once the torso has
@@ -120,6 +131,10 @@ class JumpTask : public Task {
 struct PybulletTaskOptions {
   int episode_steps = 1000;
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
+  }
 };
 
 /// PyBullet's WalkerBaseBulletEnv reward and termination (spec §5): alive bonus, progress
@@ -149,6 +164,13 @@ struct TaskOptions {
   WalkTaskOptions walk;
   JumpTaskOptions jump;
   PybulletTaskOptions pybullet;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, "task: walk, jump or pybullet");
+    v.section("walk", walk, "forward locomotion: reward = forward velocity x dt");
+    v.section("jump", jump, "vertical locomotion: reward = max(v_z, 0) x dt");
+    v.section("pybullet", pybullet, "PyBullet's own locomotion reward");
+  }
 };
 
 /// Builds the named task for a robot and layout. Throws ConfigError for an unknown name or a

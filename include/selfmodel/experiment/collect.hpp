@@ -22,6 +22,15 @@ struct CollectOptions {
   ResetMode reset_mode = ResetMode::kNoisy;
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("steps", steps, "transitions to record", Range::at_least(1));
+    v("episode_steps", episode_steps, "steps per episode before a reset", Range::at_least(1));
+    v("threads", threads, "worker threads (the data do not depend on it)", Range::at_least(1));
+    v("reset_mode", reset_mode, "zero: all joints at 0; noisy: PyBullet's random joint reset");
+    v.section("state", state, "the state vector");
+    v.section("physics", physics, "physics settings (PyBullet's by default)");
+  }
 };
 
 /// Collects `options.steps` random-motion transitions. Episode e draws its reset noise and its

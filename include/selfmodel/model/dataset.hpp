@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace selfmodel {
 
 /// Transitions of one robot, episode by episode, in collection order.
@@ -34,5 +36,21 @@ struct Dataset {
   /// Throws FormatError if the shapes, boundaries or values are inconsistent or non-finite.
   void validate(const std::string& where = "dataset") const;
 };
+
+/// Writes a dataset atomically as an uncompressed .npz (docs/data-format.md): arrays states
+/// (N × state_dim, f8), actions (N × action_dim, f8), next_states (N × state_dim, f8),
+/// episode_begin (E+1, i8), terminated (N, u1), and meta (u1 bytes of a JSON object with the
+/// format name and version, robot, layout signature, names, control_dt, seed, plus `provenance`:
+/// the resolved config, git revision and library versions of the run that made it).
+void save_dataset(const std::filesystem::path& path, const Dataset& data,
+                  const nlohmann::json& provenance = nlohmann::json::object());
+
+/// Reads a dataset written by save_dataset. Throws FormatError naming the file and the problem
+/// (not a dataset, unsupported version, missing array, shape mismatch, non-finite value, bad
+/// episode boundaries, corrupt or truncated archive).
+Dataset load_dataset(const std::filesystem::path& path);
+
+/// The meta JSON object stored in a dataset file (including provenance).
+nlohmann::json read_dataset_meta(const std::filesystem::path& path);
 
 }  // namespace selfmodel

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -25,6 +26,16 @@ struct PhysicsOptions {
   double ground_restitution = 0.5;
   /// Throws ConfigError naming the first field out of range.
   void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("control_dt", control_dt, "seconds per control step", Range::positive());
+    v("substeps", substeps, "internal physics steps per control step", Range::at_least(1));
+    v("solver_iterations", solver_iterations, "constraint solver iterations", Range::at_least(1));
+    v("gravity", gravity, "gravity along world z (m/s^2)", Range::any());
+    v("contact_erp", contact_erp, "contact error reduction parameter", Range::closed(0.0, 1.0));
+    v("ground_friction", ground_friction, "lateral friction of the ground", Range::non_negative());
+    v("ground_restitution", ground_restitution, "restitution of the ground", Range::closed(0.0, 1.0));
+  }
 };
 
 /// How World::reset places the robot.
@@ -32,6 +43,12 @@ enum class ResetMode {
   kZero,   ///< every joint at q = 0, qdot = 0, base at its nominal pose (the reference runs)
   kNoisy,  ///< as kZero, then each motor joint's q ~ U(-reset_noise, reset_noise) (PyBullet reset)
 };
+
+/// YAML names of ResetMode values ("zero", "noisy").
+inline const EnumNames<ResetMode>& enum_names(ResetMode) {
+  static const EnumNames<ResetMode> names{{ResetMode::kZero, "zero"}, {ResetMode::kNoisy, "noisy"}};
+  return names;
+}
 
 /// A robot in its own Bullet world.
 class World {

@@ -1,0 +1,64 @@
+// selfmodel-collect: records random-motion transitions of a robot into a dataset file (.npz).
+#include <filesystem>
+#include <iostream>
+
+#include "app_common.hpp"
+#include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace {
+
+struct CollectConfig {
+  std::uint64_t seed = 0;
+  std::string robot = "ant";
+  selfmodel::CollectOptions collect;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "root random seed");
+    v("robot", robot, "shipped robot name or path to a robot .yaml/.urdf");
+    v.section("collect", collect, "random-motion data collection");
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace selfmodel;
+  app::App app("selfmodel-collect",
+               "Moves a robot with uniform random actions and writes every transition (s, a, s') "
+               "with its episode boundaries to a dataset file readable by numpy.load.",
+               app::kConfigFile | app::kSet | app::kSeed | app::kVerbosity);
+  std::string robot, out;
+  std::int64_t steps = 0;
+  int threads = 0;
+  bool force = false;
+  app.cli().add_option("--robot", robot, "robot name (e.g. ant) or path to a robot .yaml/.urdf");
+  app.cli().add_option("--steps", steps, "transitions to record (collect.steps)");
+  app.cli().add_option("--threads", threads, "worker threads (collect.threads)");
+  app.cli().add_option("--out", out, "dataset file to write (.npz)")->required();
+  app.cli().add_flag("--force", force, "overwrite an existing dataset file");
+
+  return app::run_app(argc, argv, app, [&](app::App& a) {
+    Config config = a.load_config();
+    if (!robot.empty()) config.set("robot=" + robot);
+    if (steps != 0) config.set("collect.steps=" + std::to_string(steps));
+    if (threads != 0) config.set("collect.threads=" + std::to_string(threads));
+    CollectConfig cfg;
+    load_options(config, "", cfg);
+    if (std::filesystem::exists(out) && !force)
+      throw IoError("'" + out + "' exists; pass --force to overwrite it");
+    auto model = load_robot(cfg.robot);
+    log_info("collecting " + std::to_string(cfg.collect.steps) + " random-motion steps of '" +
+             model->name() + "' (seed " + std::to_string(cfg.seed) + ")");
+    const Dataset data = collect_random_motion(model, cfg.collect, cfg.seed, a.progress());
+    nlohmann::json provenance = make_run_info(cfg.seed, a.command_line());
+    provenance["config"] = to_yaml(cfg);
+    save_dataset(out, data, provenance);
+    std::cout << "wrote " << out << ": " << data.num_transitions() << " transitions, "
+              << data.num_episodes() << " episodes, state " << data.state_dim() << ", action "
+              << data.action_dim() << "\n";
+    return 0;
+  });
+}

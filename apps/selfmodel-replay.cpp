@@ -1,0 +1,39 @@
+// selfmodel-replay: applies an action sequence (CSV) to a robot and writes its trajectory with
+// the columns of the PyBullet reference trajectories.
+#include <iostream>
+
+#include "app_common.hpp"
+#include "selfmodel/experiment/replay.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+int main(int argc, char** argv) {
+  using namespace selfmodel;
+  app::App app("selfmodel-replay",
+               "Replays actions.csv (header of motor names, one row per control step, values in "
+               "[-1, 1]) and writes the trajectory (torso pose and velocity, joints, contacts, "
+               "torques) as CSV.",
+               app::kSeed | app::kVerbosity);
+  std::string robot, actions, out, init = "zero";
+  bool force = false;
+  app.cli().add_option("--robot", robot, "robot name or path to a robot .yaml/.urdf")->required();
+  app.cli().add_option("--actions", actions, "action CSV file")->required()->check(CLI::ExistingFile);
+  app.cli()
+      .add_option("--init", init, "zero: all joints at 0 (the reference runs); reset: seeded noisy reset")
+      ->check(CLI::IsMember({"zero", "reset"}));
+  app.cli().add_option("--out", out, "trajectory CSV to write")->required();
+  app.cli().add_flag("--force", force, "overwrite an existing output file");
+
+  return app::run_app(argc, argv, app, [&](app::App& a) {
+    if (std::filesystem::exists(out) && !force)
+      throw IoError("'" + out + "' exists; pass --force to overwrite it");
+    auto model = load_robot(robot);
+    const Eigen::MatrixXd acts = read_action_csv(actions, *model);
+    const Trajectory traj = replay_actions(model, acts, init == "zero" ? ResetMode::kZero : ResetMode::kNoisy,
+                                           a.flags().seed);
+    write_trajectory_csv(out, traj);
+    std::cout << "wrote " << out << ": " << traj.rows.rows() << " rows\n";
+    if (traj.rows.rows() < acts.rows() + 1)
+      std::cerr << "warning: the state became non-finite after step " << traj.rows.rows() - 1 << "\n";
+    return 0;
+  });
+}
