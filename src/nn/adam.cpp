@@ -1,0 +1,96 @@
+#include "nn/gcc_workarounds.hpp"  // first: before Eigen
+#include "selfmodel/nn/adam.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "selfmodel/core/error.hpp"
+
+namespace selfmodel {
+
+void AdamOptions::validate() const {
+  auto bad = [](const char* field, double v, const char* range) {
+    throw ConfigError(std::string("AdamOptions.") + field + ": expected " + range + ", got " +
+                      std::to_string(v));
+  };
+  if (!(lr >= 0.0) || !std::isfinite(lr)) bad("lr", lr, "a finite value >= 0");
+  if (!(beta1 >= 0.0 && beta1 < 1.0)) bad("beta1", beta1, "a value in [0, 1)");
+  if (!(beta2 >= 0.0 && beta2 < 1.0)) bad("beta2", beta2, "a value in [0, 1)");
+  if (!(eps > 0.0) || !std::isfinite(eps)) bad("eps", eps, "a finite value > 0");
+  if (!(weight_decay >= 0.0) || !std::isfinite(weight_decay))
+    bad("weight_decay", weight_decay, "a finite value >= 0");
+}
+
+template <typename Scalar>
+Adam<Scalar>::Adam(Eigen::Index num_params, AdamOptions options) : options_(options) {
+  options_.validate();
+  if (num_params < 0) throw std::invalid_argument("Adam: negative parameter count");
+  m_.setZero(num_params);
+  v_.setZero(num_params);
+}
+
+template <typename Scalar>
+void Adam<Scalar>::step(Eigen::Ref<Vector> params, const Eigen::Ref<const Vector>& grads) {
+  if (params.size() != m_.size() || grads.size() != m_.size())
+    throw std::invalid_argument("Adam::step: expected " + std::to_string(m_.size()) +
+                                " parameters and gradients, got " +
+                                std::to_string(params.size()) + " and " +
+                                std::to_string(grads.size()));
+  ++t_;
+  const double bc1 = 1.0 - std::pow(options_.beta1, static_cast<double>(t_));
+  const double bc2 = 1.0 - std::pow(options_.beta2, static_cast<double>(t_));
+  const Scalar b1 = static_cast<Scalar>(options_.beta1), b2 = static_cast<Scalar>(options_.beta2);
+  // 1 − β rounded once from double: in float, 1 − 0.999f is 0.0010000467, which would bias
+  // √v̂ against the double bias correction.
+  const Scalar omb1 = static_cast<Scalar>(1.0 - options_.beta1);
+  const Scalar omb2 = static_cast<Scalar>(1.0 - options_.beta2);
+  const Scalar step_size = static_cast<Scalar>(options_.lr / bc1);
+  const Scalar inv_sqrt_bc2 = static_cast<Scalar>(1.0 / std::sqrt(bc2));
+  const Scalar eps = static_cast<Scalar>(options_.eps);
+  const Scalar decay = static_cast<Scalar>(1.0 - options_.lr * options_.weight_decay);
+  const Eigen::Index n = m_.size();
+  Scalar* p = params.data();
+  const Scalar* g = grads.data();
+  Scalar* m = m_.data();
+  Scalar* v = v_.data();
+  // One fused pass (the compiler vectorises it); order of operations as PyTorch's AdamW.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Scalar gi = g[i];
+    const Scalar mi = b1 * m[i] + omb1 * gi;
+    const Scalar vi = b2 * v[i] + omb2 * gi * gi;
+    m[i] = mi;
+    v[i] = vi;
+    p[i] = p[i] * decay - step_size * mi / (std::sqrt(vi) * inv_sqrt_bc2 + eps);
+  }
+}
+
+template <typename Scalar>
+void Adam<Scalar>::set_lr(double lr) {
+  if (!(lr >= 0.0) || !std::isfinite(lr))
+    throw ConfigError("Adam::set_lr: expected a finite learning rate >= 0, got " +
+                      std::to_string(lr));
+  options_.lr = lr;
+}
+
+template <typename Scalar>
+void Adam<Scalar>::reset() {
+  m_.setZero();
+  v_.setZero();
+  t_ = 0;
+}
+
+template <typename Scalar>
+void Adam<Scalar>::set_state(const Eigen::Ref<const Vector>& m, const Eigen::Ref<const Vector>& v,
+                             std::int64_t t) {
+  if (m.size() != m_.size() || v.size() != v_.size() || t < 0)
+    throw std::invalid_argument("Adam::set_state: expected moments of size " +
+                                std::to_string(m_.size()) + " and t >= 0");
+  m_ = m;
+  v_ = v;
+  t_ = t;
+}
+
+template class Adam<float>;
+template class Adam<double>;
+
+}  // namespace selfmodel

@@ -1,0 +1,213 @@
+#include "nn/gemm.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace selfmodel::nn_detail {
+namespace {
+
+using Idx = std::ptrdiff_t;
+
+#if defined(__AVX512F__)
+constexpr int kVecBytes = 64;
+#elif defined(__AVX__)
+constexpr int kVecBytes = 32;
+#else
+constexpr int kVecBytes = 16;
+#endif
+// Register tile: kMaxVec vectors of rows × kNr columns (24 accumulators with AVX-512).
+constexpr int kMaxVec = 3;
+constexpr int kNr = kVecBytes == 64 ? 8 : 4;
+constexpr int kKc = 256;  // depth of one pass: an A panel (48×256 floats) streams from L2
+constexpr int kMc = 192;  // rows of A packed at once (multiple of the tile height)
+
+template <typename S>
+struct Vec {
+  typedef S type __attribute__((vector_size(kVecBytes), aligned(sizeof(S))));
+};
+template <typename S>
+constexpr int kLanes = kVecBytes / static_cast<int>(sizeof(S));
+template <typename S>
+constexpr int kMr = kMaxVec * kLanes<S>;
+
+template <typename S>
+inline typename Vec<S>::type vload(const S* p) {
+  typename Vec<S>::type v;
+  std::memcpy(&v, p, sizeof v);  // unaligned load
+  return v;
+}
+template <typename S>
+inline void vstore(S* p, typename Vec<S>::type v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// C tile (NV*lanes × kNr, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × kNr).
+// A(i,k) is at a[i + k*aks]. B(k,j) is at b[k*ldb + j] when BT, else b[k + j*ldb]; both
+// layouts are read in place, so neither activations nor their transposes need packing.
+template <typename S, int NV, bool BT>
+void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx ldb,
+            S* __restrict c, Idx ldc, bool acc_in) {
+  using V = typename Vec<S>::type;
+  constexpr int L = kLanes<S>;
+  V acc[NV][kNr];
+  for (int j = 0; j < kNr; ++j)
+    for (int v = 0; v < NV; ++v) acc[v][j] = acc_in ? vload<S>(c + j * ldc + v * L) : V{};
+  const S* bj[kNr];
+  for (int j = 0; j < kNr; ++j) bj[j] = b + (BT ? j : j * ldb);
+  for (int k = 0; k < kc; ++k) {
+    V av[NV];
+    for (int v = 0; v < NV; ++v) av[v] = vload<S>(a + v * L);
+    for (int j = 0; j < kNr; ++j) {
+      // x - 0 is exactly x (also for -0), so this is a pure broadcast; x + 0 would not be.
+      const V bb = (BT ? b[k * ldb + j] : bj[j][k]) - V{};
+      for (int v = 0; v < NV; ++v) acc[v][j] += av[v] * bb;
+    }
+    a += aks;
+  }
+  for (int j = 0; j < kNr; ++j)
+    for (int v = 0; v < NV; ++v) vstore<S>(c + j * ldc + v * L, acc[v][j]);
+}
+
+template <typename S, int NV>
+void run_kernel(bool bt, int kc, const S* a, Idx aks, const S* b, Idx ldb, S* c, Idx ldc,
+                bool acc) {
+  if (bt)
+    kernel<S, NV, true>(kc, a, aks, b, ldb, c, ldc, acc);
+  else
+    kernel<S, NV, false>(kc, a, aks, b, ldb, c, ldc, acc);
+}
+
+// Narrow products (N < kNr, e.g. batch-1 inference): plain column loops the compiler
+// vectorises; a register tile would waste most of its columns.
+template <typename S>
+void gemm_narrow(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
+                 S* C, Idx ldc, bool accumulate) {
+  for (Idx j = 0; j < N; ++j) {
+    S* c = C + j * ldc;
+    if (!accumulate) std::fill(c, c + M, S(0));
+    for (Idx k = 0; k < K; ++k) {
+      const S bkj = tb ? B[j + k * ldb] : B[k + j * ldb];
+      if (!ta) {
+        const S* a = A + k * lda;
+        for (Idx i = 0; i < M; ++i) c[i] += a[i] * bkj;
+      } else {
+        for (Idx i = 0; i < M; ++i) c[i] += A[k + i * lda] * bkj;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+template <typename Scalar>
+std::size_t gemm_scratch_size() {
+  // Packed A block (kMc rows rounded to the tile, kKc deep), one packed B panel, one C tile.
+  constexpr int MR = kMr<Scalar>;
+  return static_cast<std::size_t>((kMc + MR - 1) / MR * MR) * kKc + kKc * kNr + MR * kNr +
+         2 * kLanes<Scalar>;
+}
+
+template <typename S>
+void gemm(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
+          S* C, Idx ldc, bool accumulate, S* scratch) {
+  if (M <= 0 || N <= 0) return;
+  if (K <= 0) {
+    if (!accumulate)
+      for (Idx j = 0; j < N; ++j) std::fill(C + j * ldc, C + j * ldc + M, S(0));
+    return;
+  }
+  if (N < kNr) {
+    gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
+    return;
+  }
+  constexpr int L = kLanes<S>;
+  constexpr int MR = kMr<S>;
+  S* packA = scratch;
+  S* packB = packA + static_cast<Idx>((kMc + MR - 1) / MR * MR) * kKc;
+  S* tile = packB + kKc * kNr;
+
+  for (Idx pc = 0; pc < K; pc += kKc) {
+    const int kc = static_cast<int>(std::min<Idx>(kKc, K - pc));
+    const bool acc = accumulate || pc > 0;
+    for (Idx ic = 0; ic < M; ic += kMc) {
+      const int mc = static_cast<int>(std::min<Idx>(kMc, M - ic));
+      // A panels whose rows are a whole number of vectors are read in place when A is not
+      // transposed; W^T (the input-gradient product) and ragged row edges are packed.
+      const int direct_rows = ta ? 0 : mc / L * L;
+      for (int ip = direct_rows / MR * MR; ip < mc; ip += MR) {
+        const int rows = std::min(MR, mc - ip);
+        if (!ta && rows % L == 0) continue;  // read in place
+        S* dst = packA + static_cast<Idx>(ip) * kc;
+        if (!ta) {
+          for (int k = 0; k < kc; ++k) {
+            const S* src = A + (ic + ip) + (pc + k) * lda;
+            S* d = dst + k * MR;
+            for (int i = 0; i < rows; ++i) d[i] = src[i];
+            for (int i = rows; i < MR; ++i) d[i] = S(0);
+          }
+        } else {
+          for (int i = 0; i < MR; ++i) {
+            if (i < rows) {
+              const S* src = A + pc + (ic + ip + i) * lda;  // contiguous along k
+              for (int k = 0; k < kc; ++k) dst[k * MR + i] = src[k];
+            } else {
+              for (int k = 0; k < kc; ++k) dst[k * MR + i] = S(0);
+            }
+          }
+        }
+      }
+      for (Idx jp = 0; jp < N; jp += kNr) {
+        const int nr = static_cast<int>(std::min<Idx>(kNr, N - jp));
+        const S* bpan;
+        Idx bld;
+        bool bt;
+        if (nr == kNr) {
+          bt = tb;
+          bld = ldb;
+          bpan = tb ? B + jp + pc * ldb : B + pc + jp * ldb;
+        } else {  // ragged last column panel: pack with zero padding
+          for (int k = 0; k < kc; ++k)
+            for (int j = 0; j < kNr; ++j)
+              packB[k * kNr + j] =
+                  j < nr ? (tb ? B[(jp + j) + (pc + k) * ldb] : B[(pc + k) + (jp + j) * ldb])
+                         : S(0);
+          bpan = packB;
+          bld = kNr;
+          bt = true;
+        }
+        for (int ip = 0; ip < mc; ip += MR) {
+          const int mr = std::min(MR, mc - ip);
+          const int nv = (mr + L - 1) / L;
+          const bool in_place_a = !ta && mr % L == 0;
+          const S* apan = in_place_a ? A + (ic + ip) + pc * lda : packA + static_cast<Idx>(ip) * kc;
+          const Idx aks = in_place_a ? lda : MR;
+          S* c = C + (ic + ip) + jp * ldc;
+          // Full tiles write C directly; ragged ones go through a small tile buffer.
+          const bool full = mr % L == 0 && nr == kNr;
+          S* cc = full ? c : tile;
+          const Idx ldcc = full ? ldc : MR;
+          if (!full && acc)
+            for (int j = 0; j < nr; ++j)
+              for (int i = 0; i < mr; ++i) tile[i + j * MR] = c[i + j * ldc];
+          switch (nv) {
+            case 1: run_kernel<S, 1>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+            case 2: run_kernel<S, 2>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+            default: run_kernel<S, 3>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+          }
+          if (!full)
+            for (int j = 0; j < nr; ++j)
+              for (int i = 0; i < mr; ++i) c[i + j * ldc] = tile[i + j * MR];
+        }
+      }
+    }
+  }
+}
+
+template std::size_t gemm_scratch_size<float>();
+template std::size_t gemm_scratch_size<double>();
+template void gemm<float>(Idx, Idx, Idx, const float*, Idx, bool, const float*, Idx, bool, float*,
+                          Idx, bool, float*);
+template void gemm<double>(Idx, Idx, Idx, const double*, Idx, bool, const double*, Idx, bool,
+                           double*, Idx, bool, double*);
+
+}  // namespace selfmodel::nn_detail
