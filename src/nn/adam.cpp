@@ -48,20 +48,14 @@ void Adam<Scalar>::step(Eigen::Ref<Vector> params, const Eigen::Ref<const Vector
   const Scalar inv_sqrt_bc2 = static_cast<Scalar>(1.0 / std::sqrt(bc2));
   const Scalar eps = static_cast<Scalar>(options_.eps);
   const Scalar decay = static_cast<Scalar>(1.0 - options_.lr * options_.weight_decay);
-  const Eigen::Index n = m_.size();
-  Scalar* p = params.data();
-  const Scalar* g = grads.data();
-  Scalar* m = m_.data();
-  Scalar* v = v_.data();
-  // One fused pass (the compiler vectorises it); order of operations as PyTorch's AdamW.
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Scalar gi = g[i];
-    const Scalar mi = b1 * m[i] + omb1 * gi;
-    const Scalar vi = b2 * v[i] + omb2 * gi * gi;
-    m[i] = mi;
-    v[i] = vi;
-    p[i] = p[i] * decay - step_size * mi / (std::sqrt(vi) * inv_sqrt_bc2 + eps);
-  }
+  // Eigen array expressions, not a scalar loop: std::sqrt in a loop is not vectorised
+  // without -fno-math-errno (it was 6x slower here), Eigen's packet sqrt is.
+  auto g = grads.array();
+  auto m = m_.array();
+  auto v = v_.array();
+  m = b1 * m + omb1 * g;
+  v = b2 * v + omb2 * g.square();
+  params.array() = params.array() * decay - step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
 }
 
 template <typename Scalar>
