@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Umbrella header: includes the whole public API of selfmodel.
+#include "selfmodel/core/binary_io.hpp"
 #include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/config.hpp"
 #include "selfmodel/core/error.hpp"
@@ -15,3 +16,15 @@
 #include "selfmodel/core/version.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 #include "selfmodel/sim/world.hpp"
+#include "selfmodel/env/state_layout.hpp"
+#include "selfmodel/env/task.hpp"
+#include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/nn/adam.hpp"
+#include "selfmodel/nn/loss.hpp"
+#include "selfmodel/nn/mlp.hpp"
+#include "selfmodel/nn/running_mean_std.hpp"
+#include "selfmodel/nn/serialize.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/replay.hpp"
