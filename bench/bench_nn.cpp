@@ -1,6 +1,5 @@
 // Single-thread MLP throughput (docs/benchmarks.md, "nn"): training samples/s (forward +
 // backward + Adam step, batch 256, float) and inference samples/s at batch 1 and 1024.
-#include "nn/gcc_workarounds.hpp"  // first: before Eigen
 
 #include <benchmark/benchmark.h>
 #include <malloc.h>

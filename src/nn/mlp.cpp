@@ -1,4 +1,3 @@
-#include "nn/gcc_workarounds.hpp"  // first: before Eigen
 #include "selfmodel/nn/mlp.hpp"
 
 #include <Eigen/QR>

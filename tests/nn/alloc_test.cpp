@@ -2,7 +2,6 @@
 // touch the heap once the workspace is sized. malloc/calloc/realloc are interposed for the
 // whole process (the executable's definitions win over libc's for libselfmodel.so too), so
 // both operator new and Eigen's aligned_malloc (which calls std::malloc) are counted.
-#include "nn/gcc_workarounds.hpp"  // first: before Eigen
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,3 @@
-#include "nn/gcc_workarounds.hpp"  // first: before Eigen
 
 #include <gtest/gtest.h>
 
