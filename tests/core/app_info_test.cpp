@@ -9,48 +9,20 @@
 #include <sstream>
 
 #include "selfmodel/core/npy.hpp"
+#include "support/app_runner.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using selfmodel::test_support::AppResult;
+using selfmodel::test_support::count_lines;
+using selfmodel::test_support::scratch_dir;
+using Result = AppResult;
 
-fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / ("selfmodel_app_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path info_binary() { return fs::path(SELFMODEL_BINARY_DIR) / "apps" / "selfmodel-info"; }
-
-Result run(const std::string& args) {
-  const fs::path d = work_dir();
-  const std::string cmd = "'" + info_binary().string() + "' " + args + " > '" +
-                          (d / "out.txt").string() + "' 2> '" + (d / "err.txt").string() + "'";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(d / "out.txt");
-  r.err = slurp(d / "err.txt");
-  return r;
-}
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+fs::path info_binary() { return selfmodel::test_support::app_binary("selfmodel-info"); }
+fs::path work_dir() { return scratch_dir("app_test"); }
+Result run(const std::string& args) { return selfmodel::test_support::run_app_binary("selfmodel-info", args); }
 
 class AppInfo : public ::testing::Test {
  protected:

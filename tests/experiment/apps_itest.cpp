@@ -1,0 +1,117 @@
+// Smoke tests of selfmodel-collect and selfmodel-replay with tiny settings: outputs, exit codes
+// and one-line errors for bad input, and that an existing output is never clobbered.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "selfmodel/core/npy.hpp"
+#include "selfmodel/experiment/replay.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "support/app_runner.hpp"
+
+namespace fs = std::filesystem;
+using selfmodel::test_support::run_app_binary;
+using selfmodel::test_support::scratch_dir;
+
+namespace {
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+}  // namespace
+
+TEST(CollectApp, WritesADatasetAndRefusesToOverwrite) {
+  const fs::path d = scratch_dir("collect_app");
+  const fs::path out = d / "hopper.npz";
+  fs::remove(out);
+  auto r = run_app_binary("selfmodel-collect", "--robot hopper --steps 150 --seed 3 --quiet --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const selfmodel::Dataset data = selfmodel::load_dataset(out);
+  EXPECT_EQ(data.num_transitions(), 150);
+  EXPECT_EQ(data.num_episodes(), 2);
+  EXPECT_EQ(data.seed, 3u);
+  const auto meta = selfmodel::read_dataset_meta(out);
+  EXPECT_TRUE(meta["provenance"].contains("git_revision"));
+  EXPECT_NE(meta["provenance"]["config"].get<std::string>().find("steps: 150"), std::string::npos);
+
+  const auto before = fs::file_size(out);
+  r = run_app_binary("selfmodel-collect", "--robot hopper --steps 10 --quiet --out " + q(out));
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::file_size(out), before);
+  r = run_app_binary("selfmodel-collect", "--robot hopper --steps 10 --quiet --force --out " + q(out));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(selfmodel::load_dataset(out).num_transitions(), 10);
+}
+
+TEST(CollectApp, SameSeedSameBytes) {
+  const fs::path d = scratch_dir("collect_det");
+  for (const char* name : {"a.npz", "b.npz", "c.npz"}) fs::remove(d / name);
+  ASSERT_EQ(run_app_binary("selfmodel-collect", "--robot ant --steps 60 --seed 1 -q --out " + q(d / "a.npz")).code, 0);
+  ASSERT_EQ(run_app_binary("selfmodel-collect", "--robot ant --steps 60 --seed 1 --threads 2 -q --out " + q(d / "b.npz")).code, 0);
+  ASSERT_EQ(run_app_binary("selfmodel-collect", "--robot ant --steps 60 --seed 2 -q --out " + q(d / "c.npz")).code, 0);
+  const auto a = selfmodel::read_npz(d / "a.npz"), b = selfmodel::read_npz(d / "b.npz"),
+             c = selfmodel::read_npz(d / "c.npz");
+  for (const char* k : {"states", "actions", "next_states", "episode_begin"}) {
+    EXPECT_EQ(a.at(k).data, b.at(k).data) << k;
+  }
+  EXPECT_NE(a.at("states").data, c.at("states").data);
+}
+
+TEST(CollectApp, BadInputGivesOneLineErrorsAndExitCodes) {
+  const fs::path d = scratch_dir("collect_bad");
+  auto r = run_app_binary("selfmodel-collect", "--robot no_such_robot --steps 5 --out " + q(d / "x.npz"));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("no_such_robot"), std::string::npos);
+  r = run_app_binary("selfmodel-collect", "--robot hopper --set collect.stepz=5 --out " + q(d / "x.npz"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("stepz"), std::string::npos) << r.err;
+  r = run_app_binary("selfmodel-collect", "--robot hopper --set collect.steps=-5 --out " + q(d / "x.npz"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  r = run_app_binary("selfmodel-collect", "--robot hopper");  // --out missing
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(d / "x.npz"));
+}
+
+TEST(ReplayApp, ZeroActionsReproduceTheReferenceInitialRowAndFreeFall) {
+  const fs::path d = scratch_dir("replay_app");
+  const fs::path actions = d / "zero.csv", out = d / "traj.csv";
+  {
+    std::ofstream f(actions);
+    f << "thigh_joint,leg_joint,foot_joint\n";
+    for (int t = 0; t < 5; ++t) f << "0,0,0\n";
+  }
+  fs::remove(out);
+  const auto r = run_app_binary("selfmodel-replay", "--robot hopper --actions " + q(actions) + " --out " + q(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const selfmodel::Trajectory t = selfmodel::read_trajectory_csv(out);
+  ASSERT_EQ(t.rows.rows(), 6);
+  EXPECT_EQ(t.rows(0, t.column("z")), 1.25);
+  // Free fall with Bullet's linear damping (reference README): z(5) = 1.21503316.
+  EXPECT_NEAR(t.rows(5, t.column("z")), 1.21503316, 1e-8);
+}
+
+TEST(ReplayApp, BadActionFilesAreRejectedWithFileAndLine) {
+  const fs::path d = scratch_dir("replay_bad");
+  const fs::path actions = d / "bad.csv";
+  {
+    std::ofstream f(actions);
+    f << "thigh_joint,leg_joint,foot_joint\n0,0,0\n0,1.5,0\n";
+  }
+  auto r = run_app_binary("selfmodel-replay", "--robot hopper --actions " + q(actions) + " --out " + q(d / "t.csv"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("[-1, 1]"), std::string::npos) << r.err;
+  {
+    std::ofstream f(actions);
+    f << "leg_joint,thigh_joint,foot_joint\n0,0,0\n";
+  }
+  r = run_app_binary("selfmodel-replay", "--robot hopper --actions " + q(actions) + " --out " + q(d / "t.csv"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(":1:"), std::string::npos) << r.err;
+  {
+    std::ofstream f(actions);
+    f << "thigh_joint,leg_joint,foot_joint\n0,zero,0\n";
+  }
+  r = run_app_binary("selfmodel-replay", "--robot hopper --actions " + q(actions) + " --out " + q(d / "t.csv"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(":2:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "t.csv"));
+}
