@@ -64,32 +64,50 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
     setPosition(0, m_bodyA->getJointPos(m_linkA) - m_lowerBound);
     setPosition(1, m_upperBound - m_bodyA->getJointPos(m_linkA));
-    for (int row = 0; row < getNumRows(); ++row) {
-      const btScalar penetration = getPosition(row);
-      const btScalar direction = row ? -1 : 1;
-      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
-      c.m_orgConstraint = this;
-      c.m_orgDofIndex = row;
-      c.m_multiBodyA = m_bodyA;
-      c.m_multiBodyB = m_bodyB;
-      const btVector3 zero(0, 0, 0);
-      const btScalar rel_vel = fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero,
-                                                       0, info, 0, m_maxAppliedImpulse);
-      const auto& link = m_bodyA->getLink(m_linkA);
-      if (link.m_jointType == btMultibodyLink::eRevolute) {
-        c.m_contactNormal1.setZero();
-        c.m_contactNormal2.setZero();
-        const btVector3 axis = direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
-        c.m_relpos1CrossNormal = axis;
-        c.m_relpos2CrossNormal = -axis;
-      } else {
-        const btVector3 axis =
-            direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
-        c.m_contactNormal1 = axis;
-        c.m_contactNormal2 = -axis;
-        c.m_relpos1CrossNormal.setZero();
-        c.m_relpos2CrossNormal.setZero();
+    // Cost: the base class fills each row against body A *and* body B, which are the same
+    // multibody, with one of the two Jacobians zero, so it runs four O(links) unit-impulse
+    // responses (calcAccelerationDeltasMultiDof) per joint and substep; this was 40-60 % of
+    // all step time. Here each row is filled against body A only (B = the solver's fixed
+    // body, which contributes exactly 0), and the upper row's response is the lower row's
+    // negated (the response is linear and IEEE negation is exact): one response per joint.
+    // Every number the solver uses is bit-identical; only the signs of zero terms can differ.
+    btMultiBody* const body_b = m_bodyB;
+    m_bodyB = nullptr;
+    const int first = rows.size();
+    btMultiBodySolverConstraint& lower = rows.expandNonInitializing();
+    lower.m_solverBodyIdA = -1;
+    lower.m_solverBodyIdB = data.m_fixedBodyId;
+    lower.m_orgConstraint = this;
+    lower.m_orgDofIndex = 0;
+    const btVector3 zero(0, 0, 0);
+    const btScalar rel_vel_lower = fillMultiBodyConstraint(lower, data, jacobianA(0), nullptr, zero, zero, zero, zero,
+                                                           0, info, 0, m_maxAppliedImpulse);
+    m_bodyB = body_b;
+    const int ndof = m_bodyA->getNumDofs() + 6;
+    {
+      btMultiBodySolverConstraint& upper = rows.expandNonInitializing();
+      upper = rows[first];
+      upper.m_orgDofIndex = 1;
+      upper.m_jacAindex = data.m_jacobians.size();
+      data.m_jacobians.resize(upper.m_jacAindex + ndof);
+      data.m_deltaVelocitiesUnitImpulse.resize(upper.m_jacAindex + ndof);
+      const int from = rows[first].m_jacAindex;
+      for (int i = 0; i < ndof; ++i) {
+        data.m_jacobians[upper.m_jacAindex + i] = -data.m_jacobians[from + i];
+        data.m_deltaVelocitiesUnitImpulse[upper.m_jacAindex + i] = -data.m_deltaVelocitiesUnitImpulse[from + i];
       }
+    }
+    for (int row = 0; row < 2; ++row) {
+      btMultiBodySolverConstraint& c = rows[first + row];
+      // Row-to-link force write-back is unused (no joint feedback); zero as the A+B pair summed to.
+      c.m_contactNormal1.setZero();
+      c.m_contactNormal2.setZero();
+      c.m_relpos1CrossNormal.setZero();
+      c.m_relpos2CrossNormal.setZero();
+      c.m_angularComponentA.setZero();
+      c.m_angularComponentB.setZero();
+      const btScalar penetration = getPosition(row);
+      const btScalar rel_vel = row ? -rel_vel_lower : rel_vel_lower;
       btScalar positional_error = 0;
       btScalar velocity_error = -rel_vel;
       const bool split = info.m_splitImpulse && penetration <= info.m_splitImpulsePenetrationThreshold;
