@@ -59,6 +59,21 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
  public:
   using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
 
+  // Shapeless links have no collider (see World::Impl::build), and Bullet drops a constraint
+  // whose island id is -1. A multibody's colliders always form one island, so the island of
+  // the nearest ancestor (else any link) that has a collider is this joint's island.
+  int getIslandIdA() const override { return island_of(m_bodyA, m_linkA); }
+  int getIslandIdB() const override { return island_of(m_bodyB, m_linkB); }
+
+  static int island_of(const btMultiBody* mb, int link) {
+    for (int l = link; l >= 0; l = mb->getParent(l))
+      if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
+    if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
+    for (int l = 0; l < mb->getNumLinks(); ++l)
+      if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
+    return -1;
+  }
+
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
@@ -252,13 +267,16 @@ void World::Impl::build() {
   mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
   world->addMultiBody(mb.get());
 
-  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Every
-  // link gets one, also shapeless massless links (as PyBullet): Bullet assigns a joint-limit
-  // constraint to the simulation island of its link's or its parent's collider and silently
-  // drops constraints between two collider-less links. Shapeless colliders get group and mask 0,
-  // so they never enter a broadphase pair.
+  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Links
+  // without shapes (the massless joint links of the MJCF port) get none: PyBullet gives them
+  // an empty collider, but in the Dbvt broadphase (margin 0) an empty compound's inverted AABB
+  // is re-inserted into the tree every substep, a fifth of the collision cost for Ant and
+  // Humanoid. Their joint limits find their island through SpeculativeJointLimit::island_of.
+  // A robot without any shape keeps empty colliders (else no island would exist at all).
+  bool any_shape = false;
+  for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
   for (int l = 0; l <= n; ++l) {
-    if (l == 0 && desc[l].shapes.empty()) continue;
+    if (desc[l].shapes.empty() && (l == 0 || any_shape)) continue;
     const btTransform inv_inertial = inertial_frame(l).inverse();
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
@@ -296,7 +314,7 @@ void World::Impl::build() {
     col->setRollingFriction(0);
     col->setSpinningFriction(0);
     const bool is_static = l == 0 && model->fixed_base;
-    const bool shapeless = desc[l].shapes.empty();
+    const bool shapeless = desc[l].shapes.empty();  // only in a robot without any shape
     const int group = shapeless  ? 0
                       : is_static ? int(btBroadphaseProxy::StaticFilter)
                                   : int(btBroadphaseProxy::DefaultFilter);
