@@ -47,6 +47,7 @@ btVector3 bv(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]
 btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1], q[2], q[3]); }
 
 constexpr double kBlowUp = 1e8;
+constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) is no limit
 
 // Joint limit as in the bullet3 snapshot PyBullet's reference runs came from: both rows (lower and
 // upper) are created every substep, also while the joint is inside its range; a row that is not
@@ -144,6 +145,27 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
     }
   }
 };  // any state magnitude beyond this is treated as a blow-up
+
+// The order in which btMultiBodyDynamicsWorld hands k multibody constraints of one island to
+// the solver: it quicksorts them by island id with btAlignedObjectArray::quickSort, which is
+// not stable, so equal keys come out permuted. Element i of the result is the insertion index
+// of the constraint the solver sees i-th. Computed with Bullet's own sort.
+std::vector<int> solver_order_permutation(int k) {
+  btAlignedObjectArray<int> a;
+  for (int i = 0; i < k; ++i) a.push_back(i);
+  a.quickSort([](int, int) { return false; });  // every constraint has the same island id
+  std::vector<int> out(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) out[static_cast<std::size_t>(i)] = a[i];
+  return out;
+}
+
+// `items` in the order the solver would see them had they been inserted in this order.
+std::vector<int> solver_order(const std::vector<int>& items) {
+  const std::vector<int> perm = solver_order_permutation(static_cast<int>(items.size()));
+  std::vector<int> out;
+  for (int i : perm) out.push_back(items[static_cast<std::size_t>(i)]);
+  return out;
+}
 
 }  // namespace
 
@@ -329,9 +351,29 @@ void World::Impl::build() {
     compounds.push_back(std::move(compound));
     colliders.push_back(std::move(col));
   }
+  // Joint limits. The solver visits the constraints in the order Bullet's (unstable) quicksort
+  // by island id leaves them in, and with one island that order is a fixed permutation of the
+  // insertion order that depends only on their number. The permutation matters at round-off
+  // level whenever several limits act at once. `virtual_order` lists the constraints the
+  // original port created (one per limited joint, -1 for those we now skip); the real limits
+  // are inserted so that they reach the solver in the same relative order as there.
+  std::vector<int> virtual_order;
   for (int l = 1; l <= n; ++l) {
     const auto& j = joints[l - 1];
     if (!j.limited || j.type == JointType::kFixed) continue;
+    // URDF cannot say "unlimited prismatic"; the planar robots' root slides carry +-1000 m
+    // (PyBullet: no limit). Such a limit can never act, and its two rows cost a unit-impulse
+    // response every substep, so ranges reaching +-kNoLimit count as unlimited.
+    const bool never_acts = j.lower <= -kNoLimit && j.upper >= kNoLimit;
+    virtual_order.push_back(never_acts ? -1 : l);
+  }
+  std::vector<int> wanted = solver_order(virtual_order);
+  wanted.erase(std::remove(wanted.begin(), wanted.end(), -1), wanted.end());
+  const std::vector<int> perm = solver_order_permutation(static_cast<int>(wanted.size()));
+  std::vector<int> insert(wanted.size());
+  for (std::size_t i = 0; i < wanted.size(); ++i) insert[static_cast<std::size_t>(perm[i])] = wanted[i];
+  for (int l : insert) {
+    const auto& j = joints[l - 1];
     auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), l - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
     world->addMultiBodyConstraint(c.get());
