@@ -352,11 +352,17 @@ void World::Impl::build() {
     colliders.push_back(std::move(col));
   }
   // Joint limits. The solver visits the constraints in the order Bullet's (unstable) quicksort
-  // by island id leaves them in, and with one island that order is a fixed permutation of the
-  // insertion order that depends only on their number. The permutation matters at round-off
-  // level whenever several limits act at once. `virtual_order` lists the constraints the
-  // original port created (one per limited joint, -1 for those we now skip); the real limits
-  // are inserted so that they reach the solver in the same relative order as there.
+  // by island id leaves them in; with one island that order is a fixed permutation of the
+  // insertion order that depends only on their number, and it matters at round-off level
+  // whenever several limits act at once (which then grows chaotically). PyBullet's world holds
+  // more constraints than ours: the importer adds the limits (link order) and then
+  // createJointMotors adds one btMultiBodyJointMotor per 1-DoF joint, root joints included.
+  // Under torque control their max impulse is 0, so they never act, and we do not create
+  // them; but they shift the permutation. `virtual_order` models PyBullet's list (limit ids,
+  // -1 for a motor) and the real limits are inserted so that they reach the solver in the
+  // same relative order as in PyBullet. Measured: Hopper A then matches to 3e-8 through step
+  // 50 (was 4e-4), Humanoid A to 6e-7 through step 30 (was 1e-2), Ant B 5e-8 in steps 11-20
+  // (was 2e-5); see docs/robots.md.
   std::vector<int> virtual_order;
   for (int l = 1; l <= n; ++l) {
     const auto& j = joints[l - 1];
@@ -364,9 +370,11 @@ void World::Impl::build() {
     // URDF cannot say "unlimited prismatic"; the planar robots' root slides carry +-1000 m
     // (PyBullet: no limit). Such a limit can never act, and its two rows cost a unit-impulse
     // response every substep, so ranges reaching +-kNoLimit count as unlimited.
-    const bool never_acts = j.lower <= -kNoLimit && j.upper >= kNoLimit;
-    virtual_order.push_back(never_acts ? -1 : l);
+    if (j.lower <= -kNoLimit && j.upper >= kNoLimit) continue;
+    virtual_order.push_back(l);
   }
+  for (int l = 1; l <= n; ++l)
+    if (joints[l - 1].type != JointType::kFixed) virtual_order.push_back(-1);  // PyBullet's motor
   std::vector<int> wanted = solver_order(virtual_order);
   wanted.erase(std::remove(wanted.begin(), wanted.end(), -1), wanted.end());
   const std::vector<int> perm = solver_order_permutation(static_cast<int>(wanted.size()));

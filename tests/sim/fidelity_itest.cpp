@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -130,6 +131,11 @@ struct Case {
   bool known_deviation = false;  // the port misses a window tolerance (measured values in docs/robots.md)
 };
 
+// gtest prints a parameter with PrintTo if there is one (else as raw bytes in ctest's list).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.file << "_" << c.seq << (c.known_deviation ? " (known deviation)" : "");
+}
+
 // Tolerances: README "Suggested tolerances" = max(1e-6, 10 x PyBullet's spread in that window);
 // velocities 40x that. Hopper/Walker2D A: pointwise only through step 5 (free fall).
 const std::vector<Case> kCases = {
@@ -141,7 +147,7 @@ const std::vector<Case> kCases = {
     {"half_cheetah", "HalfCheetah", 'B', 0, {2e-4, 7e-2, 1e-1}},
     {"ant", "Ant", 'A', 19, {1e-5, 2e-5, 2e-5}},
     {"ant", "Ant", 'B', 0, {1e-5, 1e-4, 9e-4}, true},
-    {"humanoid", "Humanoid", 'A', 0, {1e-5, 8e-4, 2e-3}, true},
+    {"humanoid", "Humanoid", 'A', 0, {1e-5, 8e-4, 2e-3}},
     {"humanoid", "Humanoid", 'B', 0, {5e-5, 3e-4, 2e-3}, true},
 };
 

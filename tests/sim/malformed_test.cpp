@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/robot_model.hpp"
@@ -15,6 +16,8 @@ namespace {
 struct BadCase {
   std::string file, expect;
 };
+// Readable parameter in gtest/ctest output (instead of raw bytes).
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file << " (expects: " << c.expect << ")"; }
 std::vector<BadCase> corpus() {
   std::vector<BadCase> out;
   std::ifstream in(fs::path(SELFMODEL_TEST_DATA_DIR) / "robots_bad" / "expected.txt");

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/world.hpp"
@@ -16,6 +17,8 @@ struct Expect {
   double mass;
   bool fixed;
 };
+// Readable parameter in gtest/ctest output (instead of raw bytes).
+void PrintTo(const Expect& e, std::ostream* os) { *os << e.name; }
 
 class ShippedRobot : public ::testing::TestWithParam<Expect> {};
 
