@@ -1,11 +1,14 @@
-// Control steps per second per robot, single thread, including reading the full observation
-// state (motor positions and velocities, torso position/orientation/Euler/velocity, foot
-// contacts, parts mean) after every step. PyBullet's env.step rates (spec) for comparison:
+// BM_Step: control steps per second per robot, single thread, including reading the full
+// observation state (motor positions and velocities, torso position/orientation/Euler/velocity,
+// foot contacts, parts mean) after every step. PyBullet's env.step rates (spec) for comparison:
 // Hopper 5.3k, Walker2D 3.45k, HalfCheetah 3.28k, Ant 2.47k, Humanoid 1.65k steps/s.
+// BM_VecEnv: BulletVecEnv with 8 worlds (walk task, observations, resets included), stepped by
+// 1 or 2 threads; steps_per_s counts env steps (8 per iteration) per wall-clock second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/sim/world.hpp"
 
 using namespace selfmodel;
@@ -47,5 +50,29 @@ BENCHMARK_CAPTURE(BM_Step, half_cheetah, "half_cheetah");
 BENCHMARK_CAPTURE(BM_Step, ant, "ant");
 BENCHMARK_CAPTURE(BM_Step, humanoid, "humanoid");
 BENCHMARK_CAPTURE(BM_Step, quadruped12, "quadruped12");
+
+static void BM_VecEnv(benchmark::State& state, const char* robot) {
+  auto model = load_robot(robot);
+  BulletEnvOptions o;
+  o.num_envs = 8;
+  o.threads = static_cast<int>(state.range(0));
+  const StateLayout layout(*model, o.state);
+  BulletVecEnv env(model, o, make_task(*model, layout, o.physics.control_dt, TaskOptions{}));
+  Eigen::MatrixXd obs(env.obs_dim(), o.num_envs), act(env.action_dim(), o.num_envs);
+  env.reset(1, obs);
+  Rng rng(2);
+  VecStep out;
+  for (auto _ : state) {
+    for (Eigen::Index k = 0; k < act.size(); ++k) act.data()[k] = rng.uniform(-1.0, 1.0);
+    env.step(act, out);
+    benchmark::DoNotOptimize(out.obs.data());
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * o.num_envs, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(BM_VecEnv, hopper, "hopper")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_VecEnv, ant, "ant")->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_VecEnv, humanoid, "humanoid")->Arg(1)->Arg(2)->UseRealTime();
 
 BENCHMARK_MAIN();
