@@ -57,6 +57,10 @@ configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sel
 # to src/<module>/ needs no edit here.
 file(GLOB_RECURSE SELFMODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(selfmodel ${SELFMODEL_SOURCES})
+# The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
+# FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
+# happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 add_library(selfmodel::selfmodel ALIAS selfmodel)
 set_target_properties(selfmodel PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
