@@ -167,7 +167,9 @@ void BulletVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecSte
                       std::to_string(n) + ", got " + std::to_string(actions.rows()) + " x " +
                       std::to_string(actions.cols()));
   out.resize(d.layout.dim(), n);
-#pragma omp parallel for schedule(static) num_threads(d.options.threads) if (d.options.threads > 1)
+  // Dynamic: env steps vary (contacts, resets) and the cores are often shared, so a static
+  // split leaves one thread waiting for the other. Results do not depend on the assignment.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(d.options.threads) if (d.options.threads > 1)
   for (int i = 0; i < n; ++i) d.step_one(i, actions, out);
   d.obs = out.obs;
   d.total_steps += n;
