@@ -47,6 +47,7 @@ btVector3 bv(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]
 btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1], q[2], q[3]); }
 
 constexpr double kBlowUp = 1e8;
+constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) is no limit
 
 // Joint limit as in the bullet3 snapshot PyBullet's reference runs came from: both rows (lower and
 // upper) are created every substep, also while the joint is inside its range; a row that is not
@@ -59,37 +60,70 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
  public:
   using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
 
+  // Shapeless links have no collider (see World::Impl::build), and Bullet drops a constraint
+  // whose island id is -1. A multibody's colliders always form one island, so the island of
+  // the nearest ancestor (else any link) that has a collider is this joint's island.
+  int getIslandIdA() const override { return island_of(m_bodyA, m_linkA); }
+  int getIslandIdB() const override { return island_of(m_bodyB, m_linkB); }
+
+  static int island_of(const btMultiBody* mb, int link) {
+    for (int l = link; l >= 0; l = mb->getParent(l))
+      if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
+    if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
+    for (int l = 0; l < mb->getNumLinks(); ++l)
+      if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
+    return -1;
+  }
+
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
     setPosition(0, m_bodyA->getJointPos(m_linkA) - m_lowerBound);
     setPosition(1, m_upperBound - m_bodyA->getJointPos(m_linkA));
-    for (int row = 0; row < getNumRows(); ++row) {
-      const btScalar penetration = getPosition(row);
-      const btScalar direction = row ? -1 : 1;
-      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
-      c.m_orgConstraint = this;
-      c.m_orgDofIndex = row;
-      c.m_multiBodyA = m_bodyA;
-      c.m_multiBodyB = m_bodyB;
-      const btVector3 zero(0, 0, 0);
-      const btScalar rel_vel = fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero,
-                                                       0, info, 0, m_maxAppliedImpulse);
-      const auto& link = m_bodyA->getLink(m_linkA);
-      if (link.m_jointType == btMultibodyLink::eRevolute) {
-        c.m_contactNormal1.setZero();
-        c.m_contactNormal2.setZero();
-        const btVector3 axis = direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
-        c.m_relpos1CrossNormal = axis;
-        c.m_relpos2CrossNormal = -axis;
-      } else {
-        const btVector3 axis =
-            direction * quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_bottomVec);
-        c.m_contactNormal1 = axis;
-        c.m_contactNormal2 = -axis;
-        c.m_relpos1CrossNormal.setZero();
-        c.m_relpos2CrossNormal.setZero();
+    // Cost: the base class fills each row against body A *and* body B, which are the same
+    // multibody, with one of the two Jacobians zero, so it runs four O(links) unit-impulse
+    // responses (calcAccelerationDeltasMultiDof) per joint and substep; this was 40-60 % of
+    // all step time. Here each row is filled against body A only (B = the solver's fixed
+    // body, which contributes exactly 0), and the upper row's response is the lower row's
+    // negated (the response is linear and IEEE negation is exact): one response per joint.
+    // Every number the solver uses is bit-identical; only the signs of zero terms can differ.
+    btMultiBody* const body_b = m_bodyB;
+    m_bodyB = nullptr;
+    const int first = rows.size();
+    btMultiBodySolverConstraint& lower = rows.expandNonInitializing();
+    lower.m_solverBodyIdA = -1;
+    lower.m_solverBodyIdB = data.m_fixedBodyId;
+    lower.m_orgConstraint = this;
+    lower.m_orgDofIndex = 0;
+    const btVector3 zero(0, 0, 0);
+    const btScalar rel_vel_lower = fillMultiBodyConstraint(lower, data, jacobianA(0), nullptr, zero, zero, zero, zero,
+                                                           0, info, 0, m_maxAppliedImpulse);
+    m_bodyB = body_b;
+    const int ndof = m_bodyA->getNumDofs() + 6;
+    {
+      btMultiBodySolverConstraint& upper = rows.expandNonInitializing();
+      upper = rows[first];
+      upper.m_orgDofIndex = 1;
+      upper.m_jacAindex = data.m_jacobians.size();
+      data.m_jacobians.resize(upper.m_jacAindex + ndof);
+      data.m_deltaVelocitiesUnitImpulse.resize(upper.m_jacAindex + ndof);
+      const int from = rows[first].m_jacAindex;
+      for (int i = 0; i < ndof; ++i) {
+        data.m_jacobians[upper.m_jacAindex + i] = -data.m_jacobians[from + i];
+        data.m_deltaVelocitiesUnitImpulse[upper.m_jacAindex + i] = -data.m_deltaVelocitiesUnitImpulse[from + i];
       }
+    }
+    for (int row = 0; row < 2; ++row) {
+      btMultiBodySolverConstraint& c = rows[first + row];
+      // Row-to-link force write-back is unused (no joint feedback); zero as the A+B pair summed to.
+      c.m_contactNormal1.setZero();
+      c.m_contactNormal2.setZero();
+      c.m_relpos1CrossNormal.setZero();
+      c.m_relpos2CrossNormal.setZero();
+      c.m_angularComponentA.setZero();
+      c.m_angularComponentB.setZero();
+      const btScalar penetration = getPosition(row);
+      const btScalar rel_vel = row ? -rel_vel_lower : rel_vel_lower;
       btScalar positional_error = 0;
       btScalar velocity_error = -rel_vel;
       const bool split = info.m_splitImpulse && penetration <= info.m_splitImpulsePenetrationThreshold;
@@ -111,6 +145,27 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
     }
   }
 };  // any state magnitude beyond this is treated as a blow-up
+
+// The order in which btMultiBodyDynamicsWorld hands k multibody constraints of one island to
+// the solver: it quicksorts them by island id with btAlignedObjectArray::quickSort, which is
+// not stable, so equal keys come out permuted. Element i of the result is the insertion index
+// of the constraint the solver sees i-th. Computed with Bullet's own sort.
+std::vector<int> solver_order_permutation(int k) {
+  btAlignedObjectArray<int> a;
+  for (int i = 0; i < k; ++i) a.push_back(i);
+  a.quickSort([](int, int) { return false; });  // every constraint has the same island id
+  std::vector<int> out(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) out[static_cast<std::size_t>(i)] = a[i];
+  return out;
+}
+
+// `items` in the order the solver would see them had they been inserted in this order.
+std::vector<int> solver_order(const std::vector<int>& items) {
+  const std::vector<int> perm = solver_order_permutation(static_cast<int>(items.size()));
+  std::vector<int> out;
+  for (int i : perm) out.push_back(items[static_cast<std::size_t>(i)]);
+  return out;
+}
 
 }  // namespace
 
@@ -234,13 +289,16 @@ void World::Impl::build() {
   mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
   world->addMultiBody(mb.get());
 
-  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Every
-  // link gets one, also shapeless massless links (as PyBullet): Bullet assigns a joint-limit
-  // constraint to the simulation island of its link's or its parent's collider and silently
-  // drops constraints between two collider-less links. Shapeless colliders get group and mask 0,
-  // so they never enter a broadphase pair.
+  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Links
+  // without shapes (the massless joint links of the MJCF port) get none: PyBullet gives them
+  // an empty collider, but in the Dbvt broadphase (margin 0) an empty compound's inverted AABB
+  // is re-inserted into the tree every substep, a fifth of the collision cost for Ant and
+  // Humanoid. Their joint limits find their island through SpeculativeJointLimit::island_of.
+  // A robot without any shape keeps empty colliders (else no island would exist at all).
+  bool any_shape = false;
+  for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
   for (int l = 0; l <= n; ++l) {
-    if (l == 0 && desc[l].shapes.empty()) continue;
+    if (desc[l].shapes.empty() && (l == 0 || any_shape)) continue;
     const btTransform inv_inertial = inertial_frame(l).inverse();
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
@@ -278,7 +336,7 @@ void World::Impl::build() {
     col->setRollingFriction(0);
     col->setSpinningFriction(0);
     const bool is_static = l == 0 && model->fixed_base;
-    const bool shapeless = desc[l].shapes.empty();
+    const bool shapeless = desc[l].shapes.empty();  // only in a robot without any shape
     const int group = shapeless  ? 0
                       : is_static ? int(btBroadphaseProxy::StaticFilter)
                                   : int(btBroadphaseProxy::DefaultFilter);
@@ -293,9 +351,37 @@ void World::Impl::build() {
     compounds.push_back(std::move(compound));
     colliders.push_back(std::move(col));
   }
+  // Joint limits. The solver visits the constraints in the order Bullet's (unstable) quicksort
+  // by island id leaves them in; with one island that order is a fixed permutation of the
+  // insertion order that depends only on their number, and it matters at round-off level
+  // whenever several limits act at once (which then grows chaotically). PyBullet's world holds
+  // more constraints than ours: the importer adds the limits (link order) and then
+  // createJointMotors adds one btMultiBodyJointMotor per 1-DoF joint, root joints included.
+  // Under torque control their max impulse is 0, so they never act, and we do not create
+  // them; but they shift the permutation. `virtual_order` models PyBullet's list (limit ids,
+  // -1 for a motor) and the real limits are inserted so that they reach the solver in the
+  // same relative order as in PyBullet. Measured: Hopper A then matches to 3e-8 through step
+  // 50 (was 4e-4), Humanoid A to 6e-7 through step 30 (was 1e-2), Ant B 5e-8 in steps 11-20
+  // (was 2e-5); see docs/robots.md.
+  std::vector<int> virtual_order;
   for (int l = 1; l <= n; ++l) {
     const auto& j = joints[l - 1];
     if (!j.limited || j.type == JointType::kFixed) continue;
+    // URDF cannot say "unlimited prismatic"; the planar robots' root slides carry +-1000 m
+    // (PyBullet: no limit). Such a limit can never act, and its two rows cost a unit-impulse
+    // response every substep, so ranges reaching +-kNoLimit count as unlimited.
+    if (j.lower <= -kNoLimit && j.upper >= kNoLimit) continue;
+    virtual_order.push_back(l);
+  }
+  for (int l = 1; l <= n; ++l)
+    if (joints[l - 1].type != JointType::kFixed) virtual_order.push_back(-1);  // PyBullet's motor
+  std::vector<int> wanted = solver_order(virtual_order);
+  wanted.erase(std::remove(wanted.begin(), wanted.end(), -1), wanted.end());
+  const std::vector<int> perm = solver_order_permutation(static_cast<int>(wanted.size()));
+  std::vector<int> insert(wanted.size());
+  for (std::size_t i = 0; i < wanted.size(); ++i) insert[static_cast<std::size_t>(perm[i])] = wanted[i];
+  for (int l : insert) {
+    const auto& j = joints[l - 1];
     auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), l - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
     world->addMultiBodyConstraint(c.get());
