@@ -26,5 +26,7 @@
 #include "selfmodel/nn/running_mean_std.hpp"
 #include "selfmodel/nn/serialize.hpp"
 #include "selfmodel/model/dataset.hpp"
+#include "selfmodel/model/model_metrics.hpp"
+#include "selfmodel/model/self_model.hpp"
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/replay.hpp"

@@ -2,8 +2,12 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <numeric>
+
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/npy.hpp"
+#include "selfmodel/core/rng.hpp"
 
 namespace selfmodel {
 
@@ -43,6 +47,87 @@ void Dataset::validate(const std::string& where) const {
   check_finite(actions, "actions");
   check_finite(next_states, "next_states");
   if (!(control_dt > 0.0)) fail("expected control_dt > 0, found " + std::to_string(control_dt));
+}
+
+Dataset Dataset::first_transitions(std::int64_t n) const {
+  if (n < 1) throw ConfigError("expected at least 1 transition to keep, found " + std::to_string(n));
+  const std::int64_t total = num_transitions();
+  if (n >= total) return *this;
+  Dataset d = *this;
+  d.states = states.leftCols(n);
+  d.actions = actions.leftCols(n);
+  d.next_states = next_states.leftCols(n);
+  d.terminated.assign(terminated.begin(), terminated.begin() + n);
+  d.episode_begin.clear();
+  for (std::int64_t b : episode_begin) {
+    if (b >= n) break;
+    d.episode_begin.push_back(b);
+  }
+  d.episode_begin.push_back(n);  // the episode holding transition n-1 ends there
+  return d;
+}
+
+Dataset Dataset::select_episodes(const std::vector<int>& episodes) const {
+  const int num = num_episodes();
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(std::max(num, 0)), 0);
+  std::int64_t n = 0;
+  for (int e : episodes) {
+    if (e < 0 || e >= num)
+      throw ConfigError("expected episode indices in [0, " + std::to_string(num) + "), found " +
+                        std::to_string(e));
+    if (seen[static_cast<std::size_t>(e)]++)
+      throw ConfigError("episode " + std::to_string(e) + " selected twice");
+    n += episode_length(e);
+  }
+  Dataset d;
+  d.robot = robot;
+  d.layout_signature = layout_signature;
+  d.state_names = state_names;
+  d.action_names = action_names;
+  d.control_dt = control_dt;
+  d.seed = seed;
+  d.states.resize(states.rows(), n);
+  d.actions.resize(actions.rows(), n);
+  d.next_states.resize(next_states.rows(), n);
+  d.terminated.reserve(static_cast<std::size_t>(n));
+  d.episode_begin.reserve(episodes.size() + 1);
+  std::int64_t at = 0;
+  for (int e : episodes) {
+    const std::int64_t b = episode_begin[e], len = episode_length(e);
+    d.episode_begin.push_back(at);
+    d.states.middleCols(at, len) = states.middleCols(b, len);
+    d.actions.middleCols(at, len) = actions.middleCols(b, len);
+    d.next_states.middleCols(at, len) = next_states.middleCols(b, len);
+    d.terminated.insert(d.terminated.end(), terminated.begin() + b, terminated.begin() + b + len);
+    at += len;
+  }
+  d.episode_begin.push_back(at);
+  return d;
+}
+
+DatasetSplit split_by_episode(const Dataset& data, double holdout_fraction, Rng& rng) {
+  const int num = data.num_episodes();
+  if (num < 2)
+    throw ConfigError("splitting by episode needs at least 2 episodes, found " +
+                      std::to_string(num) + " (collect more data or use a shorter episode length)");
+  if (!(holdout_fraction > 0.0 && holdout_fraction < 1.0))
+    throw ConfigError("expected holdout_fraction in (0, 1), found " + std::to_string(holdout_fraction));
+  const int hold = std::clamp(static_cast<int>(std::lround(holdout_fraction * num)), 1, num - 1);
+  // Partial Fisher-Yates with our own Rng, so the split is identical on every platform.
+  std::vector<int> order(static_cast<std::size_t>(num));
+  std::iota(order.begin(), order.end(), 0);
+  for (int i = 0; i < hold; ++i) {
+    const int j = i + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(num - i)));
+    std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(j)]);
+  }
+  DatasetSplit split;
+  split.holdout_episodes.assign(order.begin(), order.begin() + hold);
+  split.train_episodes.assign(order.begin() + hold, order.end());
+  std::sort(split.holdout_episodes.begin(), split.holdout_episodes.end());
+  std::sort(split.train_episodes.begin(), split.train_episodes.end());
+  split.train = data.select_episodes(split.train_episodes);
+  split.holdout = data.select_episodes(split.holdout_episodes);
+  return split;
 }
 
 }  // namespace selfmodel

@@ -12,6 +12,8 @@
 
 namespace selfmodel {
 
+class Rng;
+
 /// Transitions of one robot, episode by episode, in collection order.
 struct Dataset {
   std::string robot;                     ///< robot name
@@ -35,7 +37,32 @@ struct Dataset {
   int num_episodes() const { return static_cast<int>(episode_begin.size()) - 1; }
   /// Throws FormatError if the shapes, boundaries or values are inconsistent or non-finite.
   void validate(const std::string& where = "dataset") const;
+  /// Number of transitions in episode e (0 ≤ e < num_episodes()).
+  std::int64_t episode_length(int e) const { return episode_begin[e + 1] - episode_begin[e]; }
+
+  /// The first `n` transitions in collection order (1 ≤ n; n ≥ num_transitions() gives a copy),
+  /// cutting the episode that holds transition n−1 short. This is how a sweep varies |D| on one
+  /// collection: the first 1000 transitions of a 100k dataset are exactly a 1000-step
+  /// collection with the same seed. ConfigError if n < 1.
+  Dataset first_transitions(std::int64_t n) const;
+  /// The episodes with the given indices (each in [0, num_episodes()), any order, no repeats),
+  /// concatenated in the order given; metadata is copied. ConfigError on a bad index or repeat.
+  Dataset select_episodes(const std::vector<int>& episodes) const;
 };
+
+/// A split of a dataset into training and hold-out parts, by whole episodes.
+struct DatasetSplit {
+  Dataset train;                      ///< the training episodes, in collection order
+  Dataset holdout;                    ///< the hold-out episodes, in collection order
+  std::vector<int> train_episodes;    ///< indices (in the source) of the training episodes, sorted
+  std::vector<int> holdout_episodes;  ///< indices of the hold-out episodes, sorted
+};
+
+/// Splits `data` by episode, never by transition: round(holdout_fraction · E) episodes (at least
+/// 1, and at least 1 left for training) chosen uniformly without replacement with `rng` go to
+/// the hold-out part, the rest to training. Deterministic for the rng state. ConfigError if the
+/// dataset has fewer than 2 episodes or holdout_fraction is not in (0, 1).
+DatasetSplit split_by_episode(const Dataset& data, double holdout_fraction, Rng& rng);
 
 /// Writes a dataset atomically as an uncompressed .npz (docs/data-format.md): arrays states
 /// (N × state_dim, f8), actions (N × action_dim, f8), next_states (N × state_dim, f8),

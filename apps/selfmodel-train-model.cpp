@@ -1,0 +1,129 @@
+// selfmodel-train-model: fits a self-model (ensemble MLP) on a random-motion dataset, writes the
+// model file and its hold-out quality metrics (MODEL.metrics.json), and prints a short table.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "app_common.hpp"
+#include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "selfmodel/model/model_metrics.hpp"
+#include "selfmodel/model/self_model.hpp"
+
+namespace {
+
+struct TrainModelConfig {
+  std::uint64_t seed = 0;
+  selfmodel::SelfModelOptions model;
+  selfmodel::MetricsOptions metrics;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "root random seed (the fit uses Rng(seed).derive(\"model\"))");
+    v.section("model", model, "the self-model: size of |D|, architecture, ensemble, training");
+    v.section("metrics", metrics, "hold-out quality metrics");
+  }
+};
+
+std::string fmt(double x) {
+  if (!std::isfinite(x)) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+void print_table(std::ostream& out, const std::string& title, const selfmodel::ModelMetrics& m) {
+  out << title << " (" << m.episodes << " episodes, " << m.transitions << " transitions)\n";
+  out << "  predictor    one-step";
+  for (int h : m.horizons) out << "   H=" << h;
+  out << "\n";
+  auto row = [&](const char* name, const selfmodel::PredictorErrors& e) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "  %-11s %9s", name, fmt(e.one_step_mse).c_str());
+    out << buf;
+    for (std::size_t i = 0; i < e.open_loop_mse.size(); ++i) {
+      std::snprintf(buf, sizeof buf, " %*s", static_cast<int>(std::to_string(m.horizons[i]).size()) + 4,
+                    fmt(e.open_loop_mse[i]).c_str());
+      out << buf;
+    }
+    out << "\n";
+  };
+  row("model", m.model);
+  row("linear", m.linear);
+  row("no_change", m.no_change);
+  out << "  (one-step: MSE in units of Var(s'-s); H: MSE of the state after H open-loop steps in "
+         "units of Var(s))\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace selfmodel;
+  app::App app("selfmodel-train-model",
+               "Fits a self-model (an ensemble of MLPs predicting s' - s from (s, a)) on a "
+               "random-motion dataset and measures it on hold-out episodes.",
+               app::kConfigFile | app::kSet | app::kSeed | app::kVerbosity);
+  std::string data_path, out, eval_path;
+  bool force = false;
+  app.cli().add_option("--data", data_path, "dataset file from selfmodel-collect")->required();
+  app.cli().add_option("--out", out, "model file to write (metrics go to OUT.metrics.json)")
+      ->required();
+  app.cli().add_option("--eval-data", eval_path,
+                       "optional second dataset (same robot) to evaluate on as well");
+  app.cli().add_flag("--force", force, "overwrite an existing model file");
+
+  return app::run_app(argc, argv, app, [&](app::App& a) {
+    const Config config = a.load_config();
+    TrainModelConfig cfg;
+    load_options(config, "", cfg);
+    cfg.model.validate();
+    const std::filesystem::path model_path(out);
+    const std::filesystem::path metrics_path(out + ".metrics.json");
+    if (!force && (std::filesystem::exists(model_path) || std::filesystem::exists(metrics_path)))
+      throw IoError("'" + out + "' (or its .metrics.json) exists; pass --force to overwrite it");
+
+    const Dataset data = load_dataset(data_path);
+    const DatasetSplit split = split_for_fit(data, cfg.model, cfg.seed);
+    log_info("fitting a self-model of '" + data.robot + "': " +
+             std::to_string(split.train.num_transitions()) + " training and " +
+             std::to_string(split.holdout.num_transitions()) + " hold-out transitions (" +
+             std::to_string(split.holdout.num_episodes()) + " episodes), K = " +
+             std::to_string(cfg.model.ensemble) + ", seed " + std::to_string(cfg.seed));
+    FitSummary summary;
+    SelfModel model = fit_self_model(split, cfg.model, cfg.seed, a.progress(), &summary);
+    summary.transitions = split.train.num_transitions() + split.holdout.num_transitions();
+
+    const ModelMetrics holdout = evaluate_self_model(model, split.train, split.holdout, cfg.metrics);
+    nlohmann::json metrics = {{"robot", data.robot},
+                              {"data", data_path},
+                              {"seed", cfg.seed},
+                              {"fit", summary.to_json()},
+                              {"holdout", holdout.to_json()}};
+    std::optional<ModelMetrics> extra;
+    if (!eval_path.empty()) {
+      const Dataset eval = load_dataset(eval_path);
+      extra = evaluate_self_model(model, split.train, eval, cfg.metrics);
+      metrics["eval"] = extra->to_json();
+      metrics["eval_data"] = eval_path;
+    }
+
+    nlohmann::json provenance = make_run_info(cfg.seed, a.command_line());
+    provenance["config"] = to_yaml(cfg);
+    provenance["data"] = {{"path", data_path}, {"robot", data.robot}, {"seed", data.seed},
+                          {"transitions", data.num_transitions()}};
+    model.info()["provenance"] = provenance;
+    model.info()["fit"] = summary.to_json();
+    save_self_model(model_path, model);
+    metrics["provenance"] = provenance;
+    write_json(metrics_path, metrics);
+
+    std::cout << "wrote " << out << " (K = " << model.ensemble_size() << ", "
+              << model.spec().to_string() << ", fit " << fmt(summary.seconds) << " s, epochs";
+    for (int e : summary.epochs) std::cout << " " << e;
+    std::cout << ") and " << metrics_path.string() << "\n";
+    print_table(std::cout, "hold-out", holdout);
+    if (extra) print_table(std::cout, "eval-data", *extra);
+    return 0;
+  });
+}

@@ -1,0 +1,250 @@
+#pragma once
+/// @file
+/// The self-model: an ensemble of K MLPs that predicts a robot's next state from its state and
+/// action, trained only on random motion (docs/self-model.md).
+///
+/// Each member maps the normalised input x = norm_in([s; a]) to the normalised state change
+/// y = norm_dy(s' − s); a prediction is s + denorm_dy(y). The normalisers hold the training
+/// set's per-channel mean and variance (double precision, epsilon-guarded so constant channels
+/// never divide by zero); the networks run in float for speed.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "selfmodel/core/config.hpp"
+#include "selfmodel/core/progress.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "selfmodel/nn/mlp.hpp"
+#include "selfmodel/nn/running_mean_std.hpp"
+
+namespace selfmodel {
+
+class Rng;
+class StateLayout;
+
+/// Options of fit_self_model (config section `model`). Defaults and their measurement:
+/// docs/self-model.md.
+struct SelfModelOptions {
+  /// |D|: train on the first `transitions` transitions of the dataset (0 = all of them). The
+  /// hold-out episodes are taken from these |D| transitions, so the model sees no more real data.
+  std::int64_t transitions = 0;
+  double holdout_fraction = 0.1;   ///< fraction of the episodes held out (by episode, ≥ 1)
+  std::vector<int> hidden = {256, 256};  ///< hidden layer widths
+  std::string activation = "silu";  ///< hidden activation: relu, tanh, silu or identity
+  int ensemble = 5;                 ///< K, members of the ensemble (K = 1 is the paper's model)
+  bool bootstrap = true;            ///< each member trains on its own bootstrap resample (K > 1)
+  int batch_size = 256;             ///< minibatch size (transitions)
+  int max_epochs = 100;             ///< upper bound on passes over each member's training set
+  /// Minimum gradient updates per member: small datasets get more epochs (up to max_epochs is
+  /// not enough for 900 transitions), so the fit length is max(max_epochs, min_updates/steps).
+  int min_updates = 2000;
+  /// Hard cap on epochs after min_updates is applied (bounds the |D| = 1000 fit time).
+  int epoch_cap = 500;
+  int patience = 15;                ///< epochs without hold-out improvement before a member stops
+  double lr = 1e-3;                 ///< Adam learning rate
+  double weight_decay = 1e-5;       ///< decoupled (AdamW) weight decay
+  double grad_clip = 0.0;           ///< global gradient-norm clip (0 = off)
+  double input_eps = 1e-6;          ///< variance floor of the (s, a) normaliser
+  double target_eps = 1e-8;        ///< variance floor of the Δs normaliser
+  /// Throws ConfigError naming the first bad field (ranges, an unknown activation).
+  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("transitions", transitions, "|D|: use the first N transitions of the data (0 = all)",
+      Range::non_negative());
+    v("holdout_fraction", holdout_fraction, "fraction of episodes held out for early stopping",
+      Range::open(0.0, 1.0));
+    v("hidden", hidden, "hidden layer widths", Range::at_least(1));
+    v("activation", activation, "hidden activation: relu, tanh, silu or identity");
+    v("ensemble", ensemble, "K, the number of ensemble members", Range::closed(1, 64));
+    v("bootstrap", bootstrap, "each member trains on its own bootstrap resample (K > 1)");
+    v("batch_size", batch_size, "minibatch size", Range::at_least(1));
+    v("max_epochs", max_epochs, "epochs per member (raised to reach min_updates)",
+      Range::at_least(1));
+    v("min_updates", min_updates, "minimum gradient updates per member", Range::non_negative());
+    v("epoch_cap", epoch_cap, "hard cap on epochs per member", Range::at_least(1));
+    v("patience", patience, "epochs without hold-out improvement before stopping a member",
+      Range::at_least(1));
+    v("lr", lr, "Adam learning rate", Range::positive());
+    v("weight_decay", weight_decay, "AdamW decoupled weight decay", Range::non_negative());
+    v("grad_clip", grad_clip, "global gradient-norm clip (0 = off)", Range::non_negative());
+    v("input_eps", input_eps, "variance floor of the input normaliser", Range::positive());
+    v("target_eps", target_eps, "variance floor of the target normaliser", Range::positive());
+  }
+};
+
+/// How predict() combines the ensemble.
+enum class PredictMode {
+  kMean,          ///< average of all members' normalised Δs (K products per layer)
+  kMember,        ///< one chosen member for every column
+  kRandomMember,  ///< each column uses a member drawn uniformly from an Rng (TS1 sampling)
+};
+
+/// Scratch space of SelfModel::predict for batches up to a size; allocation happens only in
+/// resize() (or when a larger batch or another model shape is seen). One per thread.
+class PredictWorkspace {
+ public:
+  PredictWorkspace() = default;
+
+ private:
+  friend class SelfModel;
+  Eigen::Index capacity_ = 0;
+  MlpSpec spec_;
+  MlpWorkspace<float> mlp_;
+  Eigen::MatrixXf x_;    // normalised inputs (in × B)
+  Eigen::MatrixXf xg_;   // gathered inputs of one member (in × B)
+  Eigen::MatrixXf acc_;  // accumulated normalised Δs (out × B)
+  Eigen::MatrixXf sq_;   // accumulated squares (spread)
+  std::vector<int> member_of_;       // member per column (random mode)
+  std::vector<int> cols_;            // columns grouped by member
+  std::vector<int> group_begin_;     // K+1 offsets into cols_
+};
+
+/// Result of fitting: what happened per member and why it stopped.
+struct FitSummary {
+  std::int64_t transitions = 0;           ///< |D| used (train + hold-out)
+  std::int64_t train_transitions = 0;
+  std::int64_t holdout_transitions = 0;
+  std::vector<int> train_episodes;        ///< episode indices (within the first |D|) trained on
+  std::vector<int> holdout_episodes;      ///< episode indices held out
+  std::vector<int> epochs;                ///< epochs run, per member
+  std::vector<int> best_epoch;            ///< epoch (1-based) of the kept weights, per member
+  std::vector<double> best_holdout_loss;  ///< hold-out MSE (normalised Δs) of the kept weights
+  std::vector<std::string> stop_reason;   ///< "patience" or "max_epochs", per member
+  double ensemble_holdout_loss = 0.0;     ///< hold-out MSE of the ensemble mean (normalised Δs)
+  double seconds = 0.0;                   ///< wall time of the fit
+  /// Everything above as JSON.
+  nlohmann::json to_json() const;
+};
+
+/// A trained ensemble with its normalisers and the state layout it was trained on. Immutable
+/// after fitting or loading; predict() is const and thread-safe with one workspace per thread.
+class SelfModel {
+ public:
+  SelfModel() = default;
+
+  /// State dimension S.
+  int state_dim() const { return state_dim_; }
+  /// Action dimension A.
+  int action_dim() const { return action_dim_; }
+  /// Number of ensemble members K.
+  int ensemble_size() const { return static_cast<int>(members_.size()); }
+  /// The architecture shared by the members ((S+A) → hidden… → S).
+  const MlpSpec& spec() const { return members_.front().spec(); }
+  /// Member k (0 ≤ k < K).
+  const Mlp<float>& member(int k) const { return members_.at(static_cast<std::size_t>(k)); }
+  /// Normaliser of the input [s; a] (S+A channels).
+  const RunningMeanStd& input_normalizer() const { return input_norm_; }
+  /// Normaliser of the target s' − s (S channels).
+  const RunningMeanStd& target_normalizer() const { return target_norm_; }
+  /// StateLayout::signature() of the states this model predicts.
+  const std::string& layout_signature() const { return layout_signature_; }
+  /// Robot name, state value names and action names of the training data.
+  const std::string& robot() const { return robot_; }
+  const std::vector<std::string>& state_names() const { return state_names_; }
+  const std::vector<std::string>& action_names() const { return action_names_; }
+  /// Seconds per transition of the training data.
+  double control_dt() const { return control_dt_; }
+  /// Free-form JSON saved with the model: options, seed, fit summary, provenance.
+  const nlohmann::json& info() const { return info_; }
+  nlohmann::json& info() { return info_; }
+
+  /// Sizes `ws` for batches of up to `max_batch` columns (the only allocating call on the
+  /// predict path).
+  void prepare(PredictWorkspace& ws, Eigen::Index max_batch) const;
+
+  /// Predicts next states. states: S × B, actions: A × B (B ≥ 1; actions are used as given,
+  /// clip them to [−1, 1] first if needed), next_states: S × B (may not alias the inputs).
+  /// mode kMean averages all members, kMember uses member `member`, kRandomMember draws one
+  /// member per column from `rng` (required then) and runs each drawn member once on its
+  /// columns. Allocation-free once `ws` is prepared for B columns. ConfigError on shape errors,
+  /// a bad member index or a missing rng.
+  void predict(const Eigen::Ref<const Eigen::MatrixXd>& states,
+               const Eigen::Ref<const Eigen::MatrixXd>& actions,
+               Eigen::Ref<Eigen::MatrixXd> next_states, PredictWorkspace& ws,
+               PredictMode mode = PredictMode::kMean, int member = 0, Rng* rng = nullptr) const;
+
+  /// The ensemble mean (as predict with kMean) and, per value, the standard deviation across
+  /// members of the predicted next state (S × B, physical units; 0 for K = 1): the ensemble
+  /// disagreement.
+  void predict_with_spread(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                           const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                           Eigen::Ref<Eigen::MatrixXd> next_states,
+                           Eigen::Ref<Eigen::MatrixXd> spread, PredictWorkspace& ws) const;
+
+  /// Convenience: predict with a temporary workspace (allocates).
+  Eigen::MatrixXd predict(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                          const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                          PredictMode mode = PredictMode::kMean, int member = 0,
+                          Rng* rng = nullptr) const;
+
+  /// Throws ConfigError unless `layout` has this model's signature (a model trained on one
+  /// robot or state layout must not be used with another).
+  void check_layout(const StateLayout& layout) const;
+  /// As above for a signature string; `what` names the other side in the message.
+  void check_layout(const std::string& signature, const std::string& what) const;
+
+  /// The model as a self-contained byte string: magic "SMSELF\r\n" (8 bytes), version u32,
+  /// payload length u64, payload, CRC-32 u32. Payload: JSON meta (layout, names, info), the two
+  /// normalisers, K and each member as an embedded serialize_mlp() string.
+  std::string serialize() const;
+  /// Parses serialize() output; FormatError naming `source` on bad magic, version, CRC,
+  /// truncation, inconsistent shapes or non-finite parameters.
+  static SelfModel deserialize(std::string_view bytes, const std::string& source = "<memory>");
+
+ private:
+  friend SelfModel fit_self_model(const DatasetSplit&, const SelfModelOptions&, std::uint64_t,
+                                  const ProgressCallback&, FitSummary*);
+  void normalize_inputs(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                        const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                        PredictWorkspace& ws) const;
+  void check_shapes(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                    const Eigen::Ref<const Eigen::MatrixXd>& actions, Eigen::Index out_rows,
+                    Eigen::Index out_cols) const;
+
+  int state_dim_ = 0, action_dim_ = 0;
+  std::vector<Mlp<float>> members_;
+  RunningMeanStd input_norm_, target_norm_;
+  Eigen::VectorXd in_mean_, in_inv_std_, dy_mean_, dy_std_;  // cached from the normalisers
+  std::string layout_signature_, robot_;
+  std::vector<std::string> state_names_, action_names_;
+  double control_dt_ = 0.0;
+  nlohmann::json info_ = nlohmann::json::object();
+  void refresh_cache();
+};
+
+/// The split fit_self_model(data, options, seed) trains on: the first options.transitions
+/// transitions (all if 0) split by episode with Rng(seed).derive("model").derive("split").
+/// ConfigError if options.transitions exceeds the data or there are fewer than 2 episodes.
+DatasetSplit split_for_fit(const Dataset& data, const SelfModelOptions& options,
+                           std::uint64_t seed);
+
+/// Fits a self-model on `data`: keeps the first options.transitions transitions, splits them
+/// by episode (Rng(seed).derive("model").derive("split")), and trains on the training part with
+/// early stopping on the hold-out part (see the overload). Deterministic for a seed: identical
+/// model bytes. ConfigError on bad options or too little data.
+SelfModel fit_self_model(const Dataset& data, const SelfModelOptions& options, std::uint64_t seed,
+                         const ProgressCallback& progress = {}, FitSummary* summary = nullptr);
+
+/// Fits on an explicit split. Normalisers from split.train; member k initialises, bootstraps
+/// and shuffles from Rng(seed).derive("model").derive("member").derive(k); Adam with weight
+/// decay on minibatches of the member's bootstrap resample; after every epoch each member's
+/// hold-out loss (MSE of normalised Δs) is measured and its best weights kept; a member stops
+/// after `patience` epochs without improvement. Progress: stage "fit", one event per epoch with
+/// metrics "train" and "holdout" (mean over active members). options.transitions is ignored.
+SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& options,
+                         std::uint64_t seed, const ProgressCallback& progress = {},
+                         FitSummary* summary = nullptr);
+
+/// Writes model.serialize() to `path` atomically (IoError on failure).
+void save_self_model(const std::filesystem::path& path, const SelfModel& model);
+/// Reads a model file (IoError if unreadable, FormatError naming the path if corrupt). If
+/// `expected_layout` is given, ConfigError unless the model was trained on that layout.
+SelfModel load_self_model(const std::filesystem::path& path,
+                          const StateLayout* expected_layout = nullptr);
+
+}  // namespace selfmodel
