@@ -26,7 +26,7 @@ struct TrainModelConfig {
   }
 };
 
-std::string fmt(double x) {
+std::string fmtnum(double x) {
   if (!std::isfinite(x)) return "n/a";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", x);
@@ -40,11 +40,11 @@ void print_table(std::ostream& out, const std::string& title, const selfmodel::M
   out << "\n";
   auto row = [&](const char* name, const selfmodel::PredictorErrors& e) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "  %-11s %9s", name, fmt(e.one_step_mse).c_str());
+    std::snprintf(buf, sizeof buf, "  %-11s %9s", name, fmtnum(e.one_step_mse).c_str());
     out << buf;
     for (std::size_t i = 0; i < e.open_loop_mse.size(); ++i) {
       std::snprintf(buf, sizeof buf, " %*s", static_cast<int>(std::to_string(m.horizons[i]).size()) + 4,
-                    fmt(e.open_loop_mse[i]).c_str());
+                    fmtnum(e.open_loop_mse[i]).c_str());
       out << buf;
     }
     out << "\n";
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     write_json(metrics_path, metrics);
 
     std::cout << "wrote " << out << " (K = " << model.ensemble_size() << ", "
-              << model.spec().to_string() << ", fit " << fmt(summary.seconds) << " s, epochs";
+              << model.spec().to_string() << ", fit " << fmtnum(summary.seconds) << " s, epochs";
     for (int e : summary.epochs) std::cout << " " << e;
     std::cout << ") and " << metrics_path.string() << "\n";
     print_table(std::cout, "hold-out", holdout);

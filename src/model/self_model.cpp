@@ -326,11 +326,8 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   const MlpSpec spec(sizes, parse_activation(options.activation), Activation::kIdentity);
   const int k_count = options.ensemble;
   const Index batch = std::min<Index>(options.batch_size, n);
-  const Index steps_per_epoch = (n + batch - 1) / batch;
-  const int max_epochs = static_cast<int>(std::min<Index>(
-      options.epoch_cap,
-      std::max<Index>(options.max_epochs, (options.min_updates + steps_per_epoch - 1) / steps_per_epoch)));
-
+  const int max_epochs = static_cast<int>(
+      std::min<Index>(options.max_epochs, (options.max_samples + n - 1) / n));
   AdamOptions adam_opts;
   adam_opts.lr = options.lr;
   adam_opts.weight_decay = options.weight_decay;

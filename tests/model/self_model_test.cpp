@@ -20,7 +20,6 @@ SelfModelOptions small_options() {
   o.ensemble = 3;
   o.batch_size = 64;
   o.max_epochs = 30;
-  o.min_updates = 0;
   o.patience = 5;
   return o;
 }
@@ -145,7 +144,7 @@ TEST(SelfModel, PredictModesAgree) {
   }
   for (int c : used) EXPECT_GT(c, 0);
   m.predict_with_spread(s, a, mean2, spread, ws);
-  EXPECT_LT((mean2 - mean).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((mean2 - mean).cwiseAbs().maxCoeff(), 1e-6);  // float sums in another order
   const Eigen::MatrixXd var = ((k0 - mean).array().square() + (k1 - mean).array().square() +
                                (k2 - mean).array().square()) / 3.0;
   EXPECT_LT((spread.array().square() - var.array()).abs().maxCoeff(), 1e-5);

@@ -38,12 +38,11 @@ struct SelfModelOptions {
   int ensemble = 5;                 ///< K, members of the ensemble (K = 1 is the paper's model)
   bool bootstrap = true;            ///< each member trains on its own bootstrap resample (K > 1)
   int batch_size = 256;             ///< minibatch size (transitions)
-  int max_epochs = 100;             ///< upper bound on passes over each member's training set
-  /// Minimum gradient updates per member: small datasets get more epochs (up to max_epochs is
-  /// not enough for 900 transitions), so the fit length is max(max_epochs, min_updates/steps).
-  int min_updates = 2000;
-  /// Hard cap on epochs after min_updates is applied (bounds the |D| = 1000 fit time).
-  int epoch_cap = 500;
+  int max_epochs = 500;             ///< upper bound on epochs (passes over a member's data)
+  /// Budget of training samples per member: epochs = min(max_epochs, ⌈max_samples / N_train⌉).
+  /// This bounds the fit time for large |D| (100k: 28 epochs) while small |D| gets many epochs
+  /// (early stopping ends those first). See docs/self-model.md for the measurement.
+  std::int64_t max_samples = 2500000;
   int patience = 15;                ///< epochs without hold-out improvement before a member stops
   double lr = 1e-3;                 ///< Adam learning rate
   double weight_decay = 1e-5;       ///< decoupled (AdamW) weight decay
@@ -63,10 +62,10 @@ struct SelfModelOptions {
     v("ensemble", ensemble, "K, the number of ensemble members", Range::closed(1, 64));
     v("bootstrap", bootstrap, "each member trains on its own bootstrap resample (K > 1)");
     v("batch_size", batch_size, "minibatch size", Range::at_least(1));
-    v("max_epochs", max_epochs, "epochs per member (raised to reach min_updates)",
+    v("max_epochs", max_epochs, "upper bound on epochs per member", Range::at_least(1));
+    v("max_samples", max_samples,
+      "training samples per member; epochs = min(max_epochs, ceil(max_samples / N_train))",
       Range::at_least(1));
-    v("min_updates", min_updates, "minimum gradient updates per member", Range::non_negative());
-    v("epoch_cap", epoch_cap, "hard cap on epochs per member", Range::at_least(1));
     v("patience", patience, "epochs without hold-out improvement before stopping a member",
       Range::at_least(1));
     v("lr", lr, "Adam learning rate", Range::positive());

@@ -1,0 +1,93 @@
+// Self-model benchmarks: batched prediction throughput (imagined steps/s) for an Ant-size
+// model, and the fit wall time at |D| = 1000 on real Ant random-motion data. Single thread.
+//   ./build/bench/bench_model
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/model/self_model.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+using namespace selfmodel;
+
+namespace {
+
+// Ant: 8 motors → state 2·8+5 = 21, action 8.
+constexpr int kState = 21, kAction = 8;
+
+Dataset random_dataset(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  Dataset d;
+  d.robot = "bench";
+  d.layout_signature = "bench";
+  for (int i = 0; i < kState; ++i) d.state_names.push_back("s" + std::to_string(i));
+  for (int i = 0; i < kAction; ++i) d.action_names.push_back("a" + std::to_string(i));
+  d.control_dt = 0.0165;
+  d.states.resize(kState, n);
+  d.actions.resize(kAction, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (int i = 0; i < kState; ++i) d.states(i, j) = rng.normal();
+    for (int i = 0; i < kAction; ++i) d.actions(i, j) = rng.uniform(-1, 1);
+  }
+  d.next_states = d.states * 0.9;
+  d.terminated.assign(static_cast<std::size_t>(n), 0);
+  for (int b = 0; b < n; b += 100) d.episode_begin.push_back(b);
+  d.episode_begin.push_back(n);
+  return d;
+}
+
+const SelfModel& ant_size_model(int k) {
+  static std::map<int, SelfModel> cache;
+  auto it = cache.find(k);
+  if (it == cache.end()) {
+    SelfModelOptions o;
+    o.hidden = {256, 256};
+    o.ensemble = k;
+    o.max_epochs = 1;  // weights do not change the cost; one epoch gives the right shapes
+    it = cache.emplace(k, fit_self_model(random_dataset(1000, 1), o, 0)).first;
+  }
+  return it->second;
+}
+
+void BM_Predict(benchmark::State& state, PredictMode mode, int k) {
+  const SelfModel& m = ant_size_model(k);
+  const int b = static_cast<int>(state.range(0));
+  Rng rng(3);
+  Eigen::MatrixXd s(kState, b), a(kAction, b), next(kState, b);
+  for (int j = 0; j < b; ++j) {
+    for (int i = 0; i < kState; ++i) s(i, j) = rng.normal();
+    for (int i = 0; i < kAction; ++i) a(i, j) = rng.uniform(-1, 1);
+  }
+  PredictWorkspace ws;
+  m.prepare(ws, b);
+  for (auto _ : state) {
+    m.predict(s, a, next, ws, mode, 0, &rng);
+    benchmark::DoNotOptimize(next.data());
+  }
+  state.SetItemsProcessed(state.iterations() * b);  // imagined environment steps
+}
+
+void BM_Fit1000Ant(benchmark::State& state) {
+  static const Dataset data = [] {
+    CollectOptions c;
+    c.steps = 1000;
+    return collect_random_motion(load_robot("ant"), c, 0);
+  }();
+  SelfModelOptions o;
+  o.ensemble = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    SelfModel m = fit_self_model(data, o, 0);
+    benchmark::DoNotOptimize(&m);
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Predict, member_K1, PredictMode::kMember, 1)->Arg(64)->Arg(256)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Predict, random_member_K5, PredictMode::kRandomMember, 5)->Arg(64)->Arg(256)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Predict, mean_K5, PredictMode::kMean, 5)->Arg(64)->UseRealTime();
+BENCHMARK(BM_Fit1000Ant)->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+BENCHMARK_MAIN();
