@@ -2,6 +2,8 @@
 // baselines (nothing changes, linear least squares) on hold-out one-step and 10-step errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/self_model.hpp"
@@ -27,6 +29,13 @@ TEST(SelfModelRobot, AntAt10kBeatsBothBaselines) {
   const auto ant = load_robot("ant");
   EXPECT_NO_THROW(m.check_layout(StateLayout(*ant, c.state)));
   EXPECT_THROW(m.check_layout(StateLayout(*load_robot("hopper"), c.state)), ConfigError);
+  // Loading the saved model for another robot's layout is refused; for its own, accepted.
+  const auto path = std::filesystem::temp_directory_path() / "selfmodel_itest_ant.model";
+  save_self_model(path, m);
+  const StateLayout hopper_layout(*load_robot("hopper"), c.state);
+  EXPECT_THROW(load_self_model(path, &hopper_layout), ConfigError);
+  const StateLayout ant_layout(*ant, c.state);
+  EXPECT_EQ(load_self_model(path, &ant_layout).serialize(), m.serialize());
   RecordProperty("one_step_model", std::to_string(mm.model.one_step_mse));
   RecordProperty("one_step_linear", std::to_string(mm.linear.one_step_mse));
 }

@@ -148,6 +148,10 @@ TEST(SelfModel, PredictModesAgree) {
   const Eigen::MatrixXd var = ((k0 - mean).array().square() + (k1 - mean).array().square() +
                                (k2 - mean).array().square()) / 3.0;
   EXPECT_LT((spread.array().square() - var.array()).abs().maxCoeff(), 1e-5);
+  // In-place stepping (next_states is the states matrix) gives the same result.
+  Eigen::MatrixXd inplace = s;
+  m.predict(inplace, a, inplace, ws, PredictMode::kMean);
+  EXPECT_EQ(inplace, mean);
   // Columns are independent: one column alone predicts the same as within the batch.
   Eigen::MatrixXd one(4, 1);
   m.predict(s.col(5), a.col(5), one, ws, PredictMode::kMember, 1);

@@ -157,7 +157,8 @@ class SelfModel {
   void prepare(PredictWorkspace& ws, Eigen::Index max_batch) const;
 
   /// Predicts next states. states: S × B, actions: A × B (B ≥ 1; actions are used as given,
-  /// clip them to [−1, 1] first if needed), next_states: S × B (may not alias the inputs).
+  /// clip them to [−1, 1] first if needed), next_states: S × B (may be the states matrix itself,
+  /// for in-place stepping; must not alias actions).
   /// mode kMean averages all members, kMember uses member `member`, kRandomMember draws one
   /// member per column from `rng` (required then) and runs each drawn member once on its
   /// columns. Allocation-free once `ws` is prepared for B columns. ConfigError on shape errors,
