@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
     write_json(metrics_path, metrics);
 
     std::cout << "wrote " << out << " (K = " << model.ensemble_size() << ", "
-              << model.spec().to_string() << ", fit " << fmtnum(summary.seconds) << " s, epochs";
+              << model.spec().to_string() << ", fit " << fmtnum(summary.seconds) << " s wall, " << fmtnum(summary.cpu_seconds)
+              << " s CPU, epochs";
     for (int e : summary.epochs) std::cout << " " << e;
     std::cout << ") and " << metrics_path.string() << "\n";
     print_table(std::cout, "hold-out", holdout);

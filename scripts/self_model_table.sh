@@ -33,7 +33,7 @@ python3 - "$OUT" "$ROBOTS" "$SIZES" > "$OUT/table.md" <<'PY'
 import json, sys
 out, robots, sizes = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
 def f(x): return "n/a" if x is None else ("%.3g" % x)
-print("| robot | motors | \\|D\\| | fit s | one-step: model / linear / no-change | H=10: model / linear / no-change | H=100: model / linear / no-change | beats both (1-step, H=10) |")
+print("| robot | motors | \\|D\\| | fit s: CPU / wall | one-step: model / linear / no-change | H=10: model / linear / no-change | H=100: model / linear / no-change | beats both (1-step, H=10) |")
 print("|---|---|---|---|---|---|---|---|")
 for r in robots:
     for s in sizes:
@@ -49,7 +49,8 @@ for r in robots:
         ok = all(e["model"]["one_step_mse"] < e[p]["one_step_mse"] and
                  e["model"]["open_loop_mse"][i10] < e[p]["open_loop_mse"][i10] for p in ("linear", "no_change"))
         motors = len([n for n in m["holdout"]["model"]["one_step_mse_per_channel"] if n.startswith("q/")])
-        print("| %s | %d | %s | %.1f | %s | %s | %s | %s |" % (r, motors, s, m["fit"]["seconds"],
+        cpu = m["fit"].get("cpu_seconds")
+        print("| %s | %d | %s | %s / %.1f | %s | %s | %s | %s |" % (r, motors, s, "n/a" if cpu is None else "%.1f" % cpu, m["fit"]["seconds"],
               trip("one"), trip("h10", i10), trip("h100", i100), "yes" if ok else "**no**"))
 PY
 cat "$OUT/table.md"

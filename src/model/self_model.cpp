@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -45,7 +46,8 @@ nlohmann::json FitSummary::to_json() const {
           {"best_holdout_loss", best_holdout_loss},
           {"stop_reason", stop_reason},
           {"ensemble_holdout_loss", ensemble_holdout_loss},
-          {"seconds", seconds}};
+          {"seconds", seconds},
+          {"cpu_seconds", cpu_seconds}};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -278,6 +280,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
                          std::uint64_t seed, const ProgressCallback& progress,
                          FitSummary* summary) {
   const double t0 = now_seconds();
+  const std::clock_t c0 = std::clock();
   options.validate();
   const Dataset& tr = split.train;
   const Dataset& ho = split.holdout;
@@ -434,6 +437,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     }
     sm.ensemble_holdout_loss = mse_value(acc, Yh);
     sm.seconds = now_seconds() - t0;
+    sm.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   }
   model.info_ = {{"seed", seed}, {"options", to_json(options)}};
   return model;

@@ -116,6 +116,9 @@ struct FitSummary {
   std::vector<std::string> stop_reason;   ///< "patience" or "max_epochs", per member
   double ensemble_holdout_loss = 0.0;     ///< hold-out MSE of the ensemble mean (normalised Δs)
   double seconds = 0.0;                   ///< wall time of the fit
+  /// Process CPU time of the fit (std::clock; the fit is single-threaded, so on a loaded
+  /// machine this is close to the wall time an idle core would give).
+  double cpu_seconds = 0.0;
   /// Everything above as JSON.
   nlohmann::json to_json() const;
 };
