@@ -65,10 +65,13 @@ int main(int argc, char** argv) {
                "random-motion dataset and measures it on hold-out episodes.",
                app::kConfigFile | app::kSet | app::kSeed | app::kVerbosity);
   std::string data_path, out, eval_path;
-  bool force = false;
-  app.cli().add_option("--data", data_path, "dataset file from selfmodel-collect")->required();
-  app.cli().add_option("--out", out, "model file to write (metrics go to OUT.metrics.json)")
-      ->required();
+  bool force = false, print_config = false;
+  auto* data_opt =
+      app.cli().add_option("--data", data_path, "dataset file from selfmodel-collect");
+  auto* out_opt =
+      app.cli().add_option("--out", out, "model file to write (metrics go to OUT.metrics.json)");
+  app.cli().add_flag("--print-config", print_config,
+                     "print the resolved configuration (documented YAML) and exit");
   app.cli().add_option("--eval-data", eval_path,
                        "optional second dataset (same robot) to evaluate on as well");
   app.cli().add_flag("--force", force, "overwrite an existing model file");
@@ -78,6 +81,12 @@ int main(int argc, char** argv) {
     TrainModelConfig cfg;
     load_options(config, "", cfg);
     cfg.model.validate();
+    if (print_config) {
+      std::cout << to_yaml(cfg);
+      return 0;
+    }
+    if (data_opt->count() == 0 || out_opt->count() == 0)
+      throw ConfigError("expected --data FILE and --out MODEL (see --help)");
     const std::filesystem::path model_path(out);
     const std::filesystem::path metrics_path(out + ".metrics.json");
     if (!force && (std::filesystem::exists(model_path) || std::filesystem::exists(metrics_path)))
