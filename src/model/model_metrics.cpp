@@ -65,7 +65,7 @@ struct Start {
 /// per-horizon MSE in σ_s units (and disagreement if requested) into `mse` / `dis`.
 void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vector<int>& horizons,
              const Eigen::VectorXd& inv_std, const StepFn& step, std::vector<double>& mse,
-             std::vector<double>* dis) {
+             std::vector<std::vector<double>>& mse_per_channel, std::vector<double>* dis) {
   const int s = d.state_dim(), a = d.action_dim();
   const int h_max = *std::max_element(horizons.begin(), horizons.end());
   const Index n = static_cast<Index>(starts.size());
@@ -73,6 +73,9 @@ void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vect
   for (Index j = 0; j < n; ++j) cur.col(j) = d.states.col(starts[static_cast<std::size_t>(j)].t0);
   // Horizons no episode reaches stay NaN (null in JSON), not a misleading 0.
   mse.assign(horizons.size(), std::numeric_limits<double>::quiet_NaN());
+  mse_per_channel.assign(horizons.size(),
+                         std::vector<double>(static_cast<std::size_t>(s),
+                                             std::numeric_limits<double>::quiet_NaN()));
   if (dis) dis->assign(horizons.size(), std::numeric_limits<double>::quiet_NaN());
   Index active = n;
   for (int h = 1; h <= h_max; ++h) {
@@ -86,13 +89,16 @@ void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vect
     cur.leftCols(active) = nx;
     for (std::size_t hi = 0; hi < horizons.size(); ++hi) {
       if (horizons[hi] != h) continue;
-      double sum = 0.0, dsum = 0.0;
+      double dsum = 0.0;
+      Eigen::ArrayXd per = Eigen::ArrayXd::Zero(s);
       for (Index j = 0; j < active; ++j) {
         const auto real = d.next_states.col(starts[static_cast<std::size_t>(j)].t0 + h - 1);
-        sum += ((nx.col(j) - real).array() * inv_std.array()).square().sum();
+        per += ((nx.col(j) - real).array() * inv_std.array()).square();
         if (dis) dsum += (sp.col(j).array() * inv_std.array()).square().sum();
       }
-      mse[hi] = sum / static_cast<double>(active * s);
+      per /= static_cast<double>(active);
+      mse[hi] = per.mean();
+      mse_per_channel[hi].assign(per.data(), per.data() + s);
       if (dis) (*dis)[hi] = dsum / static_cast<double>(active * s);
     }
   }
@@ -107,13 +113,19 @@ void one_step(const Dataset& d, const Eigen::MatrixXd& pred, const Eigen::Vector
   out.one_step_mse = per.mean();
 }
 
-nlohmann::json errors_json(const PredictorErrors& e, const std::vector<std::string>& names) {
+nlohmann::json by_name(const std::vector<double>& v, const std::vector<std::string>& names) {
   nlohmann::json per = nlohmann::json::object();
-  for (std::size_t i = 0; i < names.size() && i < e.one_step_mse_per_channel.size(); ++i)
-    per[names[i]] = e.one_step_mse_per_channel[i];
+  for (std::size_t i = 0; i < names.size() && i < v.size(); ++i) per[names[i]] = v[i];
+  return per;
+}
+
+nlohmann::json errors_json(const PredictorErrors& e, const std::vector<std::string>& names) {
+  nlohmann::json open = nlohmann::json::array();
+  for (const auto& v : e.open_loop_mse_per_channel) open.push_back(by_name(v, names));
   return {{"one_step_mse", e.one_step_mse},
-          {"one_step_mse_per_channel", per},
-          {"open_loop_mse", e.open_loop_mse}};
+          {"one_step_mse_per_channel", by_name(e.one_step_mse_per_channel, names)},
+          {"open_loop_mse", e.open_loop_mse},
+          {"open_loop_mse_per_channel", open}};
 }
 
 }  // namespace
@@ -180,15 +192,15 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   rollout(eval, starts, options.horizons, s_inv_std,
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd* sp) { model.predict_with_spread(cs, ca, nx, *sp, ws); },
-          m.model.open_loop_mse, &m.disagreement);
+          m.model.open_loop_mse, m.model.open_loop_mse_per_channel, &m.disagreement);
   rollout(eval, starts, options.horizons, s_inv_std,
           [](const Eigen::MatrixXd& cs, const Eigen::MatrixXd&, Eigen::MatrixXd& nx,
              Eigen::MatrixXd*) { nx = cs; },
-          m.no_change.open_loop_mse, nullptr);
+          m.no_change.open_loop_mse, m.no_change.open_loop_mse_per_channel, nullptr);
   rollout(eval, starts, options.horizons, s_inv_std,
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd*) { nx = lin.predict(cs, ca); },
-          m.linear.open_loop_mse, nullptr);
+          m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr);
   return m;
 }
 

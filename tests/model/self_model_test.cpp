@@ -254,4 +254,10 @@ TEST(ModelMetrics, BaselinesAndHorizonsOnALinearSystem) {
   EXPECT_GT(mm.disagreement[1], 0.0);
   const nlohmann::json j = mm.to_json();
   EXPECT_TRUE(j["model"]["one_step_mse_per_channel"].contains("x0"));
+  // The per-value open-loop errors average to the overall one.
+  ASSERT_EQ(mm.model.open_loop_mse_per_channel.size(), 4u);
+  double mean = 0.0;
+  for (double v : mm.model.open_loop_mse_per_channel[1]) mean += v / 4.0;
+  EXPECT_NEAR(mean, mm.model.open_loop_mse[1], 1e-12);
+  EXPECT_TRUE(j["linear"]["open_loop_mse_per_channel"][1].contains("x3"));
 }

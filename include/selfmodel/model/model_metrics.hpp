@@ -54,6 +54,8 @@ struct PredictorErrors {
   /// Per horizon H: MSE of the open-loop predicted state after H steps against the real one,
   /// in units of the state's standard deviation ((ŝ−s)/σ_s)², mean over values and starts.
   std::vector<double> open_loop_mse;
+  /// Per horizon, the same per state value (horizons × S).
+  std::vector<std::vector<double>> open_loop_mse_per_channel;
 };
 
 /// Metrics of a self-model on evaluation episodes (see evaluate_self_model).
