@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Policy evaluation on any VecEnv: complete episodes with the mean action (or sampled
+/// actions), their returns and a 95 % confidence interval.
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "selfmodel/core/stats.hpp"
+#include "selfmodel/rl/gaussian_policy.hpp"
+
+namespace selfmodel {
+
+class VecEnv;
+
+/// Returns of evaluation episodes.
+struct PolicyEvaluation {
+  std::vector<double> returns;  ///< one per episode, in episode order
+  std::vector<int> lengths;     ///< steps per episode
+  ConfidenceInterval ci;        ///< mean return with a 95 % Student-t interval (NaN bounds if < 2)
+  /// {"episodes", "mean_return", "ci95": [lo, hi], "stddev", "returns", "lengths"}.
+  nlohmann::json to_json() const;
+};
+
+/// Called with (env index, episode index, step) right after a reset (step 0) and after every
+/// step that did not end the episode — i.e. whenever the env's state is that episode's current
+/// state (ended episodes are reset by the env before step() returns).
+using EvalObserver = std::function<void(int env, int episode, int step)>;
+
+/// Runs `episodes` complete episodes, env.num_envs() at a time: round k resets the env with
+/// seed Rng(seed).derive("eval").derive(k).next_u64() and steps until every env has finished
+/// one episode (extra episodes of the last round are ignored). Actions are the policy's mean
+/// if `deterministic`, else sampled from Rng(seed).derive("eval/noise"), clipped to [−1, 1].
+/// The policy's normaliser is used as is (frozen after load_policy). episodes ≥ 1.
+PolicyEvaluation evaluate_policy(VecEnv& env, GaussianPolicy& policy, int episodes, std::uint64_t seed,
+                                 bool deterministic = true, const EvalObserver& observer = {});
+
+}  // namespace selfmodel

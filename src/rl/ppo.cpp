@@ -1,0 +1,479 @@
+#include "selfmodel/rl/ppo.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <numeric>
+#include <sstream>
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/rl/rollout_buffer.hpp"
+
+namespace selfmodel {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Population variance (numpy's np.var), as CleanRL's explained variance uses.
+double variance(const Eigen::Ref<const Eigen::ArrayXd>& x) {
+  if (x.size() == 0) return NAN;
+  return (x - x.mean()).square().mean();
+}
+
+}  // namespace
+
+const EnumNames<PpoStopReason>& enum_names(PpoStopReason) {
+  static const EnumNames<PpoStopReason> names{{PpoStopReason::kBudgetReached, "budget_reached"},
+                                              {PpoStopReason::kNonFiniteLoss, "non_finite_loss"},
+                                              {PpoStopReason::kCancelled, "cancelled"}};
+  return names;
+}
+
+void PpoOptions::validate() const {
+  selfmodel::validate(*this, "ppo");
+  policy.validate();
+}
+
+PpoOptions ppo_options_for_budget(std::int64_t budget, int num_envs) {
+  if (num_envs < 1) throw ConfigError("ppo_options_for_budget: expected num_envs >= 1");
+  if (budget < 1 || budget % num_envs != 0)
+    throw ConfigError("ppo_options_for_budget: expected a budget that is a positive multiple of "
+                      "num_envs = " + std::to_string(num_envs) + ", found " + std::to_string(budget));
+  PpoOptions o;
+  o.total_steps = budget;
+  o.num_steps = std::max(1, 256 / num_envs);
+  o.num_minibatches = 4;
+  return o;
+}
+
+void PpoBatch::resize(int obs_dim, int action_dim, Eigen::Index batch) {
+  obs.resize(obs_dim, batch);
+  actions.resize(action_dim, batch);
+  log_probs.resize(batch);
+  advantages.resize(batch);
+  returns.resize(batch);
+  values.resize(batch);
+}
+
+void PpoGradients::reset(const GaussianPolicy& policy) {
+  actor.setZero(policy.actor().num_params());
+  critic.setZero(policy.critic().num_params());
+  log_std.setZero(policy.action_dim());
+}
+
+PpoLossTerms ppo_loss(const GaussianPolicy& policy, const PpoBatch& batch,
+                      const PpoOptions& options, PpoLossWorkspace& ws, PpoGradients* grads) {
+  const Eigen::Index B = batch.obs.cols();
+  const int K = policy.action_dim();
+  if (B < 1) throw std::invalid_argument("ppo_loss: empty batch");
+  if (ws.actor.max_batch() < B || !ws.actor.fits(policy.actor().spec()))
+    ws.actor.resize(policy.actor().spec(), B);
+  if (ws.critic.max_batch() < B || !ws.critic.fits(policy.critic().spec()))
+    ws.critic.resize(policy.critic().spec(), B);
+  ws.d_mean.resize(K, B);
+  ws.d_value.resize(1, B);
+  ws.adv = batch.advantages;
+  if (options.norm_adv && B > 1) {
+    // torch's Tensor.std() is the unbiased (n − 1) estimate.
+    const double mu = ws.adv.mean();
+    const double sd = std::sqrt((ws.adv.array() - mu).square().sum() / static_cast<double>(B - 1));
+    ws.adv = (ws.adv.array() - mu) / (sd + 1e-8);
+  }
+  const auto mean = policy.actor().forward(batch.obs, ws.actor);
+  const auto value = policy.critic().forward(batch.obs, ws.critic);
+  const Eigen::VectorXd& log_std = policy.log_std();
+  // Scalar std::exp: GCC 12 warns falsely inside Eigen's AVX-512 exp (as for GCC bug 105593).
+  Eigen::ArrayXd inv_std(K);
+  for (int k = 0; k < K; ++k) inv_std[k] = std::exp(-log_std[k]);
+  const double log_norm = log_std.sum() + K * 0.91893853320467274178;
+  const double c = options.clip_coef;
+  const double inv_b = 1.0 / static_cast<double>(B);
+
+  PpoLossTerms t;
+  Eigen::VectorXd d_log_std = Eigen::VectorXd::Zero(K);
+  for (Eigen::Index j = 0; j < B; ++j) {
+    double sq = 0.0;
+    for (int k = 0; k < K; ++k) {
+      const double z = (batch.actions(k, j) - mean(k, j)) * inv_std[k];
+      sq += z * z;
+    }
+    const double lp = -0.5 * sq - log_norm;
+    const double log_ratio = lp - batch.log_probs[j];
+    const double r = std::exp(log_ratio);
+    t.old_approx_kl += -log_ratio;
+    t.approx_kl += (r - 1.0) - log_ratio;
+    if (std::abs(r - 1.0) > c) t.clip_fraction += 1.0;
+    const double a = ws.adv[j];
+    const double pg1 = -a * r;
+    const double pg2 = -a * std::clamp(r, 1.0 - c, 1.0 + c);
+    // d max(pg1, pg2) / d log π: the unclipped branch, or the clipped one (zero slope outside
+    // the clip interval). d r / d log π = r.
+    double d_lp = 0.0;
+    if (pg1 >= pg2) {
+      t.policy_loss += pg1;
+      d_lp = -a * r;
+    } else {
+      t.policy_loss += pg2;
+      d_lp = (r >= 1.0 - c && r <= 1.0 + c) ? -a * r : 0.0;
+    }
+    d_lp *= inv_b;
+    for (int k = 0; k < K; ++k) {
+      const double z = (batch.actions(k, j) - mean(k, j)) * inv_std[k];
+      ws.d_mean(k, j) = d_lp * z * inv_std[k];  // ∂ log π / ∂ μ_k = z / σ
+      d_log_std[k] += d_lp * (z * z - 1.0);      // ∂ log π / ∂ log σ_k = z² − 1
+    }
+    const double v = value(0, j);
+    const double e1 = v - batch.returns[j];
+    double dv = e1;
+    if (options.clip_value_loss) {
+      const double dvo = v - batch.values[j];
+      const double e2 = batch.values[j] + std::clamp(dvo, -c, c) - batch.returns[j];
+      if (e1 * e1 >= e2 * e2) {
+        t.value_loss += 0.5 * e1 * e1;
+      } else {
+        t.value_loss += 0.5 * e2 * e2;
+        dv = (dvo >= -c && dvo <= c) ? e2 : 0.0;
+      }
+    } else {
+      t.value_loss += 0.5 * e1 * e1;
+    }
+    ws.d_value(0, j) = options.vf_coef * dv * inv_b;
+  }
+  t.policy_loss *= inv_b;
+  t.value_loss *= inv_b;
+  t.approx_kl *= inv_b;
+  t.old_approx_kl *= inv_b;
+  t.clip_fraction *= inv_b;
+  t.entropy = policy.entropy();  // state-independent σ: every sample has the same entropy
+  t.loss = t.policy_loss - options.ent_coef * t.entropy + options.vf_coef * t.value_loss;
+  if (grads) {
+    policy.actor().backward(ws.actor, ws.d_mean, grads->actor);
+    policy.critic().backward(ws.critic, ws.d_value, grads->critic);
+    grads->log_std += d_log_std - Eigen::VectorXd::Constant(K, options.ent_coef);
+  }
+  return t;
+}
+
+nlohmann::json PpoSummary::to_json() const {
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  return {{"stop_reason", enum_to_string(stop_reason)},
+          {"message", message},
+          {"env_steps", env_steps},
+          {"updates", updates},
+          {"episodes", episodes},
+          {"numerical_failures", numerical_failures},
+          {"final_return", num(final_return)},
+          {"wall_s", wall_s},
+          {"env_s", env_s},
+          {"inference_s", inference_s},
+          {"update_s", update_s},
+          {"learner_share", wall_s > 0 ? (inference_s + update_s) / wall_s : 0.0}};
+}
+
+PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
+                    const PpoCallbacks& callbacks, const GaussianPolicy* initial) {
+  options.validate();
+  const auto t_start = Clock::now();
+  const int N = env.num_envs();
+  const int obs_dim = env.obs_dim();
+  const int act_dim = env.action_dim();
+  if (options.total_steps % N != 0)
+    throw ConfigError("ppo.total_steps: expected a multiple of the env's num_envs = " +
+                      std::to_string(N) + " (so that exactly total_steps steps are collected), found " +
+                      std::to_string(options.total_steps));
+  const std::int64_t steps_per_env = options.total_steps / N;
+  const int num_updates =
+      static_cast<int>((steps_per_env + options.num_steps - 1) / options.num_steps);
+
+  const Rng root = Rng(seed).derive("ppo");
+  Rng init_rng = root.derive("init");
+  Rng act_rng = root.derive("act");
+  Rng mb_rng = root.derive("minibatch");
+
+  PpoResult result;
+  GaussianPolicy& policy = result.policy;
+  if (initial) {
+    if (initial->obs_dim() != obs_dim || initial->action_dim() != act_dim)
+      throw ConfigError("train_ppo: the initial policy has obs/action dims " +
+                        std::to_string(initial->obs_dim()) + "/" + std::to_string(initial->action_dim()) +
+                        ", the env " + std::to_string(obs_dim) + "/" + std::to_string(act_dim));
+    policy = *initial;
+    policy.normalizer().set_frozen(!options.normalize_obs);
+  } else {
+    PolicyNetOptions net = options.policy;
+    if (!options.normalize_obs) net.obs_clip = 0.0;
+    policy = GaussianPolicy(obs_dim, act_dim, net, init_rng);
+    // Without normalisation the normaliser stays at mean 0, var 1 (≈ identity, no clip).
+    policy.normalizer().set_frozen(!options.normalize_obs);
+  }
+  RunningMeanStd& obs_rms = policy.normalizer();
+  RunningMeanStd ret_rms(1, options.reward_eps, 0.0);
+  Eigen::MatrixXd disc_return = Eigen::MatrixXd::Zero(1, N);  // per-env discounted return
+
+  AdamOptions adam;
+  adam.lr = options.lr;
+  adam.eps = options.adam_eps;
+  Adam<double> opt_actor(policy.actor().num_params(), adam);
+  Adam<double> opt_critic(policy.critic().num_params(), adam);
+  Adam<double> opt_log_std(act_dim, adam);
+
+  RolloutBuffer buf(obs_dim, act_dim, N, static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env)));
+  Eigen::MatrixXd raw_obs(obs_dim, N), obs_norm(obs_dim, N), clipped(act_dim, N);
+  Eigen::VectorXd vals(N);
+  Eigen::MatrixXd trunc_obs(obs_dim, N);
+  Eigen::VectorXd trunc_vals(N);
+  std::vector<int> trunc_idx;
+  trunc_idx.reserve(static_cast<std::size_t>(N));
+  VecStep step;
+
+  const auto t_reset = Clock::now();
+  env.reset(seed, raw_obs);
+  double env_s = seconds_since(t_reset), inference_s = 0.0, update_s = 0.0;
+  obs_rms.update(raw_obs);
+  obs_rms.normalize(raw_obs, obs_norm);
+
+  PpoBatch mb;
+  PpoLossWorkspace ws;
+  PpoGradients grads;
+  std::vector<Eigen::Index> perm;
+  std::deque<double> recent_returns;
+  PpoSummary& sum = result.summary;
+  std::int64_t collected = 0;
+  bool stop = false;
+
+  for (int u = 1; u <= num_updates && !stop; ++u) {
+    const auto t_update = Clock::now();
+    const double env_s0 = env_s, inf_s0 = inference_s, upd_s0 = update_s;
+    const int T = static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env - collected / N));
+    const double frac = 1.0 - static_cast<double>(u - 1) / num_updates;
+    const double lr_now = options.anneal_lr ? frac * options.lr : options.lr;
+    opt_actor.set_lr(lr_now);
+    opt_critic.set_lr(lr_now);
+    opt_log_std.set_lr(lr_now);
+
+    PpoUpdateStats st;
+    st.update = u;
+    st.lr = lr_now;
+    double ret_sum = 0.0, len_sum = 0.0;
+
+    // ---- rollout
+    for (int t = 0; t < T; ++t) {
+      auto t0 = Clock::now();
+      const Eigen::Index c0 = static_cast<Eigen::Index>(t) * N;
+      buf.obs.middleCols(c0, N) = obs_norm;
+      policy.sample_normalized(obs_norm, act_rng, buf.actions.middleCols(c0, N),
+                               buf.log_probs.segment(c0, N));
+      policy.value_normalized(obs_norm, vals);
+      buf.values.row(t) = vals.transpose();
+      clipped = buf.actions.middleCols(c0, N).cwiseMax(-1.0).cwiseMin(1.0);
+      inference_s += seconds_since(t0);
+
+      t0 = Clock::now();
+      env.step(clipped, step);
+      env_s += seconds_since(t0);
+
+      t0 = Clock::now();
+      trunc_idx.clear();
+      for (int i = 0; i < N; ++i) {
+        double r = step.reward[i];
+        if (step.numerical_failure[i]) ++sum.numerical_failures;
+        if (options.normalize_reward) {
+          disc_return(0, i) = disc_return(0, i) * options.gamma + r;
+        }
+        buf.terminated(t, i) = step.terminated[i] ? 1.0 : 0.0;
+        buf.done(t, i) = step.done(i) ? 1.0 : 0.0;
+        buf.rewards(t, i) = r;
+        if (step.done(i)) {
+          ++st.episodes;
+          ret_sum += step.episode_return[i];
+          len_sum += step.episode_length[i];
+          recent_returns.push_back(step.episode_return[i]);
+          if (recent_returns.size() > 20) recent_returns.pop_front();
+          if (!step.terminated[i]) trunc_idx.push_back(i);
+        }
+      }
+      if (options.normalize_reward) {
+        // gym's NormalizeReward: update with the discounted returns, scale by their std,
+        // then forget the return of episodes that ended.
+        ret_rms.update(disc_return);
+        const double inv = 1.0 / std::sqrt(ret_rms.var()[0] + options.reward_eps);
+        for (int i = 0; i < N; ++i) {
+          double r = buf.rewards(t, i) * inv;
+          if (options.reward_clip > 0) r = std::clamp(r, -options.reward_clip, options.reward_clip);
+          buf.rewards(t, i) = r;
+          if (step.done(i)) disc_return(0, i) = 0.0;
+        }
+      }
+      obs_rms.update(step.obs);
+      obs_rms.normalize(step.obs, obs_norm);
+      // Truncated episodes bootstrap from the value of their last observation.
+      if (!trunc_idx.empty()) {
+        const Eigen::Index m = static_cast<Eigen::Index>(trunc_idx.size());
+        for (Eigen::Index q = 0; q < m; ++q) trunc_obs.col(q) = step.final_obs.col(trunc_idx[q]);
+        obs_rms.normalize(trunc_obs.leftCols(m), trunc_obs.leftCols(m));
+        policy.value_normalized(trunc_obs.leftCols(m), trunc_vals.head(m));
+        for (Eigen::Index q = 0; q < m; ++q) buf.next_values(t, trunc_idx[q]) = trunc_vals[q];
+      }
+      inference_s += seconds_since(t0);
+    }
+    collected += static_cast<std::int64_t>(T) * N;
+
+    // ---- advantages
+    auto t0 = Clock::now();
+    policy.value_normalized(obs_norm, vals);  // bootstrap from the state after the rollout
+    for (int t = 0; t < T; ++t)
+      for (int i = 0; i < N; ++i)
+        if (buf.done(t, i) == 0.0) buf.next_values(t, i) = t + 1 < T ? buf.values(t + 1, i) : vals[i];
+    buf.steps = T;
+    buf.finish(options.gamma, options.gae_lambda);
+    {
+      const Eigen::MatrixXd v_old = buf.values.topRows(T);
+      const Eigen::Map<const Eigen::ArrayXd> y(buf.returns.data(), buf.returns.size());
+      const Eigen::ArrayXd res = y - Eigen::Map<const Eigen::ArrayXd>(v_old.data(), v_old.size());
+      const double vy = variance(y);
+      st.explained_variance = vy == 0.0 ? NAN : 1.0 - variance(res) / vy;
+    }
+
+    // ---- epochs of minibatch updates
+    const Eigen::Index nb = buf.size();
+    const Eigen::Index M = std::min<Eigen::Index>(options.num_minibatches, nb);
+    perm.resize(static_cast<std::size_t>(nb));
+    double kl_sum = 0.0, okl_sum = 0.0, cf_sum = 0.0, gn_sum = 0.0;
+    int mb_count = 0;
+    for (int epoch = 0; epoch < options.epochs && !stop; ++epoch) {
+      std::iota(perm.begin(), perm.end(), Eigen::Index{0});
+      for (Eigen::Index k = nb - 1; k > 0; --k)  // Fisher–Yates with our own Rng
+        std::swap(perm[static_cast<std::size_t>(k)],
+                  perm[mb_rng.uniform_int(static_cast<std::uint64_t>(k + 1))]);
+      double last_kl = 0.0;
+      for (Eigen::Index m = 0; m < M; ++m) {
+        const Eigen::Index b0 = m * nb / M, b1 = (m + 1) * nb / M, B = b1 - b0;
+        if (mb.obs.cols() != B) mb.resize(obs_dim, act_dim, B);
+        for (Eigen::Index q = 0; q < B; ++q) {
+          const Eigen::Index s = perm[static_cast<std::size_t>(b0 + q)];
+          mb.obs.col(q) = buf.obs.col(s);
+          mb.actions.col(q) = buf.actions.col(s);
+          mb.log_probs[q] = buf.log_probs[s];
+          mb.advantages[q] = buf.advantage(s);
+          mb.returns[q] = buf.return_(s);
+          mb.values[q] = buf.value(s);
+        }
+        grads.reset(policy);
+        const PpoLossTerms lt = ppo_loss(policy, mb, options, ws, &grads);
+        const double gn = clip_grad_norm(options.max_grad_norm, grads.actor, grads.log_std, grads.critic);
+        if (!std::isfinite(lt.loss) || !std::isfinite(gn)) {
+          sum.stop_reason = PpoStopReason::kNonFiniteLoss;
+          sum.message = "non-finite loss or gradient at update " + std::to_string(u) + ", epoch " +
+                        std::to_string(epoch + 1) + "; kept the policy before that minibatch";
+          stop = true;
+          break;
+        }
+        opt_actor.step(policy.actor().params(), grads.actor);
+        opt_critic.step(policy.critic().params(), grads.critic);
+        opt_log_std.step(policy.log_std(), grads.log_std);
+        st.policy_loss = lt.policy_loss;
+        st.value_loss = lt.value_loss;
+        st.entropy = lt.entropy;
+        kl_sum += lt.approx_kl;
+        okl_sum += lt.old_approx_kl;
+        cf_sum += lt.clip_fraction;
+        gn_sum += gn;
+        last_kl = lt.approx_kl;
+        ++mb_count;
+      }
+      if (!stop) st.epochs_run = epoch + 1;
+      if (options.target_kl && last_kl > *options.target_kl) break;
+    }
+    update_s += seconds_since(t0);
+
+    st.env_steps = collected;
+    st.batch_size = static_cast<int>(nb);
+    if (st.episodes > 0) {
+      st.episode_return = ret_sum / st.episodes;
+      st.episode_length = len_sum / st.episodes;
+    }
+    if (mb_count > 0) {
+      st.approx_kl = kl_sum / mb_count;
+      st.old_approx_kl = okl_sum / mb_count;
+      st.clip_fraction = cf_sum / mb_count;
+      st.grad_norm = gn_sum / mb_count;
+    }
+    st.std_mean = 0.0;
+    for (int k = 0; k < act_dim; ++k) st.std_mean += std::exp(policy.log_std()[k]) / act_dim;
+    const double dt = seconds_since(t_update);
+    st.steps_per_s = dt > 0 ? static_cast<double>(T) * N / dt : 0.0;
+    st.env_s = env_s - env_s0;
+    st.learner_s = (inference_s - inf_s0) + (update_s - upd_s0);
+    sum.updates = u;
+    sum.episodes += st.episodes;
+    result.history.push_back(st);
+
+    ProgressEvent ev;
+    ev.stage = "ppo";
+    ev.done = collected;
+    ev.total = options.total_steps;
+    ev.unit = "steps";
+    ev.metrics = {{"return", st.episode_return}, {"kl", st.approx_kl}, {"clip", st.clip_fraction},
+                  {"ev", st.explained_variance}, {"std", st.std_mean}};
+    report_progress(callbacks.progress, ev);
+    if (callbacks.on_update && !callbacks.on_update(st) && !stop) {
+      sum.stop_reason = PpoStopReason::kCancelled;
+      sum.message = "cancelled by the on_update callback after update " + std::to_string(u);
+      stop = true;
+    }
+  }
+
+  if (sum.message.empty())
+    sum.message = "collected the budget of " + std::to_string(options.total_steps) + " env steps in " +
+                  std::to_string(sum.updates) + " updates";
+  sum.env_steps = collected;
+  if (!recent_returns.empty())
+    sum.final_return = std::accumulate(recent_returns.begin(), recent_returns.end(), 0.0) /
+                       static_cast<double>(recent_returns.size());
+  sum.env_s = env_s;
+  sum.inference_s = inference_s;
+  sum.update_s = update_s;
+  sum.wall_s = seconds_since(t_start);
+  policy.normalizer().set_frozen(true);
+  return result;
+}
+
+std::string ppo_csv_header() {
+  return "update,env_steps,batch_size,episodes,episode_return,episode_length,policy_loss,"
+         "value_loss,entropy,approx_kl,old_approx_kl,clip_fraction,explained_variance,grad_norm,"
+         "lr,std_mean,epochs_run,steps_per_s,env_s,learner_s\n";
+}
+
+std::string ppo_csv_row(const PpoUpdateStats& s) {
+  std::ostringstream o;
+  o.precision(9);
+  auto num = [&](double x) -> std::ostringstream& {
+    if (std::isfinite(x)) o << x; else o << "nan";
+    return o;
+  };
+  o << s.update << ',' << s.env_steps << ',' << s.batch_size << ',' << s.episodes << ',';
+  num(s.episode_return) << ',';
+  num(s.episode_length) << ',';
+  num(s.policy_loss) << ',';
+  num(s.value_loss) << ',';
+  num(s.entropy) << ',';
+  num(s.approx_kl) << ',';
+  num(s.old_approx_kl) << ',';
+  num(s.clip_fraction) << ',';
+  num(s.explained_variance) << ',';
+  num(s.grad_norm) << ',';
+  num(s.lr) << ',';
+  num(s.std_mean) << ',' << s.epochs_run << ',';
+  num(s.steps_per_s) << ',';
+  num(s.env_s) << ',';
+  num(s.learner_s) << '\n';
+  return o.str();
+}
+
+}  // namespace selfmodel
