@@ -1,0 +1,167 @@
+// Rung 4 of the PPO ladder: probe environments with analytic answers, plus the rollout-level
+// invariants (ratio 1 / KL 0 when nothing has been learned yet) and determinism.
+#include <gtest/gtest.h>
+
+#include "rl/probe_envs.hpp"
+#include "selfmodel/rl/evaluate.hpp"
+#include "selfmodel/rl/ppo.hpp"
+
+namespace selfmodel {
+namespace {
+
+// Small, fast settings shared by the probes: 8 envs × 32 steps = 256 samples per update.
+// Reward scaling off, so values are in the env's own units and have analytic targets.
+PpoOptions probe_options(std::int64_t steps) {
+  PpoOptions o;
+  o.total_steps = steps;
+  o.num_steps = 32;
+  o.num_minibatches = 4;
+  o.lr = 1e-3;
+  o.anneal_lr = false;
+  o.normalize_reward = false;
+  return o;
+}
+
+double value_at(GaussianPolicy& p, double x) {
+  Eigen::MatrixXd obs(1, 1);
+  obs(0, 0) = x;
+  Eigen::VectorXd v(1);
+  p.value(obs, v);
+  return v[0];
+}
+
+double mean_action_at(GaussianPolicy& p, double x) {
+  Eigen::MatrixXd obs(1, 1), a(1, 1);
+  obs(0, 0) = x;
+  Rng rng(0);
+  p.act(obs, true, rng, a);
+  return a(0, 0);
+}
+
+TEST(PpoProbe, ConstantReward) {
+  test::ConstantRewardEnv env(8);
+  PpoResult r = train_ppo(env, probe_options(8192), 1);
+  EXPECT_NEAR(value_at(r.policy, 0.0), 1.0, 0.05);
+  EXPECT_EQ(r.summary.env_steps, 8192);
+  EXPECT_EQ(r.summary.stop_reason, PpoStopReason::kBudgetReached);
+}
+
+TEST(PpoProbe, ObservationDependentReward) {
+  test::ObsRewardEnv env(8);
+  PpoResult r = train_ppo(env, probe_options(16384), 2);
+  EXPECT_NEAR(value_at(r.policy, 1.0), 1.0, 0.1);
+  EXPECT_NEAR(value_at(r.policy, -1.0), -1.0, 0.1);
+}
+
+TEST(PpoProbe, ActionDependentReward) {
+  test::ActionRewardEnv env(8);
+  PpoOptions o = probe_options(32768);
+  PpoResult r = train_ppo(env, o, 3);
+  EXPECT_NEAR(mean_action_at(r.policy, 1.0), 0.5, 0.1);
+  EXPECT_NEAR(mean_action_at(r.policy, -1.0), -0.5, 0.1);
+  // The exploration noise shrinks once the mean is right (σ starts at 1).
+  EXPECT_LT(std::exp(r.policy.log_std()[0]), 0.8);
+}
+
+TEST(PpoProbe, TwoStepDiscounting) {
+  test::TwoStepEnv env(8);
+  PpoOptions o = probe_options(16384);
+  o.gamma = 0.5;
+  PpoResult r = train_ppo(env, o, 4);
+  EXPECT_NEAR(value_at(r.policy, 1.0), 1.0, 0.05);
+  EXPECT_NEAR(value_at(r.policy, 0.0), 0.5, 0.05);
+}
+
+TEST(PpoProbe, TruncationBootstrapsTheValue) {
+  // r = 1 every step, one-step episodes ended by a time limit: V = 1 / (1 − γ) = 2 with γ = ½
+  // (a time limit treated as terminal would give 1).
+  test::TruncationEnv env(8);
+  PpoOptions o = probe_options(16384);
+  o.gamma = 0.5;
+  PpoResult r = train_ppo(env, o, 5);
+  EXPECT_NEAR(value_at(r.policy, 0.0), 2.0, 0.1);
+}
+
+TEST(PpoInvariants, NothingLearnedMeansRatioOneEverywhere) {
+  // lr 0: the policy never changes, so every minibatch of every epoch sees ratio 1: this checks
+  // that the log-probs and observations stored during the rollout are exactly those the loss
+  // recomputes (same normalisation, same layout).
+  test::PointMassEnv env(4);
+  PpoOptions o;
+  o.total_steps = 4 * 200;
+  o.num_steps = 100;
+  o.lr = 0.0;
+  PpoResult r = train_ppo(env, o, 6);
+  ASSERT_EQ(r.history.size(), 2u);
+  for (const PpoUpdateStats& s : r.history) {
+    EXPECT_LT(std::abs(s.approx_kl), 1e-12);
+    EXPECT_LT(std::abs(s.old_approx_kl), 1e-12);
+    EXPECT_EQ(s.clip_fraction, 0.0);
+    EXPECT_EQ(s.epochs_run, 10);
+  }
+}
+
+TEST(PpoBudget, ExactStepCountWithShortLastRollout) {
+  // The real-data budget mode: |D| = 1000 with 4 envs × 64 steps gives 4 updates of 256, 256,
+  // 256 and 232 samples.
+  test::PointMassEnv env(4);
+  PpoOptions o = ppo_options_for_budget(1000, 4);
+  PpoResult r = train_ppo(env, o, 7);
+  EXPECT_EQ(r.summary.env_steps, 1000);
+  ASSERT_EQ(r.history.size(), 4u);
+  EXPECT_EQ(r.history[0].batch_size, 256);
+  EXPECT_EQ(r.history[3].batch_size, 232);
+  EXPECT_THROW(ppo_options_for_budget(1001, 4), ConfigError);
+  o.total_steps = 1002;
+  EXPECT_THROW(train_ppo(env, o, 7), ConfigError);
+}
+
+TEST(PpoDeterminism, SameSeedSamePolicyBytes) {
+  test::PointMassEnv env(4);
+  PpoOptions o = ppo_options_for_budget(2000, 4);
+  const std::string a = train_ppo(env, o, 11).policy.serialize();
+  const std::string b = train_ppo(env, o, 11).policy.serialize();
+  const std::string c = train_ppo(env, o, 12).policy.serialize();
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(PolicyFile, RoundTripAndCorruption) {
+  test::PointMassEnv env(4);
+  PpoResult r = train_ppo(env, ppo_options_for_budget(1000, 4), 13);
+  r.policy.metadata()["robot"] = "point_mass";
+  const std::string bytes = r.policy.serialize();
+  GaussianPolicy q = GaussianPolicy::deserialize(bytes);
+  EXPECT_EQ(q.serialize(), bytes);
+  EXPECT_TRUE(q.normalizer().frozen());
+  EXPECT_EQ(q.normalizer(), r.policy.normalizer());
+  EXPECT_EQ(q.metadata()["robot"], "point_mass");
+  Eigen::MatrixXd obs = Eigen::MatrixXd::Random(4, 5), a1(2, 5), a2(2, 5);
+  Rng rng(0);
+  r.policy.act(obs, true, rng, a1);
+  q.act(obs, true, rng, a2);
+  EXPECT_EQ(a1, a2);
+  std::string bad = bytes;
+  bad[bad.size() / 2] ^= 0x10;
+  EXPECT_THROW(GaussianPolicy::deserialize(bad), FormatError);
+  EXPECT_THROW(GaussianPolicy::deserialize(bytes.substr(0, bytes.size() - 3)), FormatError);
+}
+
+TEST(PolicyInit, MatchesCleanRl) {
+  PolicyNetOptions o;
+  Rng rng(1);
+  GaussianPolicy p(6, 3, o, rng);
+  EXPECT_EQ(p.actor().spec().sizes, (std::vector<int>{6, 64, 64, 3}));
+  EXPECT_EQ(p.critic().spec().sizes, (std::vector<int>{6, 64, 64, 1}));
+  EXPECT_EQ(p.log_std(), Eigen::VectorXd::Zero(3));
+  // Orthogonal rows scaled by the gain: W Wᵀ = gain² I for the (wide) output layers.
+  const Eigen::MatrixXd wa = p.actor().weight(2), wc = p.critic().weight(2);
+  EXPECT_LT((wa * wa.transpose() - 1e-4 * Eigen::MatrixXd::Identity(3, 3)).norm(), 1e-12);
+  EXPECT_NEAR((wc * wc.transpose())(0, 0), 1.0, 1e-12);
+  const Eigen::MatrixXd w1 = p.actor().weight(1);
+  EXPECT_LT((w1.transpose() * w1 - 2.0 * Eigen::MatrixXd::Identity(64, 64)).norm(), 1e-9);
+  EXPECT_EQ(p.actor().bias(0), Eigen::VectorXd::Zero(64));
+}
+
+}  // namespace
+}  // namespace selfmodel
