@@ -1,0 +1,74 @@
+// selfmodel-eval: deterministic (mean-action) evaluation of a trained policy on the real robot;
+// prints the returns with a 95 % confidence interval as JSON and optionally writes them, the
+// torso trajectories (CSV) and plots (SVG) to --out.
+#include <iostream>
+
+#include "app_common.hpp"
+#include "selfmodel/experiment/policy_eval.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+int main(int argc, char** argv) {
+  using namespace selfmodel;
+  app::App app("selfmodel-eval",
+               "Evaluates a policy file on the real (Bullet) robot with the mean action and reports "
+               "the episode returns with a 95% confidence interval.",
+               app::kSet | app::kSeed | app::kOut | app::kVerbosity);
+  std::string robot, task, policy_path;
+  int episodes = 10, threads = 1;
+  bool stochastic = false;
+  app.cli().add_option("--policy", policy_path, "policy file (policy.smpol)")->required()->check(CLI::ExistingFile);
+  app.cli().add_option("--robot", robot, "robot (default: the one the policy was trained on)");
+  app.cli().add_option("--task", task, "walk | jump | pybullet (default: the training task)");
+  app.cli().add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
+  app.cli().add_option("--threads", threads, "env worker threads")->check(CLI::PositiveNumber);
+  app.cli().add_flag("--stochastic", stochastic, "sample actions instead of using the mean");
+
+  return app::run_app(argc, argv, app, [&](app::App& a) {
+    GaussianPolicy policy = load_policy(policy_path);
+    const nlohmann::json& meta = policy.metadata();
+    auto text = [&](const char* key) { return meta.contains(key) ? meta[key].get<std::string>() : std::string(); };
+    // The state, physics and task settings the policy was trained with, then --set overrides
+    // (e.g. --set task.walk.episode_steps=200).
+    Config config = Config::from_string(text("state_yaml") + text("physics_yaml") + text("task_yaml"), policy_path);
+    config.set_all(a.flags().sets);
+    if (!task.empty()) config.set("task.name=" + task);
+    StateOptions state;
+    PhysicsOptions physics;
+    TaskOptions task_opts;
+    load_options(config, "state", state);
+    load_options(config, "physics", physics);
+    load_options(config, "task", task_opts);
+    if (robot.empty()) robot = text("robot");
+    if (robot.empty()) throw ConfigError("expected --robot (the policy file does not name its robot)");
+    auto model = load_robot(robot);
+    const StateLayout layout(*model, state);
+    if (meta.contains("layout_signature") && text("layout_signature") != layout.signature())
+      throw ConfigError("the policy was trained on state layout '" + text("layout_signature") +
+                        "', but robot '" + robot + "' gives '" + layout.signature() + "'");
+    BulletEnvOptions env;
+    env.state = state;
+    env.physics = physics;
+    RealEvalOptions eo;
+    eo.episodes = episodes;
+    eo.threads = threads;
+    eo.deterministic = !stochastic;
+    eo.record_trajectories = !a.flags().out.empty();
+    const std::uint64_t seed = a.flags().has_seed ? a.flags().seed : 0;
+    const RealEvalResult res = evaluate_in_real_env(model, env, task_opts, policy, eo, seed);
+    nlohmann::json j = res.evaluation.to_json();
+    j["robot"] = model->name();
+    j["task"] = task_opts.name;
+    j["policy"] = policy_path;
+    j["seed"] = seed;
+    j["deterministic"] = !stochastic;
+    if (!a.flags().out.empty()) {
+      const RunDir run = a.create_run_dir();
+      run.write_run_info(seed, a.command_line());
+      write_trajectories_csv(run.file("trajectories.csv"), res.trajectories);
+      write_trajectory_plots(run.path(), res.trajectories, model->name() + " / " + task_opts.name);
+      run.write_summary(j);
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  });
+}
