@@ -160,6 +160,78 @@ PpoLossTerms ppo_loss(const GaussianPolicy& policy, const PpoBatch& batch,
   return t;
 }
 
+PpoOptimizer::PpoOptimizer(const GaussianPolicy& policy, const PpoOptions& options) {
+  AdamOptions adam;
+  adam.lr = options.lr;
+  adam.eps = options.adam_eps;
+  actor = Adam<double>(policy.actor().num_params(), adam);
+  critic = Adam<double>(policy.critic().num_params(), adam);
+  log_std = Adam<double>(policy.action_dim(), adam);
+}
+
+void PpoOptimizer::set_lr(double lr) {
+  actor.set_lr(lr);
+  critic.set_lr(lr);
+  log_std.set_lr(lr);
+}
+
+PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
+                           PpoOptimizer& opt, Rng& rng, PpoUpdateScratch& sc) {
+  PpoUpdateResult res;
+  const int obs_dim = policy.obs_dim(), act_dim = policy.action_dim();
+  const Eigen::Index nb = buf.size();
+  if (nb < 1) return res;
+  const Eigen::Index M = std::min<Eigen::Index>(options.num_minibatches, nb);
+  sc.perm.resize(static_cast<std::size_t>(nb));
+  double kl_sum = 0.0, okl_sum = 0.0, cf_sum = 0.0, gn_sum = 0.0;
+  for (int epoch = 0; epoch < options.epochs; ++epoch) {
+    std::iota(sc.perm.begin(), sc.perm.end(), Eigen::Index{0});
+    for (Eigen::Index k = nb - 1; k > 0; --k)  // Fisher–Yates with our own Rng
+      std::swap(sc.perm[static_cast<std::size_t>(k)],
+                sc.perm[rng.uniform_int(static_cast<std::uint64_t>(k + 1))]);
+    for (Eigen::Index m = 0; m < M; ++m) {
+      const Eigen::Index b0 = m * nb / M, b1 = (m + 1) * nb / M, B = b1 - b0;
+      PpoBatch& mb = sc.batch;
+      if (mb.obs.cols() != B) mb.resize(obs_dim, act_dim, B);
+      for (Eigen::Index q = 0; q < B; ++q) {
+        const Eigen::Index s = sc.perm[static_cast<std::size_t>(b0 + q)];
+        mb.obs.col(q) = buf.obs.col(s);
+        mb.actions.col(q) = buf.actions.col(s);
+        mb.log_probs[q] = buf.log_probs[s];
+        mb.advantages[q] = buf.advantage(s);
+        mb.returns[q] = buf.return_(s);
+        mb.values[q] = buf.value(s);
+      }
+      sc.grads.reset(policy);
+      const PpoLossTerms lt = ppo_loss(policy, mb, options, sc.loss, &sc.grads);
+      const double gn = clip_grad_norm(options.max_grad_norm, sc.grads.actor, sc.grads.log_std, sc.grads.critic);
+      if (!std::isfinite(lt.loss) || !std::isfinite(gn)) {
+        res.non_finite = true;
+        break;
+      }
+      opt.actor.step(policy.actor().params(), sc.grads.actor);
+      opt.critic.step(policy.critic().params(), sc.grads.critic);
+      opt.log_std.step(policy.log_std(), sc.grads.log_std);
+      res.last = lt;
+      kl_sum += lt.approx_kl;
+      okl_sum += lt.old_approx_kl;
+      cf_sum += lt.clip_fraction;
+      gn_sum += gn;
+      ++res.minibatches;
+    }
+    if (res.non_finite) break;
+    res.epochs_run = epoch + 1;
+    if (options.target_kl && res.last.approx_kl > *options.target_kl) break;
+  }
+  if (res.minibatches > 0) {
+    res.approx_kl = kl_sum / res.minibatches;
+    res.old_approx_kl = okl_sum / res.minibatches;
+    res.clip_fraction = cf_sum / res.minibatches;
+    res.grad_norm = gn_sum / res.minibatches;
+  }
+  return res;
+}
+
 nlohmann::json PpoSummary::to_json() const {
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   return {{"stop_reason", enum_to_string(stop_reason)},
@@ -216,12 +288,7 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
   RunningMeanStd ret_rms(1, options.reward_eps, 0.0);
   Eigen::MatrixXd disc_return = Eigen::MatrixXd::Zero(1, N);  // per-env discounted return
 
-  AdamOptions adam;
-  adam.lr = options.lr;
-  adam.eps = options.adam_eps;
-  Adam<double> opt_actor(policy.actor().num_params(), adam);
-  Adam<double> opt_critic(policy.critic().num_params(), adam);
-  Adam<double> opt_log_std(act_dim, adam);
+  PpoOptimizer opt(policy, options);
 
   RolloutBuffer buf(obs_dim, act_dim, N, static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env)));
   Eigen::MatrixXd raw_obs(obs_dim, N), obs_norm(obs_dim, N), clipped(act_dim, N);
@@ -238,10 +305,7 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
   obs_rms.update(raw_obs);
   obs_rms.normalize(raw_obs, obs_norm);
 
-  PpoBatch mb;
-  PpoLossWorkspace ws;
-  PpoGradients grads;
-  std::vector<Eigen::Index> perm;
+  PpoUpdateScratch scratch;
   std::deque<double> recent_returns;
   PpoSummary& sum = result.summary;
   std::int64_t collected = 0;
@@ -253,9 +317,7 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
     const int T = static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env - collected / N));
     const double frac = 1.0 - static_cast<double>(u - 1) / num_updates;
     const double lr_now = options.anneal_lr ? frac * options.lr : options.lr;
-    opt_actor.set_lr(lr_now);
-    opt_critic.set_lr(lr_now);
-    opt_log_std.set_lr(lr_now);
+    opt.set_lr(lr_now);
 
     PpoUpdateStats st;
     st.update = u;
@@ -342,54 +404,17 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
 
     // ---- epochs of minibatch updates
     const Eigen::Index nb = buf.size();
-    const Eigen::Index M = std::min<Eigen::Index>(options.num_minibatches, nb);
-    perm.resize(static_cast<std::size_t>(nb));
-    double kl_sum = 0.0, okl_sum = 0.0, cf_sum = 0.0, gn_sum = 0.0;
-    int mb_count = 0;
-    for (int epoch = 0; epoch < options.epochs && !stop; ++epoch) {
-      std::iota(perm.begin(), perm.end(), Eigen::Index{0});
-      for (Eigen::Index k = nb - 1; k > 0; --k)  // Fisher–Yates with our own Rng
-        std::swap(perm[static_cast<std::size_t>(k)],
-                  perm[mb_rng.uniform_int(static_cast<std::uint64_t>(k + 1))]);
-      double last_kl = 0.0;
-      for (Eigen::Index m = 0; m < M; ++m) {
-        const Eigen::Index b0 = m * nb / M, b1 = (m + 1) * nb / M, B = b1 - b0;
-        if (mb.obs.cols() != B) mb.resize(obs_dim, act_dim, B);
-        for (Eigen::Index q = 0; q < B; ++q) {
-          const Eigen::Index s = perm[static_cast<std::size_t>(b0 + q)];
-          mb.obs.col(q) = buf.obs.col(s);
-          mb.actions.col(q) = buf.actions.col(s);
-          mb.log_probs[q] = buf.log_probs[s];
-          mb.advantages[q] = buf.advantage(s);
-          mb.returns[q] = buf.return_(s);
-          mb.values[q] = buf.value(s);
-        }
-        grads.reset(policy);
-        const PpoLossTerms lt = ppo_loss(policy, mb, options, ws, &grads);
-        const double gn = clip_grad_norm(options.max_grad_norm, grads.actor, grads.log_std, grads.critic);
-        if (!std::isfinite(lt.loss) || !std::isfinite(gn)) {
-          sum.stop_reason = PpoStopReason::kNonFiniteLoss;
-          sum.message = "non-finite loss or gradient at update " + std::to_string(u) + ", epoch " +
-                        std::to_string(epoch + 1) + "; kept the policy before that minibatch";
-          stop = true;
-          break;
-        }
-        opt_actor.step(policy.actor().params(), grads.actor);
-        opt_critic.step(policy.critic().params(), grads.critic);
-        opt_log_std.step(policy.log_std(), grads.log_std);
-        st.policy_loss = lt.policy_loss;
-        st.value_loss = lt.value_loss;
-        st.entropy = lt.entropy;
-        kl_sum += lt.approx_kl;
-        okl_sum += lt.old_approx_kl;
-        cf_sum += lt.clip_fraction;
-        gn_sum += gn;
-        last_kl = lt.approx_kl;
-        ++mb_count;
-      }
-      if (!stop) st.epochs_run = epoch + 1;
-      if (options.target_kl && last_kl > *options.target_kl) break;
+    const PpoUpdateResult ur = ppo_update(policy, buf, options, opt, mb_rng, scratch);
+    if (ur.non_finite) {
+      sum.stop_reason = PpoStopReason::kNonFiniteLoss;
+      sum.message = "non-finite loss or gradient at update " + std::to_string(u) +
+                    "; kept the policy before that minibatch";
+      stop = true;
     }
+    st.policy_loss = ur.last.policy_loss;
+    st.value_loss = ur.last.value_loss;
+    st.entropy = ur.last.entropy;
+    st.epochs_run = ur.epochs_run;
     update_s += seconds_since(t0);
 
     st.env_steps = collected;
@@ -398,12 +423,10 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
       st.episode_return = ret_sum / st.episodes;
       st.episode_length = len_sum / st.episodes;
     }
-    if (mb_count > 0) {
-      st.approx_kl = kl_sum / mb_count;
-      st.old_approx_kl = okl_sum / mb_count;
-      st.clip_fraction = cf_sum / mb_count;
-      st.grad_norm = gn_sum / mb_count;
-    }
+    st.approx_kl = ur.approx_kl;
+    st.old_approx_kl = ur.old_approx_kl;
+    st.clip_fraction = ur.clip_fraction;
+    st.grad_norm = ur.grad_norm;
     st.std_mean = 0.0;
     for (int k = 0; k < act_dim; ++k) st.std_mean += std::exp(policy.log_std()[k]) / act_dim;
     const double dt = seconds_since(t_update);

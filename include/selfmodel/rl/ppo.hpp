@@ -138,6 +138,43 @@ struct PpoLossWorkspace {
 PpoLossTerms ppo_loss(const GaussianPolicy& policy, const PpoBatch& batch,
                       const PpoOptions& options, PpoLossWorkspace& ws, PpoGradients* grads);
 
+struct RolloutBuffer;
+
+/// Adam state of actor, critic and log σ (one optimiser over all of them is equivalent: Adam
+/// is per-parameter), with options' lr and adam_eps.
+struct PpoOptimizer {
+  PpoOptimizer(const GaussianPolicy& policy, const PpoOptions& options);
+  /// Sets the learning rate of all three.
+  void set_lr(double lr);
+  Adam<double> actor, critic, log_std;
+};
+
+/// Scratch of ppo_update (minibatch, loss workspace, gradients, permutation).
+struct PpoUpdateScratch {
+  PpoBatch batch;
+  PpoLossWorkspace loss;
+  PpoGradients grads;
+  std::vector<Eigen::Index> perm;
+};
+
+/// What ppo_update did.
+struct PpoUpdateResult {
+  PpoLossTerms last;              ///< loss terms of the last minibatch
+  double approx_kl = 0, old_approx_kl = 0, clip_fraction = 0;  ///< means over minibatches run
+  double grad_norm = 0;           ///< mean pre-clip global gradient norm
+  int epochs_run = 0;             ///< epochs completed
+  int minibatches = 0;            ///< minibatch steps taken
+  bool non_finite = false;        ///< stopped at a non-finite loss/gradient (that step skipped)
+};
+
+/// The optimisation half of one PPO update: `options.epochs` passes over the buffer's
+/// buf.size() samples (advantages and returns already computed by buf.finish), each split into
+/// min(num_minibatches, size) shuffled minibatches of near-equal size (permutations drawn from
+/// `rng`); per minibatch: ppo_loss, global gradient-norm clip, Adam step. Stops the epochs
+/// early when options.target_kl is set and the last minibatch's approx KL exceeds it.
+PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
+                           PpoOptimizer& optimizer, Rng& rng, PpoUpdateScratch& scratch);
+
 /// Diagnostics of one update (one rollout + its epochs).
 struct PpoUpdateStats {
   int update = 0;                   ///< 1-based update index
