@@ -1,5 +1,7 @@
 #include "selfmodel/nn/mlp.hpp"
 
+#include <type_traits>
+
 #include <Eigen/QR>
 #include <cmath>
 #include <limits>
@@ -230,7 +232,16 @@ void apply_activation(Activation act, const Scalar* z, Scalar* a, Index n) {
     case Activation::kIdentity:
       if (a != z) A = Z;
       break;
-    case Activation::kTanh: A = Z.tanh(); break;  // Eigen's vectorised tanh
+    case Activation::kTanh:
+      if constexpr (std::is_same_v<Scalar, double>) {
+        // Eigen 3.4 vectorises tanh for float only; libm's scalar tanh took ~60 % of a PPO
+        // update. 1 − 2/(e^{2z} + 1) uses Eigen's vectorised double exp; absolute error
+        // ~1e-16, exactly ±1 in the tails (e^{2z} = inf → 1, 0 → −1).
+        A = Scalar(1) - Scalar(2) / ((Scalar(2) * Z).exp() + Scalar(1));
+      } else {
+        A = Z.tanh();  // Eigen's vectorised float tanh
+      }
+      break;
     case Activation::kRelu: A = Z.max(Scalar(0)); break;
     case Activation::kSilu: A = Z / (Scalar(1) + (-Z).exp()); break;  // exp(-z)=inf → 0, not NaN
   }
