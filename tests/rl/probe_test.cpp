@@ -163,5 +163,42 @@ TEST(PolicyInit, MatchesCleanRl) {
   EXPECT_EQ(p.actor().bias(0), Eigen::VectorXd::Zero(64));
 }
 
+// Rewards NaN from the start: the first loss is non-finite, training stops cleanly and the
+// policy is the untouched initial one.
+class NanRewardEnv : public test::ConstantRewardEnv {
+ public:
+  using ConstantRewardEnv::ConstantRewardEnv;
+  void step(const Eigen::Ref<const Eigen::MatrixXd>& a, VecStep& out) override {
+    ConstantRewardEnv::step(a, out);
+    out.reward.setConstant(NAN);
+  }
+};
+
+TEST(PpoStop, NonFiniteLossStopsCleanly) {
+  NanRewardEnv env(4);
+  PpoOptions o = probe_options(4096);
+  o.normalize_reward = false;
+  PpoResult r = train_ppo(env, o, 8);
+  EXPECT_EQ(r.summary.stop_reason, PpoStopReason::kNonFiniteLoss);
+  EXPECT_EQ(r.summary.updates, 1);
+  EXPECT_TRUE(r.policy.actor().params().allFinite());
+  EXPECT_TRUE(r.policy.critic().params().allFinite());
+}
+
+TEST(PpoStop, CallbackCancels) {
+  test::ConstantRewardEnv env(4);
+  PpoCallbacks cb;
+  int calls = 0;
+  std::int64_t last_done = 0;
+  cb.on_update = [&](const PpoUpdateStats& s) { return ++calls < 2 && s.update == calls; };
+  cb.progress = [&](const ProgressEvent& e) { last_done = e.done; };
+  PpoResult r = train_ppo(env, probe_options(4096), 9, cb);
+  EXPECT_EQ(r.summary.stop_reason, PpoStopReason::kCancelled);
+  EXPECT_EQ(r.summary.updates, 2);
+  EXPECT_EQ(r.summary.env_steps, 2 * 4 * 32);
+  EXPECT_EQ(last_done, 2 * 4 * 32);
+  EXPECT_EQ(r.history.size(), 2u);
+}
+
 }  // namespace
 }  // namespace selfmodel

@@ -240,7 +240,8 @@ struct PpoResult {
 /// ceil(total_steps / (num_steps · N)) updates. All randomness (initial weights, action noise,
 /// minibatch order) comes from Rng(seed).derive("ppo"); the env is reset with `seed`. Same seed,
 /// options and env → bit-identical policy. If `initial` is non-null, training continues from a
-/// copy of it (its normaliser resumes updating) instead of a fresh initialisation.
+/// copy of it (its normaliser resumes updating; the Adam state starts fresh) instead of a
+/// fresh initialisation.
 PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
                     const PpoCallbacks& callbacks = {}, const GaussianPolicy* initial = nullptr);
 
