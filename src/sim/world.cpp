@@ -46,7 +46,7 @@ struct OverlapFilter : public btOverlapFilterCallback {
 btVector3 bv(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]); }
 btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1], q[2], q[3]); }
 
-constexpr double kBlowUp = 1e8;
+constexpr double kBlowUp = 1e8;  // any state magnitude beyond this is treated as a blow-up
 constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) is no limit
 
 // Joint limit as in the bullet3 snapshot PyBullet's reference runs came from: both rows (lower and
@@ -144,7 +144,7 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
       }
     }
   }
-};  // any state magnitude beyond this is treated as a blow-up
+};
 
 // The order in which btMultiBodyDynamicsWorld hands k multibody constraints of one island to
 // the solver: it quicksorts them by island id with btAlignedObjectArray::quickSort, which is
