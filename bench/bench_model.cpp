@@ -69,6 +69,19 @@ void BM_Predict(benchmark::State& state, PredictMode mode, int k) {
   state.SetItemsProcessed(state.iterations() * b);  // imagined environment steps
 }
 
+// The bare network pass of one member on the same batch: what predict() adds is the difference.
+void BM_MemberForwardOnly(benchmark::State& state) {
+  const Mlp<float>& net = ant_size_model(1).member(0);
+  const int b = static_cast<int>(state.range(0));
+  Eigen::MatrixXf x = Eigen::MatrixXf::Random(kState + kAction, b);
+  MlpWorkspace<float> ws(net.spec(), b);
+  for (auto _ : state) {
+    auto y = net.forward(x, ws);
+    benchmark::DoNotOptimize(y.data());
+  }
+  state.SetItemsProcessed(state.iterations() * b);
+}
+
 void BM_Fit1000Ant(benchmark::State& state) {
   static const Dataset data = [] {
     CollectOptions c;
@@ -88,6 +101,7 @@ void BM_Fit1000Ant(benchmark::State& state) {
 BENCHMARK_CAPTURE(BM_Predict, member_K1, PredictMode::kMember, 1)->Arg(64)->Arg(256)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Predict, random_member_K5, PredictMode::kRandomMember, 5)->Arg(64)->Arg(256)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Predict, mean_K5, PredictMode::kMean, 5)->Arg(64)->UseRealTime();
+BENCHMARK(BM_MemberForwardOnly)->Arg(64)->UseRealTime();
 BENCHMARK(BM_Fit1000Ant)->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 BENCHMARK_MAIN();
