@@ -1,11 +1,17 @@
 // selfmodel-train-policy: trains a PPO policy on a robot and task and writes a run directory
 // (config.yaml, run.json, ppo.csv per update, learning_curve.svg, policy.smpol, summary.json).
+// With --env model PPO trains inside a self-model (loaded with --model or fitted on --data and
+// saved as model.smself), and the policy is evaluated in the imagined and in the real env.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "app_common.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -15,10 +21,17 @@ namespace {
 struct EnvSection {
   std::string kind = "real";
   selfmodel::BulletEnvOptions bullet;
+  std::string data;        // kind model: the random-motion dataset (start states, clip box)
+  std::string model_file;  // kind model: a self-model file; empty = fit one on `data`
+  selfmodel::ModelEnvOptions model;
   template <class V>
   void visit(V& v) {
-    v("kind", kind, "real: the Bullet robot (model: the learned self-model, with the Dyna issue)");
+    v("kind", kind, "real: the Bullet robot; model: the learned self-model (Dyna)");
     bullet.visit(v);
+    v("data", data, "kind model: dataset of the self-model (episode starts and clip box)");
+    v("model_file", model_file, "kind model: self-model file (empty: fit one on `data` first)");
+    v.section("model", model,
+              "kind model: the imagined env (its num_envs is replaced by env.num_envs)");
   }
 };
 
@@ -28,6 +41,8 @@ struct TrainPolicyConfig {
   EnvSection env;
   selfmodel::TaskOptions task;
   selfmodel::PpoOptions ppo;
+  selfmodel::SelfModelOptions model;  // env.kind model without env.model_file: the fit
+  int eval_episodes = 10;             // env.kind model: real and imagined evaluation episodes
   template <class V>
   void visit(V& v) {
     v("seed", seed, "root random seed");
@@ -35,6 +50,9 @@ struct TrainPolicyConfig {
     v.section("env", env, "training environment");
     v.section("task", task, "reward and termination");
     v.section("ppo", ppo, "PPO (CleanRL ppo_continuous_action defaults)");
+    v.section("model", model, "env.kind model without a model file: the self-model fit");
+    v("eval_episodes", eval_episodes,
+      "env.kind model: episodes of the final real and imagined evaluations", selfmodel::Range::at_least(1));
   }
 };
 
@@ -45,10 +63,14 @@ int main(int argc, char** argv) {
   app::App app("selfmodel-train-policy",
                "Trains a PPO policy (Gaussian actor, value critic, CleanRL defaults) on a robot and "
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
-  std::string env_kind, robot, task;
+  std::string env_kind, robot, task, model_path, data_path;
   std::int64_t steps = 0, budget = 0;
   int num_envs = 0, threads = 0;
-  app.cli().add_option("--env", env_kind, "real (Bullet) | model (comes with the Dyna issue)");
+  app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
+  app.cli().add_option("--model", model_path, "--env model: self-model file (env.model_file)");
+  app.cli().add_option("--data", data_path,
+                       "--env model: dataset for start states and clip box; fits a model on it "
+                       "when --model is not given (env.data)");
   app.cli().add_option("--robot", robot, "robot name (hopper, ant, ...) or .yaml/.urdf path");
   app.cli().add_option("--task", task, "walk | jump | pybullet");
   app.cli().add_option("--steps", steps, "environment steps in total (ppo.total_steps)");
@@ -63,6 +85,8 @@ int main(int argc, char** argv) {
     if (!env_kind.empty()) config.set("env.kind=" + env_kind);
     if (!robot.empty()) config.set("robot=" + robot);
     if (!task.empty()) config.set("task.name=" + task);
+    if (!model_path.empty()) config.set("env.model_file=" + model_path);
+    if (!data_path.empty()) config.set("env.data=" + data_path);
     if (steps != 0) config.set("ppo.total_steps=" + std::to_string(steps));
     if (num_envs != 0) config.set("env.num_envs=" + std::to_string(num_envs));
     if (threads != 0) config.set("env.threads=" + std::to_string(threads));
@@ -77,13 +101,19 @@ int main(int argc, char** argv) {
     if (config.has("task.name") && config.scalar("task.name") == "pybullet" && !config.has("env.state.kind"))
       config.set("env.state.kind=pybullet");
     load_options(config, "", cfg);
-    if (cfg.env.kind == "model")
-      throw ConfigError("--env model: training inside the learned self-model comes with the Dyna "
-                        "issue; use --env real for now");
-    if (cfg.env.kind != "real")
-      throw ConfigError("env.kind: expected 'real' (or 'model', not yet available), found '" + cfg.env.kind + "'");
+    const bool imagined = cfg.env.kind == "model";
+    if (!imagined && cfg.env.kind != "real")
+      throw ConfigError("env.kind: expected 'real' or 'model', found '" + cfg.env.kind + "'");
     cfg.env.bullet.validate();
     cfg.ppo.validate();
+    if (imagined) {
+      if (cfg.env.data.empty())
+        throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
+                          "and clip box), and optionally --model M");
+      cfg.env.model.num_envs = cfg.env.bullet.num_envs;
+      cfg.env.model.validate();
+      if (cfg.env.model_file.empty()) cfg.model.validate();
+    }
 
     const RunDir run = a.create_run_dir();
     run.write_config(to_yaml(cfg));
@@ -91,8 +121,38 @@ int main(int argc, char** argv) {
     auto model = load_robot(cfg.robot);
     const StateLayout layout(*model, cfg.env.bullet.state);
     auto task_obj = make_task(*model, layout, cfg.env.bullet.physics.control_dt, cfg.task);
-    BulletVecEnv env(model, cfg.env.bullet, task_obj);
-    log_info("training PPO on '" + model->name() + "' / " + task_obj->name() + " for " +
+
+    std::shared_ptr<const SelfModel> self_model;
+    std::unique_ptr<VecEnv> env_ptr;
+    if (imagined) {
+      const Dataset data = load_dataset(cfg.env.data);
+      std::int64_t transitions = cfg.model.transitions;
+      if (!cfg.env.model_file.empty()) {
+        self_model = std::make_shared<const SelfModel>(load_self_model(cfg.env.model_file, &layout));
+        // The start states and clip box come from the model's own |D| when it recorded one.
+        const nlohmann::json& info = self_model->info();
+        if (info.contains("fit") && info["fit"].contains("transitions"))
+          transitions = info["fit"]["transitions"].get<std::int64_t>();
+      } else {
+        if (data.layout_signature != layout.signature())
+          throw ConfigError("dataset '" + cfg.env.data + "' has state layout '" +
+                            data.layout_signature + "', the robot and env.state give '" +
+                            layout.signature() + "'");
+        log_info("fitting a self-model on " + cfg.env.data + " (" +
+                 std::to_string(data.num_transitions()) + " transitions)");
+        FitSummary fit;
+        SelfModel m = fit_self_model(data, cfg.model, cfg.seed, a.progress(), &fit);
+        m.info()["fit"] = fit.to_json();
+        save_self_model(run.file("model.smself"), m);
+        self_model = std::make_shared<const SelfModel>(std::move(m));
+      }
+      env_ptr = std::make_unique<ModelVecEnv>(self_model, task_obj, data, cfg.env.model, transitions);
+    } else {
+      env_ptr = std::make_unique<BulletVecEnv>(model, cfg.env.bullet, task_obj);
+    }
+    VecEnv& env = *env_ptr;
+    log_info("training PPO " + std::string(imagined ? "inside the self-model of '" : "on '") +
+             model->name() + "' / " + task_obj->name() + " for " +
              std::to_string(cfg.ppo.total_steps) + " steps (" + std::to_string(env.num_envs()) +
              " envs, obs " + std::to_string(env.obs_dim()) + ", actions " + std::to_string(env.action_dim()) + ")");
 
@@ -117,6 +177,7 @@ int main(int argc, char** argv) {
     meta["layout_signature"] = layout.signature();
     meta["env_steps"] = res.summary.env_steps;
     meta["seed"] = cfg.seed;
+    meta["trained_in"] = cfg.env.kind;
     save_policy(run.file("policy.smpol"), res.policy);
 
     SvgSeries curve{"training episodes (mean per update)", {}, {}, "", false};
@@ -134,6 +195,22 @@ int main(int argc, char** argv) {
     summary["robot"] = model->name();
     summary["task"] = task_obj->name();
     summary["policy"] = "policy.smpol";
+    summary["env"] = cfg.env.kind;
+    if (imagined) {
+      // The same policy in the imagined and in the real env: their gap is the model-exploitation
+      // signal.
+      const PolicyEvaluation in_model = evaluate_policy(env, res.policy, cfg.eval_episodes, cfg.seed);
+      BulletEnvOptions real_options = cfg.env.bullet;
+      real_options.num_envs = std::min(cfg.env.bullet.num_envs, cfg.eval_episodes);
+      BulletVecEnv real(model, real_options, task_obj);
+      const PolicyEvaluation in_real = evaluate_policy(real, res.policy, cfg.eval_episodes, cfg.seed);
+      summary["imagined_eval"] = in_model.to_json();
+      summary["real_eval"] = in_real.to_json();
+      summary["imagined_minus_real"] = in_model.ci.estimate - in_real.ci.estimate;
+      if (cfg.env.model_file.empty()) summary["model"] = "model.smself";
+      std::cout << "imagined return " << in_model.ci.estimate << ", real return " << in_real.ci.estimate
+                << " (" << cfg.eval_episodes << " episodes each)\n";
+    }
     run.write_summary(summary);
     std::cout << "wrote " << run.path().string() << ": " << res.summary.message
               << "; mean return of the last episodes " << res.summary.final_return << "\n";

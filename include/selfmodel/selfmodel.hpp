@@ -29,6 +29,7 @@
 #include "selfmodel/model/dataset.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/self_model.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/rl/gaussian_policy.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 #include "selfmodel/rl/ppo.hpp"

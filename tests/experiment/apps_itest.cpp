@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "selfmodel/core/npy.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/model/dataset.hpp"
@@ -114,4 +116,40 @@ TEST(ReplayApp, BadActionFilesAreRejectedWithFileAndLine) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(":2:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "t.csv"));
+}
+
+TEST(TrainPolicyApp, ModelEnvFitsTrainsInTheModelAndEvaluatesInTheRealEnv) {
+  const fs::path d = scratch_dir("train_policy_model_app");
+  const fs::path data = d / "hopper.npz", run = d / "run", run2 = d / "run_jump";
+  fs::remove(data);
+  fs::remove_all(run);
+  fs::remove_all(run2);
+  auto r = run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 1 --quiet --out " + q(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  // --data alone: fit a small model first, keep it in the run directory.
+  r = run_app_binary("selfmodel-train-policy",
+                     "--env model --robot hopper --task walk --data " + q(data) +
+                         " --steps 2048 --seed 1 --quiet --set model.hidden=[32] --set model.ensemble=2"
+                         " --set model.max_epochs=3 --set eval_episodes=3 --out " + q(run));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"model.smself", "policy.smpol", "ppo.csv", "summary.json", "config.yaml"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+  std::ifstream in(run / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["env"], "model");
+  EXPECT_EQ(s["real_eval"]["episodes"], 3);
+  EXPECT_EQ(s["imagined_eval"]["episodes"], 3);
+  EXPECT_TRUE(s.contains("imagined_minus_real"));
+  // The same model trains another task with no new data.
+  r = run_app_binary("selfmodel-train-policy",
+                     "--env model --robot hopper --task jump --data " + q(data) + " --model " +
+                         q(run / "model.smself") +
+                         " --steps 2048 --seed 1 --quiet --set eval_episodes=2 --out " + q(run2));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(run2 / "model.smself"));
+  // --env model without --data is a one-line config error.
+  r = run_app_binary("selfmodel-train-policy", "--env model --robot hopper --steps 2048 --quiet --out " +
+                                                   q(d / "run_bad"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--data"), std::string::npos) << r.err;
 }

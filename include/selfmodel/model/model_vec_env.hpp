@@ -1,0 +1,144 @@
+#pragma once
+/// @file
+/// The self-model as a VecEnv (docs/dyna.md; DESIGN.md "the self-model is just another
+/// environment"): imagined episodes start from real start states, every step predicts the next
+/// state of the whole batch with the ensemble and scores it with the same Task object as the real
+/// env, from the predicted states (RealInfo is absent: TaskInput::real == nullptr).
+///
+/// Guards against model exploitation: predicted states are clipped to the training data's range
+/// plus a margin, a non-finite prediction ends the episode (numerical failure, never propagated),
+/// each environment uses a random ensemble member per step by default, and an optional penalty
+/// on ensemble disagreement lowers the reward where the members disagree.
+///
+/// Channels the state does not hold are the task's business: JumpTask integrates the height
+/// from the predicted v_z (h += v_z · dt) when the layout has no "z" channel.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "selfmodel/core/config.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/env/task.hpp"
+#include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/model/dataset.hpp"
+#include "selfmodel/model/self_model.hpp"
+
+namespace selfmodel {
+
+/// Which ensemble member predicts an imagined step.
+enum class MemberMode {
+  kRandom,  ///< a member drawn uniformly per environment per step (TS1 sampling; default)
+  kMean,    ///< the ensemble mean
+  kFixed,   ///< always member ModelEnvOptions::member
+};
+
+/// YAML names of MemberMode values ("random", "mean", "fixed").
+inline const EnumNames<MemberMode>& enum_names(MemberMode) {
+  static const EnumNames<MemberMode> names{
+      {MemberMode::kRandom, "random"}, {MemberMode::kMean, "mean"}, {MemberMode::kFixed, "fixed"}};
+  return names;
+}
+
+/// Options of ModelVecEnv (config section `model_env`).
+struct ModelEnvOptions {
+  int num_envs = 1;                             ///< imagined environments stepped together
+  MemberMode member_mode = MemberMode::kRandom;  ///< how the ensemble predicts a step
+  int member = 0;                               ///< the member used by MemberMode::kFixed
+  bool clip_states = true;  ///< clip predicted states to the data range ± clip_margin · range
+  /// Margin of the clip box, as a fraction of each value's data range (max − min).
+  double clip_margin = 0.1;
+  /// reward −= disagreement_penalty · mean over state values of the ensemble standard deviation
+  /// of the predicted next state (physical units, as SelfModel::predict_with_spread). 0 = off.
+  double disagreement_penalty = 0.0;
+  /// Throws ConfigError naming the bad field.
+  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("num_envs", num_envs, "imagined environments stepped together", Range::at_least(1));
+    v("member_mode", member_mode,
+      "random: a random ensemble member per env per step; mean: ensemble mean; fixed: `member`");
+    v("member", member, "ensemble member used by member_mode fixed", Range::at_least(0));
+    v("clip_states", clip_states, "clip predicted states to the data range plus a margin");
+    v("clip_margin", clip_margin, "clip margin as a fraction of each value's data range",
+      Range::non_negative());
+    v("disagreement_penalty", disagreement_penalty,
+      "reward -= coef * mean ensemble std of the prediction (0 = off)", Range::non_negative());
+  }
+};
+
+/// Where imagined episodes start and the box predicted states are clipped to.
+struct ModelEnvData {
+  Eigen::MatrixXd start_states;  ///< (S × M) real start states, one drawn per episode
+  Eigen::VectorXd state_min;     ///< (S) per-value minimum of the training data
+  Eigen::VectorXd state_max;     ///< (S) per-value maximum of the training data
+  /// Throws ConfigError if the shapes disagree, M = 0, a value is non-finite or min > max.
+  void validate(int state_dim) const;
+};
+
+/// The episode start states (states.col(episode_begin[e]) for every episode) and the per-value
+/// [min, max] over states and next_states of the first `transitions` transitions of `data`
+/// (0 = all; pass the model's |D| so that no unseen real data enter). ConfigError if empty.
+ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions = 0);
+
+/// N imagined environments of one self-model and task.
+class ModelVecEnv : public VecEnv {
+ public:
+  /// `task` must be built for the model's state layout (same signature) and must not need
+  /// RealInfo; `data` gives the start states and clip box (see model_env_data). ConfigError on a
+  /// null pointer, layout or shape mismatch, a control_dt mismatch, a bad member or bad options.
+  /// All buffers are allocated here: step() does not allocate.
+  ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr<const Task> task,
+              ModelEnvData data, const ModelEnvOptions& options);
+  /// As above with model_env_data(data, transitions); ConfigError if the dataset's layout
+  /// signature is not the model's.
+  ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr<const Task> task,
+              const Dataset& data, const ModelEnvOptions& options, std::int64_t transitions = 0);
+
+  int num_envs() const override { return options_.num_envs; }
+  int obs_dim() const override { return model_->state_dim(); }
+  int action_dim() const override { return model_->action_dim(); }
+  const StateLayout& layout() const override { return task_->layout(); }
+  /// The model's control time step (s), equal to the task's.
+  double control_dt() const override { return model_->control_dt(); }
+  /// Resets every environment: environment i draws its start state uniformly from the start
+  /// states with Rng(seed).derive("env").derive(i); the random member draws come from
+  /// Rng(seed).derive("model_env").derive("member"). obs: (S × N).
+  void reset(std::uint64_t seed, Eigen::Ref<Eigen::MatrixXd> obs) override;
+  /// Clips actions (A × N) to [−1, 1], predicts the next states of the batch in one predict call
+  /// (a second, predict_with_spread, when the disagreement penalty is on), clips them to the box,
+  /// ends episodes whose prediction is non-finite (numerical_failure; obs stays the last finite
+  /// state), scores the rest with the task (real = nullptr), truncates at
+  /// task.max_episode_steps() and resets ended environments (VecStep semantics). ConfigError on
+  /// a shape mismatch or if reset() was never called.
+  void step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep& out) override;
+
+  /// The lower and upper clip bounds (S); ±infinity when clip_states is off.
+  const Eigen::VectorXd& clip_low() const { return lo_; }
+  const Eigen::VectorXd& clip_high() const { return hi_; }
+  /// Total imagined steps since construction (over all environments).
+  std::int64_t total_steps() const { return total_steps_; }
+
+ private:
+  void reset_one(int i, Eigen::Ref<Eigen::VectorXd> out);
+
+  std::shared_ptr<const SelfModel> model_;
+  std::shared_ptr<const Task> task_;
+  ModelEnvData data_;
+  ModelEnvOptions options_;
+  Eigen::VectorXd lo_, hi_;
+  PredictWorkspace ws_;
+  Eigen::MatrixXd obs_;     // current state of every env (S × N)
+  Eigen::MatrixXd act_;     // clipped actions (A × N)
+  Eigen::MatrixXd mean_;    // ensemble mean (S × N), penalty only
+  Eigen::MatrixXd spread_;  // ensemble std (S × N), penalty only
+  std::vector<TaskMemory> memory_;
+  std::vector<Rng> rngs_;
+  Rng member_rng_{0};
+  std::vector<double> returns_;
+  std::vector<int> lengths_;
+  bool was_reset_ = false;
+  std::int64_t total_steps_ = 0;
+};
+
+}  // namespace selfmodel
