@@ -1,7 +1,9 @@
 #include "selfmodel/core/binary_io.hpp"
 
+#include <cstdio>
 #include <cstring>
 
+#include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/error.hpp"
 
 namespace selfmodel {
@@ -135,6 +137,49 @@ std::string_view BinaryReader::view(std::size_t size, const char* what) {
 void BinaryReader::expect_end() const {
   if (remaining() != 0)
     fail(std::to_string(remaining()) + " unexpected trailing bytes");
+}
+
+std::string seal_envelope(std::string_view magic, std::uint32_t version, std::string_view payload) {
+  if (magic.size() != 8) throw std::invalid_argument("seal_envelope: magic must be 8 bytes");
+  BinaryWriter w;
+  w.bytes(magic.data(), magic.size());
+  w.u32(version);
+  w.u64(payload.size());
+  w.bytes(payload.data(), payload.size());
+  w.u32(crc32(payload));
+  return w.take();
+}
+
+std::string_view open_envelope(std::string_view bytes, const std::string& source,
+                               std::string_view magic, std::uint32_t version,
+                               const std::string& kind) {
+  if (magic.size() != 8) throw std::invalid_argument("open_envelope: magic must be 8 bytes");
+  BinaryReader head(bytes, source);
+  if (bytes.size() < magic.size() || bytes.substr(0, magic.size()) != magic)
+    head.fail("not a selfmodel " + kind + " file (bad magic)");
+  if (bytes.size() < magic.size() + 4 + 8 + 4)
+    head.fail("truncated " + kind + " file (" + std::to_string(bytes.size()) +
+              " bytes, too short for the 24-byte envelope)");
+  head.view(magic.size(), "magic");
+  const std::uint32_t found = head.u32("format version");
+  if (found != version)
+    head.fail("unsupported " + kind + " format version " + std::to_string(found) + " (expected " +
+              std::to_string(version) + ")");
+  const std::uint64_t len = head.u64("payload length");
+  if (len > head.remaining() || head.remaining() - len != 4)
+    head.fail("truncated or padded " + kind + " file: header announces a " + std::to_string(len) +
+              "-byte payload plus a 4-byte CRC, found " + std::to_string(head.remaining()) +
+              " bytes");
+  const std::string_view payload = head.view(static_cast<std::size_t>(len), "payload");
+  const std::uint32_t stored = head.u32("CRC-32");
+  const std::uint32_t actual = crc32(payload);
+  if (stored != actual) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "checksum mismatch: stored CRC-32 %08x, computed %08x",
+                  static_cast<unsigned>(stored), static_cast<unsigned>(actual));
+    head.fail(std::string(buf) + " (corrupt " + kind + " file)");
+  }
+  return payload;
 }
 
 }  // namespace selfmodel

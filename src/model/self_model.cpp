@@ -4,12 +4,10 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numeric>
 
 #include "selfmodel/core/binary_io.hpp"
-#include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -450,7 +448,6 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'M', 'S', 'E', 'L', 'F', '\r', '\n'};
 constexpr std::uint32_t kVersion = 1;
-constexpr std::size_t kHeaderSize = 8 + 4 + 8;
 
 }  // namespace
 
@@ -470,38 +467,12 @@ std::string SelfModel::serialize() const {
   target_norm_.write(p);
   p.u32(static_cast<std::uint32_t>(members_.size()));
   for (const Mlp<float>& m : members_) p.str(serialize_mlp(m));
-  BinaryWriter w;
-  w.bytes(kMagic, sizeof kMagic);
-  w.u32(kVersion);
-  w.u64(p.size());
-  w.bytes(p.data().data(), p.size());
-  w.u32(crc32(p.data()));
-  return w.take();
+  return seal_envelope(std::string_view(kMagic, sizeof kMagic), kVersion, p.data());
 }
 
 SelfModel SelfModel::deserialize(std::string_view bytes, const std::string& source) {
-  if (bytes.size() < kHeaderSize + 4)
-    throw FormatError(source + ": not a self-model file (" + std::to_string(bytes.size()) +
-                      " bytes, too short)");
-  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    throw FormatError(source + ": not a self-model file (bad magic; expected a file written by "
-                               "selfmodel-train-model)");
-  BinaryReader h(bytes, source);
-  h.view(sizeof kMagic, "magic");
-  const std::uint32_t version = h.u32("format version");
-  if (version != kVersion)
-    throw FormatError(source + ": unsupported self-model format version " +
-                      std::to_string(version) + " (this build reads " +
-                      std::to_string(kVersion) + ")");
-  const std::uint64_t len = h.u64("payload length");
-  if (len != bytes.size() - kHeaderSize - 4)
-    throw FormatError(source + ": truncated or padded self-model file (payload length " +
-                      std::to_string(len) + ", file has room for " +
-                      std::to_string(bytes.size() - kHeaderSize - 4) + ")");
-  const std::string_view payload = h.view(static_cast<std::size_t>(len), "payload");
-  const std::uint32_t crc = h.u32("checksum");
-  if (crc != crc32(payload))
-    throw FormatError(source + ": corrupt self-model file (CRC-32 mismatch)");
+  const std::string_view payload =
+      open_envelope(bytes, source, std::string_view(kMagic, sizeof kMagic), kVersion, "self-model");
 
   BinaryReader r(payload, source);
   SelfModel m;

@@ -1,10 +1,7 @@
 #include "selfmodel/nn/serialize.hpp"
 
-#include <cstdio>
-#include <cstring>
 
 #include "selfmodel/core/binary_io.hpp"
-#include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 
@@ -67,42 +64,14 @@ std::string serialize_mlp(const Mlp<Scalar>& mlp, const RunningMeanStd* normaliz
   payload.u8(normalizer ? 1 : 0);
   if (normalizer) normalizer->write(payload);
 
-  BinaryWriter out;
-  out.bytes(kMagic, sizeof kMagic);
-  out.u32(kMlpFormatVersion);
-  out.u64(payload.size());
-  out.bytes(payload.data().data(), payload.size());
-  out.u32(crc32(payload.data()));
-  return out.take();
+  return seal_envelope(std::string_view(kMagic, sizeof kMagic), kMlpFormatVersion, payload.data());
 }
 
 template <typename Scalar>
 Mlp<Scalar> deserialize_mlp(std::string_view bytes, const std::string& source,
                             std::optional<RunningMeanStd>* normalizer, const MlpSpec* expected) {
-  BinaryReader head(bytes, source);
-  char magic[8];
-  head.bytes(magic, sizeof magic, "magic");
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    head.fail("not a selfmodel MLP file: expected magic \"SMMLP\\r\\n\\x1a\", found other bytes");
-  const std::uint32_t version = head.u32("format version");
-  if (version != kMlpFormatVersion)
-    head.fail("unsupported MLP format version " + std::to_string(version) + " (expected " +
-              std::to_string(kMlpFormatVersion) + ")");
-  const std::uint64_t len = head.u64("payload length");
-  if (len > head.remaining() || head.remaining() - len < 4)
-    head.fail("truncated: header announces a " + std::to_string(len) +
-              "-byte payload plus 4-byte CRC, found " + std::to_string(head.remaining()) +
-              " bytes");
-  const std::string_view body = head.view(static_cast<std::size_t>(len), "payload");
-  const std::uint32_t stored = head.u32("CRC-32");
-  head.expect_end();
-  const std::uint32_t actual = crc32(body);
-  if (stored != actual) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "checksum mismatch: stored CRC-32 %08x, computed %08x",
-                  static_cast<unsigned>(stored), static_cast<unsigned>(actual));
-    head.fail(std::string(buf) + " (file corrupt)");
-  }
+  const std::string_view body = open_envelope(bytes, source, std::string_view(kMagic, sizeof kMagic),
+                                               kMlpFormatVersion, "MLP");
 
   BinaryReader r(body, source + " (payload)");
   const std::uint8_t dtype = r.u8("dtype");

@@ -1,10 +1,8 @@
 #include "selfmodel/rl/gaussian_policy.hpp"
 
 #include <cmath>
-#include <cstring>
 
 #include "selfmodel/core/binary_io.hpp"
-#include "selfmodel/core/checksum.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -135,32 +133,12 @@ std::string GaussianPolicy::serialize() const {
   p.f64_array(log_std_.data(), static_cast<std::size_t>(log_std_.size()));
   normalizer_.write(p);
   p.str(metadata_.dump());
-  const std::string payload = p.take();
-  BinaryWriter w;
-  w.bytes(kMagic, sizeof kMagic);
-  w.u32(kPolicyFormatVersion);
-  w.u64(payload.size());
-  w.bytes(payload.data(), payload.size());
-  w.u32(crc32(payload));
-  return w.take();
+  return seal_envelope(std::string_view(kMagic, sizeof kMagic), kPolicyFormatVersion, p.data());
 }
 
 GaussianPolicy GaussianPolicy::deserialize(std::string_view bytes, const std::string& source) {
-  BinaryReader r(bytes, source);
-  char magic[8];
-  r.bytes(magic, sizeof magic, "policy file magic");
-  if (std::memcmp(magic, kMagic, sizeof magic) != 0)
-    r.fail("expected a selfmodel policy file (magic \"SMPOL\"), found other data");
-  const std::uint32_t version = r.u32("format version");
-  if (version != kPolicyFormatVersion)
-    r.fail("unsupported policy format version " + std::to_string(version) + " (expected " +
-           std::to_string(kPolicyFormatVersion) + ")");
-  const std::uint64_t len = r.u64("payload length");
-  if (len > r.remaining()) r.fail("truncated policy file: payload of " + std::to_string(len) + " bytes announced");
-  const std::string_view payload = r.view(static_cast<std::size_t>(len), "payload");
-  const std::uint32_t crc = r.u32("CRC-32");
-  if (crc != crc32(payload)) r.fail("CRC-32 mismatch: the policy file is corrupt");
-  r.expect_end();
+  const std::string_view payload = open_envelope(
+      bytes, source, std::string_view(kMagic, sizeof kMagic), kPolicyFormatVersion, "policy");
 
   BinaryReader pr(payload, source);
   GaussianPolicy pol;

@@ -86,4 +86,17 @@ class BinaryReader {
   std::string source_;
 };
 
+/// selfmodel's checksummed file envelope, shared by the MLP, policy and self-model formats:
+/// 8-byte magic, u32 format version, u64 payload length, the payload, u32 CRC-32 of the payload.
+/// `magic` must be exactly 8 bytes.
+std::string seal_envelope(std::string_view magic, std::uint32_t version, std::string_view payload);
+
+/// Checks an envelope written by seal_envelope and returns a view of its payload. Throws
+/// FormatError naming `source` and `kind` (e.g. "MLP", "policy", "self-model") for a wrong magic,
+/// an unsupported version ("version N (expected M)"), a truncated or padded file, or a checksum
+/// (CRC-32) mismatch.
+std::string_view open_envelope(std::string_view bytes, const std::string& source,
+                               std::string_view magic, std::uint32_t version,
+                               const std::string& kind);
+
 }  // namespace selfmodel
