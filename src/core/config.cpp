@@ -669,6 +669,13 @@ struct OptionLoader::Impl {
     stack.push_back(std::move(f));
   }
 
+  // A key declared twice by one visit() is a bug in the option struct; say so early.
+  static void declare(Frame& f, std::string_view key) {
+    if (std::find(f.declared.begin(), f.declared.end(), key) != f.declared.end())
+      throw ConfigError("option struct declares key '" + join_path(f.path, key) + "' twice");
+    f.declared.emplace_back(key);
+  }
+
   void check_unknown(const Frame& f) const {
     if (!f.node) return;
     for (std::size_t i = 0; i < f.used.size(); ++i)
@@ -692,7 +699,7 @@ void OptionLoader::finish() {
 
 void OptionLoader::enter_section(std::string_view key, std::string_view /*doc*/) {
   auto& f = impl_->stack.back();
-  f.declared.emplace_back(key);
+  impl_->declare(f, key);
   const Node* child = nullptr;
   if (f.node) {
     for (std::size_t i = 0; i < f.node->keys.size(); ++i)
@@ -751,7 +758,7 @@ std::vector<T> read_list(const std::string& path, const Node& n, const std::stri
 void OptionLoader::field(std::string_view key, FieldRef ref, std::string_view /*doc*/,
                          const Range& range) {
   auto& f = impl_->stack.back();
-  f.declared.emplace_back(key);
+  impl_->declare(f, key);
   const std::string path = join_path(f.path, key);
   const Node* n = nullptr;
   if (f.node) {
@@ -892,6 +899,8 @@ std::string YamlOptionWriter::str() const { return out_; }
 void YamlOptionWriter::field(std::string_view key, FieldRef ref, std::string_view doc,
                              const Range& range) {
   const std::string pad(static_cast<std::size_t>(2 * depth_), ' ');
+  if (after_section_) out_ += "\n";  // separate a field from a section just closed
+  after_section_ = false;
   comment_lines(out_, pad, doc, range_suffix(ref, range));
   out_ += pad + std::string(key) + ": " + yaml_value(ref) + "\n";
   first_at_depth_ = false;
@@ -900,6 +909,7 @@ void YamlOptionWriter::field(std::string_view key, FieldRef ref, std::string_vie
 void YamlOptionWriter::enter_section(std::string_view key, std::string_view doc) {
   const std::string pad(static_cast<std::size_t>(2 * depth_), ' ');
   if (!first_at_depth_) out_ += "\n";  // a blank line before each section reads better
+  after_section_ = false;
   comment_lines(out_, pad, doc, "");
   out_ += pad + std::string(key) + ":\n";
   ++depth_;
@@ -909,6 +919,7 @@ void YamlOptionWriter::enter_section(std::string_view key, std::string_view doc)
 void YamlOptionWriter::leave_section() {
   --depth_;
   first_at_depth_ = false;
+  after_section_ = true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -920,7 +931,12 @@ void JsonOptionWriter::field(std::string_view key, FieldRef ref, std::string_vie
   nlohmann::json v;
   switch (ref.kind) {
     case K::kDouble: v = json_double(*static_cast<double*>(ref.ptr)); break;
-    case K::kFloat: v = json_double(*static_cast<float*>(ref.ptr)); break;
+    case K::kFloat: {
+      // Via the float's shortest decimal form, so 1e-8f appears as 1e-08, not 9.99999993922529e-09.
+      const float x = *static_cast<float*>(ref.ptr);
+      v = std::isfinite(x) ? nlohmann::json(std::stod(fmt::format("{}", x))) : json_double(x);
+      break;
+    }
     case K::kInt: v = *static_cast<int*>(ref.ptr); break;
     case K::kInt64: v = *static_cast<std::int64_t*>(ref.ptr); break;
     case K::kUint64: v = *static_cast<std::uint64_t*>(ref.ptr); break;

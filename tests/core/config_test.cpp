@@ -421,3 +421,20 @@ TEST(Config, CopyIsDeep) {
   EXPECT_EQ(a.scalar("x"), "1");
   EXPECT_EQ(b.scalar("x"), "2");
 }
+
+namespace {
+struct Twice {
+  int a = 1, b = 2;
+  template <class V>
+  void visit(V& v) {
+    v("a", a, "first");
+    v("a", b, "oops");
+  }
+};
+}  // namespace
+
+TEST(Config, KeyDeclaredTwiceIsReported) {
+  Twice t;
+  EXPECT_CONTAINS(error_of([&] { load_options(Config(), "s", t); }),
+                  "option struct declares key 's.a' twice");
+}

@@ -379,6 +379,7 @@ class YamlOptionWriter final : public OptionVisitor {
   std::string out_;
   int depth_ = 0;
   bool first_at_depth_ = true;
+  bool after_section_ = false;
 };
 
 /// Emits a JSON object.
