@@ -61,6 +61,17 @@ TEST(DatasetIo, TruncatedOrCorruptFilesAreRefused) {
   EXPECT_THROW(load_dataset(dir / "flip.npz"), FormatError);
   write_atomic(dir / "text.npz", std::string("not a zip"));
   EXPECT_THROW(load_dataset(dir / "text.npz"), FormatError);
+  // Shapes that disagree with the names in meta.
+  auto z = read_npz(p);
+  z.at("actions").shape = {20, z.at("actions").shape[1]};
+  z.at("actions").data.resize(static_cast<std::size_t>(20 * z.at("actions").shape[1] * 8));
+  write_npz(dir / "shape.npz", z);
+  EXPECT_THROW(load_dataset(dir / "shape.npz"), FormatError);
+  // Episode boundaries that do not end at N.
+  z = read_npz(p);
+  z.at("episode_begin") = NpyArray::from<std::int64_t>(std::vector<std::int64_t>{0, 15, 90});
+  write_npz(dir / "eb.npz", z);
+  EXPECT_THROW(load_dataset(dir / "eb.npz"), FormatError);
   // A valid npz that is not a dataset.
   write_npz(dir / "other.npz", std::vector<std::pair<std::string, NpyArray>>{
                                    {"x", NpyArray::from<double>(std::vector<double>{1.0, 2.0})}});
@@ -87,6 +98,10 @@ TEST(DatasetIo, NonFiniteValuesAreRejectedAtLoad) {
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
   }
+  // Nor are they written.
+  Dataset bad = small_dataset();
+  bad.actions(1, 4) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(save_dataset(dir / "inf.npz", bad), FormatError);
 }
 
 TEST(DatasetIo, MismatchedShapesAndBoundariesAreRejected) {

@@ -1,18 +1,12 @@
-// Dataset subsetting, the by-episode split, and refusal of bad dataset files.
+// Dataset subsetting and the by-episode split (file refusal: dataset_io_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <limits>
 #include <set>
 
 #include "model/linear_system.hpp"
 #include "selfmodel/core/error.hpp"
-#include "selfmodel/core/io.hpp"
-#include "selfmodel/core/npy.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/model/dataset.hpp"
 #include "selfmodel/model/self_model.hpp"
@@ -23,12 +17,6 @@ namespace {
 
 Dataset sample(int episodes = 10, int length = 20) {
   return test::make_linear_dataset(test::make_linear_system(3, 2, 1), episodes, length, 2);
-}
-
-std::filesystem::path temp_file(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / "selfmodel_model_dataset_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
 }
 
 }  // namespace
@@ -93,49 +81,4 @@ TEST(Dataset, SplitForFitUsesOnlyTheFirstTransitions) {
   EXPECT_EQ(split_for_fit(d, o, 3).holdout_episodes, s.holdout_episodes);
   o.transitions = 601;
   EXPECT_THROW(split_for_fit(d, o, 3), ConfigError);
-}
-
-TEST(Dataset, NonFiniteValuesAreRefusedAtLoad) {
-  const auto path = temp_file("nan.npz");
-  save_dataset(path, sample(3, 10));
-  auto z = read_npz(path);
-  double nan = std::numeric_limits<double>::quiet_NaN();
-  std::memcpy(z.at("next_states").data.data() + 8 * 7, &nan, sizeof nan);
-  write_npz(path, z);
-  try {
-    load_dataset(path);
-    FAIL() << "a NaN in next_states was accepted";
-  } catch (const FormatError& e) {
-    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
-  }
-  Dataset bad = sample(3, 10);
-  bad.actions(1, 4) = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(save_dataset(temp_file("inf.npz"), bad), FormatError);
-}
-
-TEST(Dataset, TruncatedCorruptAndMismatchedFilesAreRefused) {
-  const auto path = temp_file("good.npz");
-  save_dataset(path, sample(3, 10));
-  const std::string bytes = read_file(path);
-  write_atomic(temp_file("trunc.npz"), bytes.substr(0, bytes.size() / 2));
-  EXPECT_THROW(load_dataset(temp_file("trunc.npz")), FormatError);
-  std::string flipped = bytes;
-  flipped[bytes.size() / 3] = static_cast<char>(flipped[bytes.size() / 3] ^ 0x5a);
-  write_atomic(temp_file("flip.npz"), flipped);
-  EXPECT_THROW(load_dataset(temp_file("flip.npz")), FormatError);
-  // Shapes that disagree with the names in meta.
-  auto z = read_npz(path);
-  z.at("actions").shape = {15, 2};
-  z.at("actions").data.resize(15 * 2 * 8);
-  write_npz(temp_file("shape.npz"), z);
-  EXPECT_THROW(load_dataset(temp_file("shape.npz")), FormatError);
-  // Episode boundaries that do not end at N.
-  z = read_npz(path);
-  const std::vector<std::int64_t> eb = {0, 10, 40};
-  z.at("episode_begin") = NpyArray::from<std::int64_t>(eb);
-  write_npz(temp_file("eb.npz"), z);
-  EXPECT_THROW(load_dataset(temp_file("eb.npz")), FormatError);
-  // Not a dataset at all.
-  write_atomic(temp_file("text.npz"), "hello");
-  EXPECT_THROW(load_dataset(temp_file("text.npz")), FormatError);
 }
