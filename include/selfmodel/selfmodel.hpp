@@ -35,5 +35,6 @@
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"

@@ -4,13 +4,17 @@
 #include <sstream>
 
 #include "selfmodel/core/io.hpp"
+#include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 
 namespace selfmodel {
 
-RealEvalResult evaluate_in_real_env(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
-                                    const TaskOptions& task, GaussianPolicy& policy,
-                                    const RealEvalOptions& options, std::uint64_t seed) {
+namespace {
+
+// Builds the env and trajectory observer, then runs `run(env, observer)`.
+template <class Run>
+RealEvalResult run_real_eval(const std::shared_ptr<const RobotModel>& robot, const BulletEnvOptions& env,
+                             const TaskOptions& task, const RealEvalOptions& options, Run run) {
   BulletEnvOptions eo = env;
   eo.num_envs = std::max(1, std::min(options.num_envs, options.episodes));
   eo.threads = options.threads;
@@ -31,8 +35,37 @@ RealEvalResult evaluate_in_real_env(std::shared_ptr<const RobotModel> robot, con
       tr.z.push_back(p[2]);
     };
   }
-  out.evaluation = evaluate_policy(venv, policy, options.episodes, seed, options.deterministic, observer);
+  out.evaluation = run(venv, observer);
   return out;
+}
+
+}  // namespace
+
+RealEvalResult evaluate_in_real_env(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
+                                    const TaskOptions& task, GaussianPolicy& policy,
+                                    const RealEvalOptions& options, std::uint64_t seed) {
+  return run_real_eval(robot, env, task, options, [&](VecEnv& venv, const EvalObserver& observer) {
+    return evaluate_policy(venv, policy, options.episodes, seed, options.deterministic, observer);
+  });
+}
+
+ActionFunction baseline_actions(Baseline baseline, std::uint64_t seed) {
+  if (baseline == Baseline::kZero)
+    return [](const Eigen::MatrixXd&, Eigen::MatrixXd& act) { act.setZero(); };
+  auto rng = std::make_shared<Rng>(Rng(seed).derive("eval/noise"));
+  return [rng](const Eigen::MatrixXd&, Eigen::MatrixXd& act) {
+    for (Eigen::Index j = 0; j < act.cols(); ++j)
+      for (Eigen::Index i = 0; i < act.rows(); ++i) act(i, j) = rng->uniform(-1.0, 1.0);
+  };
+}
+
+RealEvalResult evaluate_baseline_in_real_env(std::shared_ptr<const RobotModel> robot,
+                                             const BulletEnvOptions& env, const TaskOptions& task,
+                                             Baseline baseline, const RealEvalOptions& options,
+                                             std::uint64_t seed) {
+  return run_real_eval(robot, env, task, options, [&](VecEnv& venv, const EvalObserver& observer) {
+    return evaluate_actions(venv, baseline_actions(baseline, seed), options.episodes, seed, observer);
+  });
 }
 
 void write_trajectories_csv(const std::filesystem::path& path,

@@ -29,6 +29,9 @@ void ModelEnvOptions::validate() const {
   if (!(disagreement_penalty >= 0.0) || !std::isfinite(disagreement_penalty))
     throw ConfigError("model_env.disagreement_penalty: expected a finite number >= 0, found " +
                       std::to_string(disagreement_penalty));
+  if (rollout_length < 0)
+    throw ConfigError("model_env.rollout_length: expected an integer >= 0 (0 = the task's "
+                      "episode length), found " + std::to_string(rollout_length));
 }
 
 void ModelEnvData::validate(int state_dim) const {
@@ -39,7 +42,11 @@ void ModelEnvData::validate(int state_dim) const {
     throw ConfigError("ModelEnvData: state_min and state_max must have " +
                       std::to_string(state_dim) + " values, got " +
                       std::to_string(state_min.size()) + " and " + std::to_string(state_max.size()));
-  if (!start_states.allFinite() || !state_min.allFinite() || !state_max.allFinite())
+  if (dataset_states.size() > 0 && dataset_states.rows() != state_dim)
+    throw ConfigError("ModelEnvData: dataset_states must have " + std::to_string(state_dim) +
+                      " rows, got " + shape(dataset_states.rows(), dataset_states.cols()));
+  if (!start_states.allFinite() || !dataset_states.allFinite() || !state_min.allFinite() ||
+      !state_max.allFinite())
     throw ConfigError("ModelEnvData: non-finite start state or bound");
   for (int k = 0; k < state_dim; ++k)
     if (state_min[k] > state_max[k])
@@ -62,6 +69,7 @@ ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions) {
   out.start_states.resize(d->state_dim(), e);
   for (int k = 0; k < e; ++k)
     out.start_states.col(k) = d->states.col(static_cast<Eigen::Index>(d->episode_begin[k]));
+  out.dataset_states = d->states;
   out.state_min = d->states.rowwise().minCoeff().cwiseMin(d->next_states.rowwise().minCoeff());
   out.state_max = d->states.rowwise().maxCoeff().cwiseMax(d->next_states.rowwise().maxCoeff());
   return out;
@@ -87,6 +95,11 @@ ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr
                       std::to_string(model_->ensemble_size()));
   const int s = model_->state_dim(), a = model_->action_dim(), n = options_.num_envs;
   data_.validate(s);
+  if (options_.start == StartMode::kDatasetStates && data_.dataset_states.cols() < 1)
+    throw ConfigError("model_env.start: dataset_states needs ModelEnvData::dataset_states "
+                      "(model_env_data fills it), found none");
+  max_steps_ = task_->max_episode_steps();
+  if (options_.rollout_length > 0) max_steps_ = std::min(max_steps_, options_.rollout_length);
   if (options_.clip_states) {
     const Eigen::VectorXd margin = options_.clip_margin * (data_.state_max - data_.state_min);
     lo_ = data_.state_min - margin;
@@ -119,9 +132,11 @@ ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr
           std::move(task), model_env_data(data, transitions), options) {}
 
 void ModelVecEnv::reset_one(int i, Eigen::Ref<Eigen::VectorXd> out) {
-  const auto m = static_cast<std::uint64_t>(data_.start_states.cols());
+  const Eigen::MatrixXd& starts =
+      options_.start == StartMode::kDatasetStates ? data_.dataset_states : data_.start_states;
+  const auto m = static_cast<std::uint64_t>(starts.cols());
   const auto k = static_cast<Eigen::Index>(rngs_[static_cast<std::size_t>(i)].uniform_int(m));
-  out = data_.start_states.col(k);
+  out = starts.col(k);
   task_->begin_episode(out.data(), nullptr, memory_[static_cast<std::size_t>(i)]);
   returns_[static_cast<std::size_t>(i)] = 0.0;
   lengths_[static_cast<std::size_t>(i)] = 0;
@@ -162,7 +177,7 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
   }
   const bool penalize = options_.disagreement_penalty > 0.0;
   if (penalize) model_->predict_with_spread(obs_, act_, mean_, spread_, ws_);
-  const int max_steps = task_->max_episode_steps();
+  const int max_steps = max_steps_;
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     auto next = out.obs.col(i);

@@ -18,14 +18,22 @@ nlohmann::json PolicyEvaluation::to_json() const {
 
 PolicyEvaluation evaluate_policy(VecEnv& env, GaussianPolicy& policy, int episodes, std::uint64_t seed,
                                  bool deterministic, const EvalObserver& observer) {
-  if (episodes < 1) throw ConfigError("evaluate_policy: expected episodes >= 1, found " + std::to_string(episodes));
   if (policy.obs_dim() != env.obs_dim() || policy.action_dim() != env.action_dim())
     throw ConfigError("evaluate_policy: the policy expects obs/action dims " +
                       std::to_string(policy.obs_dim()) + "/" + std::to_string(policy.action_dim()) +
                       ", the env has " + std::to_string(env.obs_dim()) + "/" + std::to_string(env.action_dim()));
+  Rng noise = Rng(seed).derive("eval/noise");
+  return evaluate_actions(
+      env, [&](const Eigen::MatrixXd& obs, Eigen::MatrixXd& act) { policy.act(obs, deterministic, noise, act); },
+      episodes, seed, observer);
+}
+
+PolicyEvaluation evaluate_actions(VecEnv& env, const ActionFunction& act_fn, int episodes,
+                                  std::uint64_t seed, const EvalObserver& observer) {
+  if (episodes < 1) throw ConfigError("evaluate_policy: expected episodes >= 1, found " + std::to_string(episodes));
+  if (!act_fn) throw ConfigError("evaluate_actions: no action function");
   const int N = env.num_envs();
   const Rng root = Rng(seed).derive("eval");
-  Rng noise = Rng(seed).derive("eval/noise");
   Eigen::MatrixXd obs(env.obs_dim(), N), act(env.action_dim(), N);
   VecStep step;
   PolicyEvaluation out;
@@ -40,7 +48,7 @@ PolicyEvaluation evaluate_policy(VecEnv& env, GaussianPolicy& policy, int episod
     if (observer)
       for (int i = 0; i < N; ++i) observer(i, first + i, 0);
     for (int t = 1; remaining > 0; ++t) {
-      policy.act(obs, deterministic, noise, act);
+      act_fn(obs, act);
       act = act.cwiseMax(-1.0).cwiseMin(1.0);
       env.step(act, step);
       obs = step.obs;

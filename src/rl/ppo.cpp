@@ -450,6 +450,7 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
       sum.message = "cancelled by the on_update callback after update " + std::to_string(u);
       stop = true;
     }
+    if (callbacks.on_policy) callbacks.on_policy(st, policy);
   }
 
   if (sum.message.empty())

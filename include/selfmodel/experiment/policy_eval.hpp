@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/env/task.hpp"
 #include "selfmodel/rl/evaluate.hpp"
@@ -45,6 +46,27 @@ struct RealEvalResult {
 RealEvalResult evaluate_in_real_env(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
                                     const TaskOptions& task, GaussianPolicy& policy,
                                     const RealEvalOptions& options, std::uint64_t seed);
+
+/// Controllers without a trained policy, for baselines.
+enum class Baseline {
+  kRandom,  ///< uniform random actions in [−1, 1] (as the random-motion data collection)
+  kZero,    ///< all actions 0 ("no policy": the motors hold their targets at zero)
+};
+/// YAML/CLI names ("random", "zero").
+inline const EnumNames<Baseline>& enum_names(Baseline) {
+  static const EnumNames<Baseline> names{{Baseline::kRandom, "random"}, {Baseline::kZero, "zero"}};
+  return names;
+}
+
+/// The baseline as an ActionFunction; kRandom draws from Rng(seed).derive("eval/noise").
+ActionFunction baseline_actions(Baseline baseline, std::uint64_t seed);
+
+/// As evaluate_in_real_env with a baseline controller instead of a policy (options.deterministic
+/// is ignored). Same episodes and reset seeds as a policy evaluated with the same seed.
+RealEvalResult evaluate_baseline_in_real_env(std::shared_ptr<const RobotModel> robot,
+                                             const BulletEnvOptions& env, const TaskOptions& task,
+                                             Baseline baseline, const RealEvalOptions& options,
+                                             std::uint64_t seed);
 
 /// Writes "episode,step,t,x,y,z" rows for every trajectory (atomically; IoError on failure).
 void write_trajectories_csv(const std::filesystem::path& path,

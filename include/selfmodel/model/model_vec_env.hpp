@@ -40,6 +40,19 @@ inline const EnumNames<MemberMode>& enum_names(MemberMode) {
   return names;
 }
 
+/// Where imagined episodes start.
+enum class StartMode {
+  kEpisodeStarts,  ///< a dataset episode's first state (full task episodes; default)
+  kDatasetStates,  ///< any state of the dataset (MBPO-style branched rollouts)
+};
+
+/// YAML names of StartMode values ("episode_starts", "dataset_states").
+inline const EnumNames<StartMode>& enum_names(StartMode) {
+  static const EnumNames<StartMode> names{{StartMode::kEpisodeStarts, "episode_starts"},
+                                          {StartMode::kDatasetStates, "dataset_states"}};
+  return names;
+}
+
 /// Options of ModelVecEnv (config section `model_env`).
 struct ModelEnvOptions {
   int num_envs = 1;                             ///< imagined environments stepped together
@@ -51,6 +64,11 @@ struct ModelEnvOptions {
   /// reward −= disagreement_penalty · mean over state values of the ensemble standard deviation
   /// of the predicted next state (physical units, as SelfModel::predict_with_spread). 0 = off.
   double disagreement_penalty = 0.0;
+  /// Start states: the dataset's episode starts, or every state of the dataset (branching).
+  StartMode start = StartMode::kEpisodeStarts;
+  /// k > 0: every imagined episode is truncated after min(k, task.max_episode_steps()) steps
+  /// (MBPO's branch length; PPO bootstraps the value at the cut). 0 = the task's length.
+  int rollout_length = 0;
   /// Throws ConfigError naming the bad field.
   void validate() const;
   template <class V>
@@ -64,19 +82,27 @@ struct ModelEnvOptions {
       Range::non_negative());
     v("disagreement_penalty", disagreement_penalty,
       "reward -= coef * mean ensemble std of the prediction (0 = off)", Range::non_negative());
+    v("start", start,
+      "episode_starts: dataset episode starts; dataset_states: any dataset state (branched)");
+    v("rollout_length", rollout_length,
+      "truncate imagined episodes after k steps (0 = the task's episode length)",
+      Range::non_negative());
   }
 };
 
 /// Where imagined episodes start and the box predicted states are clipped to.
 struct ModelEnvData {
-  Eigen::MatrixXd start_states;  ///< (S × M) real start states, one drawn per episode
+  Eigen::MatrixXd start_states;  ///< (S × M) real episode start states, one drawn per episode
+  /// (S × M') every state of the data (StartMode::kDatasetStates); may be empty otherwise.
+  Eigen::MatrixXd dataset_states;
   Eigen::VectorXd state_min;     ///< (S) per-value minimum of the training data
   Eigen::VectorXd state_max;     ///< (S) per-value maximum of the training data
   /// Throws ConfigError if the shapes disagree, M = 0, a value is non-finite or min > max.
   void validate(int state_dim) const;
 };
 
-/// The episode start states (states.col(episode_begin[e]) for every episode) and the per-value
+/// The episode start states (states.col(episode_begin[e]) for every episode), every state
+/// (the `states` matrix: the start of every transition, for branched rollouts) and the per-value
 /// [min, max] over states and next_states of the first `transitions` transitions of `data`
 /// (0 = all; pass the model's |D| so that no unseen real data enter). ConfigError if empty.
 ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions = 0);
@@ -102,20 +128,23 @@ class ModelVecEnv : public VecEnv {
   /// The model's control time step (s), equal to the task's.
   double control_dt() const override { return model_->control_dt(); }
   /// Resets every environment: environment i draws its start state uniformly from the start
-  /// states with Rng(seed).derive("env").derive(i); the random member draws come from
+  /// states (or, with StartMode::kDatasetStates, from data.dataset_states) with Rng(seed).derive("env").derive(i); the random member draws come from
   /// Rng(seed).derive("model_env").derive("member"). obs: (S × N).
   void reset(std::uint64_t seed, Eigen::Ref<Eigen::MatrixXd> obs) override;
   /// Clips actions (A × N) to [−1, 1], predicts the next states of the batch in one predict call
   /// (a second, predict_with_spread, when the disagreement penalty is on), clips them to the box,
   /// ends episodes whose prediction is non-finite (numerical_failure; obs stays the last finite
   /// state), scores the rest with the task (real = nullptr), truncates at
-  /// task.max_episode_steps() and resets ended environments (VecStep semantics). ConfigError on
+  /// max_episode_steps() and resets ended environments (VecStep semantics). ConfigError on
   /// a shape mismatch or if reset() was never called.
   void step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep& out) override;
 
   /// The lower and upper clip bounds (S); ±infinity when clip_states is off.
   const Eigen::VectorXd& clip_low() const { return lo_; }
   const Eigen::VectorXd& clip_high() const { return hi_; }
+  /// Steps after which an imagined episode is truncated: min(rollout_length,
+  /// task.max_episode_steps()), or the task's length when rollout_length is 0.
+  int max_episode_steps() const { return max_steps_; }
   /// Total imagined steps since construction (over all environments).
   std::int64_t total_steps() const { return total_steps_; }
 
@@ -138,6 +167,7 @@ class ModelVecEnv : public VecEnv {
   std::vector<double> returns_;
   std::vector<int> lengths_;
   bool was_reset_ = false;
+  int max_steps_ = 0;
   std::int64_t total_steps_ = 0;
 };
 

@@ -2,6 +2,7 @@
 /// @file
 /// Policy evaluation on any VecEnv: complete episodes with the mean action (or sampled
 /// actions), their returns and a 95 % confidence interval.
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,15 @@ struct PolicyEvaluation {
 /// step that did not end the episode — i.e. whenever the env's state is that episode's current
 /// state (ended episodes are reset by the env before step() returns).
 using EvalObserver = std::function<void(int env, int episode, int step)>;
+
+/// Any controller: fills actions (action_dim × N) for raw observations obs (obs_dim × N).
+/// Actions are clipped to [−1, 1] afterwards.
+using ActionFunction = std::function<void(const Eigen::MatrixXd& obs, Eigen::MatrixXd& actions)>;
+
+/// As evaluate_policy, with actions from `act` (same rounds and reset seeds; `act` draws its
+/// own randomness, if any). episodes ≥ 1.
+PolicyEvaluation evaluate_actions(VecEnv& env, const ActionFunction& act, int episodes,
+                                  std::uint64_t seed, const EvalObserver& observer = {});
 
 /// Runs `episodes` complete episodes, env.num_envs() at a time: round k resets the env with
 /// seed Rng(seed).derive("eval").derive(k).next_u64() and steps until every env has finished

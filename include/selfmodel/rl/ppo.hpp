@@ -224,6 +224,10 @@ struct PpoCallbacks {
   ProgressCallback progress;
   /// Called after every update; returning false stops training (PpoStopReason::kCancelled).
   std::function<bool(const PpoUpdateStats&)> on_update;
+  /// Called after every update (after on_update) with the policy trained so far, for
+  /// evaluations during training (e.g. the Dyna trainer's real-env evaluation). Its normaliser
+  /// is still live: copy the policy to act with it. Must not change what train_ppo uses.
+  std::function<void(const PpoUpdateStats&, const GaussianPolicy&)> on_policy;
 };
 
 /// Result of train_ppo: the trained policy (normaliser frozen), the summary and per-update

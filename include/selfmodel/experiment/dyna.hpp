@@ -1,0 +1,112 @@
+#pragma once
+/// @file
+/// Dyna: PPO trained entirely inside the self-model (ModelVecEnv), evaluated on the real
+/// (simulated) robot (docs/dyna.md). The same policy is scored in the imagined and in the real
+/// env every K updates; their gap is the model-exploitation signal. An MBPO-style option trains
+/// on short branched rollouts started from any dataset state and truncated (value bootstrap)
+/// after k steps.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "selfmodel/core/config.hpp"
+#include "selfmodel/core/progress.hpp"
+#include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/env/task.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/model/self_model.hpp"
+#include "selfmodel/rl/evaluate.hpp"
+#include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace selfmodel {
+
+/// Options of train_dyna (config section `dyna`).
+struct DynaOptions {
+  /// PPO in the self-model; the imagined-step budget is ppo.total_steps (all envs). Defaults:
+  /// CleanRL's, except num_steps = 128 so that 16 imagined envs give CleanRL's batch of 2048.
+  PpoOptions ppo;
+  /// The imagined env (num_envs, member_mode, clip, penalty). Default num_envs = 16.
+  ModelEnvOptions model_env;
+  int eval_every = 0;       ///< real and imagined evaluation every K PPO updates; 0 = final only
+  int eval_episodes = 10;   ///< deterministic (mean-action) episodes per evaluation
+  /// MBPO-style branching: k > 0 = episodes start from any dataset state and are truncated after
+  /// k steps (sets model_env.start = dataset_states and model_env.rollout_length = k); 0 = full
+  /// task episodes from the dataset's episode starts.
+  int rollout_length = 0;
+
+  DynaOptions() {
+    ppo.num_steps = 128;
+    model_env.num_envs = 16;
+  }
+  /// Throws ConfigError naming the bad field (dyna.*).
+  void validate() const;
+  /// The imagined env's options after applying rollout_length.
+  ModelEnvOptions training_env() const;
+  template <class V>
+  void visit(V& v) {
+    v.section("ppo", ppo, "PPO inside the self-model (total_steps = imagined-step budget)");
+    v.section("model_env", model_env, "the imagined env");
+    v("eval_every", eval_every, "evaluate in the real and imagined env every K updates (0: final only)",
+      Range::non_negative());
+    v("eval_episodes", eval_episodes, "deterministic episodes per evaluation", Range::at_least(1));
+    v("rollout_length", rollout_length,
+      "MBPO-style: k > 0 = k-step rollouts branched from any dataset state (0: full episodes)",
+      Range::non_negative());
+  }
+};
+
+/// One evaluation of the policy during training.
+struct DynaEvalPoint {
+  int update = 0;                    ///< PPO updates done (1-based index of the last one)
+  std::int64_t imagined_steps = 0;   ///< imagined env steps collected so far
+  PolicyEvaluation imagined;         ///< full task episodes from dataset episode starts
+  PolicyEvaluation real;             ///< the real (Bullet) env, same task
+  /// imagined − real mean return (the model-exploitation gap).
+  double gap() const { return imagined.ci.estimate - real.ci.estimate; }
+};
+
+/// What train_dyna did.
+struct DynaResult {
+  PpoResult ppo;                       ///< the policy (normaliser frozen), summary, history
+  std::vector<DynaEvalPoint> curve;    ///< every eval_every updates, and always the final policy
+  PolicyEvaluation imagined_eval, real_eval;  ///< of the final policy (= curve.back())
+};
+
+/// Optional hooks of train_dyna.
+struct DynaCallbacks {
+  ProgressCallback progress;                              ///< PPO progress (stage "ppo")
+  std::function<void(const PpoUpdateStats&)> on_update;   ///< after every PPO update
+  std::function<void(const DynaEvalPoint&)> on_eval;      ///< after every evaluation
+};
+
+/// Trains PPO in ModelVecEnv(model, task, data, options.training_env()) for
+/// options.ppo.total_steps imagined steps (train_ppo with `seed`), and evaluates the same
+/// policy, with the mean action, in a separate imagined env (the same model_env options but
+/// full task episodes from the episode starts) and in the real BulletVecEnv(robot, real_env with
+/// num_envs = eval_episodes, task), every eval_every updates and at the end. Every evaluation
+/// uses the seed Rng(seed).derive("dyna").derive("eval").next_u64() (the same episodes each
+/// time) on a copy of the policy, so evaluating never changes the training trajectory: the
+/// final policy's bytes do not depend on eval_every. `task` must be built for the model's
+/// layout, which must be the real env's (robot, real_env.state). ConfigError on bad options, a
+/// layout mismatch or a task that needs RealInfo.
+DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& real_env,
+                      std::shared_ptr<const Task> task, std::shared_ptr<const SelfModel> model,
+                      const ModelEnvData& data, const DynaOptions& options, std::uint64_t seed,
+                      const DynaCallbacks& callbacks = {});
+
+/// CSV header of the evaluation curve (matching dyna_csv_row), with a trailing newline:
+/// update, imagined_steps, imagined_return, imagined_lo, imagined_hi, real_return, real_lo,
+/// real_hi, gap (95 % CIs over the evaluation episodes).
+std::string dyna_csv_header();
+/// One CSV line of an evaluation point, with a trailing newline.
+std::string dyna_csv_row(const DynaEvalPoint& point);
+/// Writes the imagined and real return curves (mean and 95 % CI band edges) against imagined
+/// steps as an SVG line plot, atomically.
+void write_dyna_plot(const std::filesystem::path& path, const std::vector<DynaEvalPoint>& curve,
+                     const std::string& title);
+
+}  // namespace selfmodel
