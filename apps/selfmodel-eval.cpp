@@ -15,8 +15,14 @@ int main(int argc, char** argv) {
                app::kSet | app::kSeed | app::kOut | app::kVerbosity);
   std::string robot, task, policy_path;
   int episodes = 10, threads = 1;
+  std::string baseline_name;
   bool stochastic = false;
-  app.cli().add_option("--policy", policy_path, "policy file (policy.smpol)")->required()->check(CLI::ExistingFile);
+  auto* pol = app.cli().add_option("--policy", policy_path, "policy file (policy.smpol)")->check(CLI::ExistingFile);
+  app.cli()
+      .add_option("--baseline", baseline_name,
+                  "instead of a policy: random (uniform actions in [-1, 1]) or zero (no policy); "
+                  "needs --robot and --task, default state and physics")
+      ->excludes(pol);
   app.cli().add_option("--robot", robot, "robot (default: the one the policy was trained on)");
   app.cli().add_option("--task", task, "walk | jump | pybullet (default: the training task)");
   app.cli().add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
@@ -24,7 +30,10 @@ int main(int argc, char** argv) {
   app.cli().add_flag("--stochastic", stochastic, "sample actions instead of using the mean");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
-    GaussianPolicy policy = load_policy(policy_path);
+    if (policy_path.empty() && baseline_name.empty())
+      throw ConfigError("expected --policy FILE or --baseline random|zero");
+    GaussianPolicy policy;
+    if (!policy_path.empty()) policy = load_policy(policy_path);
     const nlohmann::json& meta = policy.metadata();
     auto text = [&](const char* key) { return meta.contains(key) ? meta[key].get<std::string>() : std::string(); };
     // The state, physics and task settings the policy was trained with, then --set overrides
@@ -54,11 +63,21 @@ int main(int argc, char** argv) {
     eo.deterministic = !stochastic;
     eo.record_trajectories = !a.flags().out.empty();
     const std::uint64_t seed = a.flags().has_seed ? a.flags().seed : 0;
-    const RealEvalResult res = evaluate_in_real_env(model, env, task_opts, policy, eo, seed);
+    RealEvalResult res;
+    if (!baseline_name.empty()) {
+      Baseline baseline = Baseline::kRandom;
+      bool known = false;
+      for (const auto& [b, name] : enum_names(Baseline{}))
+        if (name == baseline_name) baseline = b, known = true;
+      if (!known) throw ConfigError("--baseline: expected random or zero, found '" + baseline_name + "'");
+      res = evaluate_baseline_in_real_env(model, env, task_opts, baseline, eo, seed);
+    } else {
+      res = evaluate_in_real_env(model, env, task_opts, policy, eo, seed);
+    }
     nlohmann::json j = res.evaluation.to_json();
     j["robot"] = model->name();
     j["task"] = task_opts.name;
-    j["policy"] = policy_path;
+    if (!baseline_name.empty()) j["baseline"] = baseline_name; else j["policy"] = policy_path;
     j["seed"] = seed;
     j["deterministic"] = !stochastic;
     if (!a.flags().out.empty()) {

@@ -1,7 +1,8 @@
 // selfmodel-train-policy: trains a PPO policy on a robot and task and writes a run directory
 // (config.yaml, run.json, ppo.csv per update, learning_curve.svg, policy.smpol, summary.json).
 // With --env model PPO trains inside a self-model (loaded with --model or fitted on --data and
-// saved as model.smself), and the policy is evaluated in the imagined and in the real env.
+// saved as model.smself) by train_dyna, which evaluates the policy in the imagined and in the
+// real env (dyna.csv, dyna.svg: the two returns side by side).
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "app_common.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
@@ -23,15 +25,12 @@ struct EnvSection {
   selfmodel::BulletEnvOptions bullet;
   std::string data;        // kind model: the random-motion dataset (start states, clip box)
   std::string model_file;  // kind model: a self-model file; empty = fit one on `data`
-  selfmodel::ModelEnvOptions model;
   template <class V>
   void visit(V& v) {
     v("kind", kind, "real: the Bullet robot; model: the learned self-model (Dyna)");
     bullet.visit(v);
     v("data", data, "kind model: dataset of the self-model (episode starts and clip box)");
     v("model_file", model_file, "kind model: self-model file (empty: fit one on `data` first)");
-    v.section("model", model,
-              "kind model: the imagined env (its num_envs is replaced by env.num_envs)");
   }
 };
 
@@ -42,17 +41,16 @@ struct TrainPolicyConfig {
   selfmodel::TaskOptions task;
   selfmodel::PpoOptions ppo;
   selfmodel::SelfModelOptions model;  // env.kind model without env.model_file: the fit
-  int eval_episodes = 10;             // env.kind model: real and imagined evaluation episodes
+  selfmodel::DynaOptions dyna;        // env.kind model: PPO in the model and its evaluations
   template <class V>
   void visit(V& v) {
     v("seed", seed, "root random seed");
     v("robot", robot, "shipped robot name or path to a robot .yaml/.urdf");
     v.section("env", env, "training environment");
     v.section("task", task, "reward and termination");
-    v.section("ppo", ppo, "PPO (CleanRL ppo_continuous_action defaults)");
+    v.section("ppo", ppo, "env.kind real: PPO (CleanRL ppo_continuous_action defaults)");
     v.section("model", model, "env.kind model without a model file: the self-model fit");
-    v("eval_episodes", eval_episodes,
-      "env.kind model: episodes of the final real and imagined evaluations", selfmodel::Range::at_least(1));
+    v.section("dyna", dyna, "env.kind model: PPO inside the self-model (dyna.ppo) and evaluations");
   }
 };
 
@@ -65,7 +63,7 @@ int main(int argc, char** argv) {
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
   std::string env_kind, robot, task, model_path, data_path;
   std::int64_t steps = 0, budget = 0;
-  int num_envs = 0, threads = 0;
+  int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1;
   app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
   app.cli().add_option("--model", model_path, "--env model: self-model file (env.model_file)");
   app.cli().add_option("--data", data_path,
@@ -79,6 +77,12 @@ int main(int argc, char** argv) {
                        "(4 envs x 64 steps, 4 minibatches; overrides --steps)");
   app.cli().add_option("--num-envs", num_envs, "environments stepped together (env.num_envs)");
   app.cli().add_option("--threads", threads, "env worker threads (env.threads)");
+  app.cli().add_option("--eval-every", eval_every,
+                       "--env model: evaluate in the real and imagined env every K updates "
+                       "(dyna.eval_every; 0 = final only)");
+  app.cli().add_option("--rollout-length", rollout_length,
+                       "--env model: MBPO-style k-step rollouts branched from any dataset state "
+                       "(dyna.rollout_length; 0 = full episodes)");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
     Config config = a.load_config();
@@ -87,8 +91,14 @@ int main(int argc, char** argv) {
     if (!task.empty()) config.set("task.name=" + task);
     if (!model_path.empty()) config.set("env.model_file=" + model_path);
     if (!data_path.empty()) config.set("env.data=" + data_path);
-    if (steps != 0) config.set("ppo.total_steps=" + std::to_string(steps));
-    if (num_envs != 0) config.set("env.num_envs=" + std::to_string(num_envs));
+    // --steps and --num-envs go to the trainer that runs: PPO on the robot or PPO in the model.
+    const bool model_kind = config.has("env.kind") && config.scalar("env.kind") == "model";
+    if (steps != 0)
+      config.set(std::string(model_kind ? "dyna.ppo" : "ppo") + ".total_steps=" + std::to_string(steps));
+    if (num_envs != 0)
+      config.set(std::string(model_kind ? "dyna.model_env" : "env") + ".num_envs=" + std::to_string(num_envs));
+    if (eval_every >= 0) config.set("dyna.eval_every=" + std::to_string(eval_every));
+    if (rollout_length >= 0) config.set("dyna.rollout_length=" + std::to_string(rollout_length));
     if (threads != 0) config.set("env.threads=" + std::to_string(threads));
     TrainPolicyConfig cfg;
     if (budget != 0) {
@@ -105,14 +115,15 @@ int main(int argc, char** argv) {
     if (!imagined && cfg.env.kind != "real")
       throw ConfigError("env.kind: expected 'real' or 'model', found '" + cfg.env.kind + "'");
     cfg.env.bullet.validate();
-    cfg.ppo.validate();
     if (imagined) {
+      if (budget != 0) throw ConfigError("--budget is for --env real (a real-data budget)");
       if (cfg.env.data.empty())
         throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
                           "and clip box), and optionally --model M");
-      cfg.env.model.num_envs = cfg.env.bullet.num_envs;
-      cfg.env.model.validate();
+      cfg.dyna.validate();
       if (cfg.env.model_file.empty()) cfg.model.validate();
+    } else {
+      cfg.ppo.validate();
     }
 
     const RunDir run = a.create_run_dir();
@@ -122,11 +133,20 @@ int main(int argc, char** argv) {
     const StateLayout layout(*model, cfg.env.bullet.state);
     auto task_obj = make_task(*model, layout, cfg.env.bullet.physics.control_dt, cfg.task);
 
-    std::shared_ptr<const SelfModel> self_model;
-    std::unique_ptr<VecEnv> env_ptr;
+    nlohmann::json summary;
+    summary["robot"] = model->name();
+    summary["task"] = task_obj->name();
+    summary["policy"] = "policy.smpol";
+    summary["env"] = cfg.env.kind;
+    std::ofstream csv(run.file("ppo.csv"));
+    if (!csv) throw IoError("cannot write '" + run.file("ppo.csv").string() + "'");
+    csv << ppo_csv_header();
+    auto write_row = [&](const PpoUpdateStats& s) { csv << ppo_csv_row(s) << std::flush; };
+    PpoResult res;
     if (imagined) {
       const Dataset data = load_dataset(cfg.env.data);
       std::int64_t transitions = cfg.model.transitions;
+      std::shared_ptr<const SelfModel> self_model;
       if (!cfg.env.model_file.empty()) {
         self_model = std::make_shared<const SelfModel>(load_self_model(cfg.env.model_file, &layout));
         // The start states and clip box come from the model's own |D| when it recorded one.
@@ -145,27 +165,55 @@ int main(int argc, char** argv) {
         m.info()["fit"] = fit.to_json();
         save_self_model(run.file("model.smself"), m);
         self_model = std::make_shared<const SelfModel>(std::move(m));
+        transitions = fit.transitions;
       }
-      env_ptr = std::make_unique<ModelVecEnv>(self_model, task_obj, data, cfg.env.model, transitions);
+      self_model->check_layout(data.layout_signature, "dataset '" + cfg.env.data + "'");
+      const ModelEnvData env_data = model_env_data(data, transitions);
+      log_info("training PPO inside the self-model of '" + model->name() + "' / " + task_obj->name() +
+               " for " + std::to_string(cfg.dyna.ppo.total_steps) + " imagined steps (" +
+               std::to_string(cfg.dyna.model_env.num_envs) + " envs" +
+               (cfg.dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(cfg.dyna.rollout_length) + " steps" : std::string()) +
+               "; start states and clip box from " + std::to_string(transitions == 0 ? data.num_transitions() : transitions) +
+               " transitions)");
+      const std::string dyna_csv_path = run.file("dyna.csv").string();
+      std::ofstream dcsv(dyna_csv_path);
+      if (!dcsv) throw IoError("cannot write '" + dyna_csv_path + "'");
+      dcsv << dyna_csv_header() << std::flush;
+      DynaCallbacks cb;
+      cb.progress = a.progress();
+      cb.on_update = write_row;
+      cb.on_eval = [&](const DynaEvalPoint& p) {
+        dcsv << dyna_csv_row(p) << std::flush;
+        log_info("update " + std::to_string(p.update) + ": imagined return " +
+                 std::to_string(p.imagined.ci.estimate) + ", real return " + std::to_string(p.real.ci.estimate));
+      };
+      DynaResult dr = train_dyna(model, cfg.env.bullet, task_obj, self_model, env_data, cfg.dyna, cfg.seed, cb);
+      dcsv.close();
+      write_dyna_plot(run.file("dyna.svg"), dr.curve, model->name() + " / " + task_obj->name());
+      // The same policy in the imagined and in the real env: their gap is the model-exploitation
+      // signal.
+      summary["imagined_eval"] = dr.imagined_eval.to_json();
+      summary["real_eval"] = dr.real_eval.to_json();
+      summary["imagined_minus_real"] = dr.imagined_eval.ci.estimate - dr.real_eval.ci.estimate;
+      summary["model_transitions"] = transitions == 0 ? data.num_transitions() : transitions;
+      summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
+      std::cout << "imagined return " << dr.imagined_eval.ci.estimate << ", real return "
+                << dr.real_eval.ci.estimate << " (" << cfg.dyna.eval_episodes << " episodes each)\n";
+      res = std::move(dr.ppo);
     } else {
-      env_ptr = std::make_unique<BulletVecEnv>(model, cfg.env.bullet, task_obj);
+      BulletVecEnv env(model, cfg.env.bullet, task_obj);
+      log_info("training PPO on '" + model->name() + "' / " + task_obj->name() + " for " +
+               std::to_string(cfg.ppo.total_steps) + " steps (" + std::to_string(env.num_envs()) +
+               " envs, obs " + std::to_string(env.obs_dim()) + ", actions " +
+               std::to_string(env.action_dim()) + ")");
+      PpoCallbacks cb;
+      cb.progress = a.progress();
+      cb.on_update = [&](const PpoUpdateStats& s) {
+        write_row(s);
+        return true;
+      };
+      res = train_ppo(env, cfg.ppo, cfg.seed, cb);
     }
-    VecEnv& env = *env_ptr;
-    log_info("training PPO " + std::string(imagined ? "inside the self-model of '" : "on '") +
-             model->name() + "' / " + task_obj->name() + " for " +
-             std::to_string(cfg.ppo.total_steps) + " steps (" + std::to_string(env.num_envs()) +
-             " envs, obs " + std::to_string(env.obs_dim()) + ", actions " + std::to_string(env.action_dim()) + ")");
-
-    std::ofstream csv(run.file("ppo.csv"));
-    if (!csv) throw IoError("cannot write '" + run.file("ppo.csv").string() + "'");
-    csv << ppo_csv_header();
-    PpoCallbacks cb;
-    cb.progress = a.progress();
-    cb.on_update = [&](const PpoUpdateStats& s) {
-      csv << ppo_csv_row(s) << std::flush;
-      return true;
-    };
-    PpoResult res = train_ppo(env, cfg.ppo, cfg.seed, cb);
     csv.close();
 
     nlohmann::json& meta = res.policy.metadata();
@@ -186,31 +234,13 @@ int main(int argc, char** argv) {
       curve.y.push_back(s.episode_return);
     }
     SvgPlotOptions po;
-    po.title = model->name() + " / " + task_obj->name() + ": PPO learning curve";
-    po.x_label = "environment steps";
+    po.title = model->name() + " / " + task_obj->name() + ": PPO learning curve" +
+               (imagined ? " (imagined episodes)" : "");
+    po.x_label = imagined ? "imagined steps" : "environment steps";
     po.y_label = "episode return";
     write_svg_line_plot(run.file("learning_curve.svg"), {curve}, po);
 
-    nlohmann::json summary = res.summary.to_json();
-    summary["robot"] = model->name();
-    summary["task"] = task_obj->name();
-    summary["policy"] = "policy.smpol";
-    summary["env"] = cfg.env.kind;
-    if (imagined) {
-      // The same policy in the imagined and in the real env: their gap is the model-exploitation
-      // signal.
-      const PolicyEvaluation in_model = evaluate_policy(env, res.policy, cfg.eval_episodes, cfg.seed);
-      BulletEnvOptions real_options = cfg.env.bullet;
-      real_options.num_envs = std::min(cfg.env.bullet.num_envs, cfg.eval_episodes);
-      BulletVecEnv real(model, real_options, task_obj);
-      const PolicyEvaluation in_real = evaluate_policy(real, res.policy, cfg.eval_episodes, cfg.seed);
-      summary["imagined_eval"] = in_model.to_json();
-      summary["real_eval"] = in_real.to_json();
-      summary["imagined_minus_real"] = in_model.ci.estimate - in_real.ci.estimate;
-      if (cfg.env.model_file.empty()) summary["model"] = "model.smself";
-      std::cout << "imagined return " << in_model.ci.estimate << ", real return " << in_real.ci.estimate
-                << " (" << cfg.eval_episodes << " episodes each)\n";
-    }
+    for (auto& [k, v] : res.summary.to_json().items()) summary[k] = v;
     run.write_summary(summary);
     std::cout << "wrote " << run.path().string() << ": " << res.summary.message
               << "; mean return of the last episodes " << res.summary.final_return << "\n";
