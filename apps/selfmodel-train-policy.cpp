@@ -240,7 +240,8 @@ int main(int argc, char** argv) {
     po.y_label = "episode return";
     write_svg_line_plot(run.file("learning_curve.svg"), {curve}, po);
 
-    for (auto& [k, v] : res.summary.to_json().items()) summary[k] = v;
+    const nlohmann::json ppo_summary = res.summary.to_json();
+    for (auto it = ppo_summary.begin(); it != ppo_summary.end(); ++it) summary[it.key()] = it.value();
     run.write_summary(summary);
     std::cout << "wrote " << run.path().string() << ": " << res.summary.message
               << "; mean return of the last episodes " << res.summary.final_return << "\n";
