@@ -130,10 +130,20 @@ TEST(TrainPolicyApp, ModelEnvFitsTrainsInTheModelAndEvaluatesInTheRealEnv) {
   r = run_app_binary("selfmodel-train-policy",
                      "--env model --robot hopper --task walk --data " + q(data) +
                          " --steps 2048 --seed 1 --quiet --set model.hidden=[32] --set model.ensemble=2"
-                         " --set model.max_epochs=3 --set eval_episodes=3 --out " + q(run));
+                         " --set model.max_epochs=3 --set dyna.eval_episodes=3 --eval-every 1 --set dyna.model_env.num_envs=4"
+                         " --set dyna.ppo.num_steps=256 --out " + q(run));
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"model.smself", "policy.smpol", "ppo.csv", "summary.json", "config.yaml"})
+  for (const char* f : {"model.smself", "policy.smpol", "ppo.csv", "summary.json", "config.yaml",
+                        "dyna.csv", "dyna.svg"})
     EXPECT_TRUE(fs::exists(run / f)) << f;
+  {
+    // One evaluation row per update (2048 steps / (4 envs x 256 steps) = 2 updates).
+    std::ifstream dc(run / "dyna.csv");
+    std::string line;
+    int rows = -1;
+    while (std::getline(dc, line)) ++rows;
+    EXPECT_EQ(rows, 2);
+  }
   std::ifstream in(run / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s["env"], "model");
@@ -144,9 +154,16 @@ TEST(TrainPolicyApp, ModelEnvFitsTrainsInTheModelAndEvaluatesInTheRealEnv) {
   r = run_app_binary("selfmodel-train-policy",
                      "--env model --robot hopper --task jump --data " + q(data) + " --model " +
                          q(run / "model.smself") +
-                         " --steps 2048 --seed 1 --quiet --set eval_episodes=2 --out " + q(run2));
+                         " --steps 2048 --seed 1 --quiet --set dyna.eval_episodes=2 --rollout-length 10 --out " + q(run2));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(run2 / "model.smself"));
+  // Baselines for the results table and Figure 5: random actions and no policy.
+  r = run_app_binary("selfmodel-eval", "--baseline zero --robot hopper --task walk --episodes 2 --seed 1 -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"baseline\": \"zero\""), std::string::npos) << r.out;
+  r = run_app_binary("selfmodel-eval", "--baseline sometimes --robot hopper --task walk -q");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--baseline"), std::string::npos) << r.err;
   // --env model without --data is a one-line config error.
   r = run_app_binary("selfmodel-train-policy", "--env model --robot hopper --steps 2048 --quiet --out " +
                                                    q(d / "run_bad"));

@@ -1,0 +1,92 @@
+// Imagined PPO throughput at Ant sizes (docs/benchmarks.md, "dyna"; issue 6 target: 1M imagined
+// PPO steps in <= 15 s on one core). The self-model has fit_self_model's default architecture
+// (K = 5 members, 29 -> 256 -> 256 -> 21 SiLU, float), fitted for one epoch on 1000 random-motion
+// Ant transitions (the weights do not change the cost); state 21 = 2m + 5, 8 actions; walk task,
+// 100-step episodes; random member per env per step; one thread.
+//  * BM_DynaPpo/N: train_ppo inside ModelVecEnv with DynaOptions' defaults (N = 16: 16 imagined
+//    envs x 128 steps = 2048 per update, 32 minibatches, 10 epochs; N = 64: 64 x 32), 10
+//    updates per iteration.
+//    Counters: imagined steps/s, "s_per_1M" (seconds per 1M imagined steps), and the shares of
+//    wall time in ModelVecEnv::step ("env"), rollout inference ("infer") and the update.
+//  * BM_ModelVecEnvStep/N: ModelVecEnv::step alone for N envs (predict, clip, task, resets).
+#include <benchmark/benchmark.h>
+
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/dyna.hpp"
+
+using namespace selfmodel;
+
+namespace {
+
+struct AntModel {
+  Dataset data;
+  std::shared_ptr<const SelfModel> model;
+  std::shared_ptr<const Task> task;
+};
+
+const AntModel& ant() {
+  static const AntModel a = [] {
+    AntModel x;
+    auto robot = load_robot("ant");
+    CollectOptions c;
+    c.steps = 1000;
+    x.data = collect_random_motion(robot, c, 0);
+    SelfModelOptions o;
+    o.max_epochs = 1;
+    x.model = std::make_shared<const SelfModel>(fit_self_model(x.data, o, 0));
+    x.task = make_task(*robot, StateLayout(*robot, StateOptions{}), x.model->control_dt(), TaskOptions{});
+    return x;
+  }();
+  return a;
+}
+
+void BM_DynaPpo(benchmark::State& state) {
+  const AntModel& a = ant();
+  DynaOptions d;
+  d.model_env.num_envs = static_cast<int>(state.range(0));
+  d.ppo.num_steps = 2048 / d.model_env.num_envs;  // batch 2048 either way
+  ModelVecEnv env(a.model, a.task, a.data, d.model_env);
+  PpoOptions o = d.ppo;
+  o.total_steps = static_cast<std::int64_t>(d.model_env.num_envs) * o.num_steps * 10;
+  double env_s = 0, inf_s = 0, upd_s = 0, wall = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    const PpoResult r = train_ppo(env, o, seed++);
+    env_s += r.summary.env_s;
+    inf_s += r.summary.inference_s;
+    upd_s += r.summary.update_s;
+    wall += r.summary.wall_s;
+  }
+  const double steps = static_cast<double>(o.total_steps) * static_cast<double>(state.iterations());
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(o.total_steps),
+                                                 benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["s_per_1M"] = wall / steps * 1e6;
+  state.counters["env"] = env_s / wall;
+  state.counters["infer"] = inf_s / wall;
+  state.counters["update"] = upd_s / wall;
+}
+BENCHMARK(BM_DynaPpo)->Arg(16)->Arg(64)->Unit(benchmark::kSecond)->MinTime(2.0);
+
+void BM_ModelVecEnvStep(benchmark::State& state) {
+  const AntModel& a = ant();
+  ModelEnvOptions o;
+  o.num_envs = static_cast<int>(state.range(0));
+  ModelVecEnv env(a.model, a.task, a.data, o);
+  Eigen::MatrixXd obs(env.obs_dim(), o.num_envs), act(env.action_dim(), o.num_envs);
+  Rng rng(1);
+  for (Eigen::Index k = 0; k < act.size(); ++k) act.data()[k] = rng.uniform(-1.0, 1.0);
+  env.reset(0, obs);
+  VecStep out;
+  for (auto _ : state) {
+    env.step(act, out);
+    benchmark::DoNotOptimize(out.reward.data());
+  }
+  state.counters["steps/s"] =
+      benchmark::Counter(static_cast<double>(o.num_envs), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ModelVecEnvStep)->Arg(1)->Arg(16)->Arg(64);
+
+}  // namespace
+
+BENCHMARK_MAIN();
