@@ -117,7 +117,7 @@ rows, js = [], {}
 for robot in ("ant", "half_cheetah"):
     rnd = [j["mean_return"] for s in seeds if (j := load(f"{out}/{robot}.s{s}.random.json"))]
     for size in sizes:
-        dyna, gap, imag, real = [], [], [], []
+        dyna, gap, imag, real, a_b, a_c = [], [], [], [], [], []
         for s in seeds:
             tag = f"{out}/{robot}.s{s}.d{size}"
             d = load(tag + ".dyna/summary.json")
@@ -126,11 +126,15 @@ for robot in ("ant", "half_cheetah"):
                 gap.append(d["imagined_minus_real"])
             r = load(tag + ".real.eval.json")
             if r: real.append(r["mean_return"])
-        c = dict(dyna=ci(dyna), imagined=ci(imag), gap=ci(gap), real_ppo=ci(real), random=ci(rnd))
+            c0 = load(f"{out}/{robot}.s{s}.random.json")
+            if d and r: a_b.append(d["real_eval"]["mean_return"] - r["mean_return"])
+            if d and c0: a_c.append(d["real_eval"]["mean_return"] - c0["mean_return"])
+        c = dict(dyna=ci(dyna), imagined=ci(imag), gap=ci(gap), real_ppo=ci(real), random=ci(rnd),
+                 dyna_minus_real_ppo=ci(a_b), dyna_minus_random=ci(a_c))
         js[f"{robot}/{size}"] = {k: v and {"mean": v[0], "ci95_half": v[1], "n": v[2]} for k, v in c.items()}
-        rows.append(f"| {robot} | {size} | {fmt(c['dyna'])} | {fmt(c['real_ppo'])} | {fmt(c['random'])} | {fmt(c['imagined'])} | {fmt(c['gap'])} |")
-print("| robot | \\|D\\| | (a) PPO in the self-model | (b) PPO on \\|D\\| real steps | (c) random | (a) imagined return | (a) imagined − real |")
-print("|---|---|---|---|---|---|---|")
+        rows.append(f"| {robot} | {size} | {fmt(c['dyna'])} | {fmt(c['real_ppo'])} | {fmt(c['random'])} | {fmt(c['dyna_minus_real_ppo'])} | {fmt(c['dyna_minus_random'])} | {fmt(c['imagined'])} | {fmt(c['gap'])} |")
+print("| robot | \\|D\\| | (a) PPO in the self-model | (b) PPO on \\|D\\| real steps | (c) random | (a) − (b), paired | (a) − (c), paired | (a) imagined return | (a) imagined − real |")
+print("|---|---|---|---|---|---|---|---|---|")
 print("\n".join(rows))
 with open(os.path.join(out, "summary.json"), "w") as f: json.dump(js, f, indent=1)
 PY
