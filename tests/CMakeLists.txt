@@ -51,3 +51,17 @@ add_test(NAME consumer_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 900)
+
+# selfmodel-sweep end to end on a tiny config, and its MPI mode under mpirun -np 2 (when built).
+if(TARGET selfmodel-sweep)
+  set(_sweep_mpi "")
+  if(TARGET selfmodel-sweep-mpi)
+    set(_sweep_mpi $<TARGET_FILE:selfmodel-sweep-mpi>)
+  endif()
+  add_test(NAME sweep_app_mpi
+           COMMAND ${CMAKE_COMMAND} -DSWEEP=$<TARGET_FILE:selfmodel-sweep> -DSWEEP_MPI=${_sweep_mpi}
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_tiny.yaml
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_app_work
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment/sweep_app_test.cmake)
+  set_tests_properties(sweep_app_mpi PROPERTIES LABELS integration TIMEOUT 600)
+endif()

@@ -1,0 +1,249 @@
+#pragma once
+/// @file
+/// The DoF-versus-benefit sweep (the paper's headline, docs/results.md): cells robot × task ×
+/// |D| × seed × arm, each run on its own (collect → fit → Dyna → real evaluation for the
+/// self-model arm; PPO on exactly |D| real steps for the model-free arm; uniform random actions
+/// for the reference), each writing cells/<key>/result.json last and atomically, then merged into
+/// results.csv, summary.json, report.md and SVG plots.
+///
+/// Determinism: every random stream of a cell is derived by name from the config seed and the
+/// cell's key parts (see cell_seeds), and a cell runs single-threaded, so results do not depend on
+/// --jobs, shards, MPI ranks or on a resume.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "selfmodel/core/config.hpp"
+#include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/env/task.hpp"
+#include "selfmodel/experiment/dyna.hpp"
+#include "selfmodel/model/self_model.hpp"
+
+namespace selfmodel {
+
+/// Reference returns R_ref per shipped robot: model-free PPO at 1M real steps (walk task, the
+/// sweep's episode length), produced by scripts/reference_returns.sh and stored in
+/// configs/reference_returns.yaml. Unset (null): the normalised gain is reported as unavailable.
+struct ReferenceReturns {
+  std::optional<double> hopper, walker2d, half_cheetah, ant, quadruped4, quadruped8, quadruped12,
+      humanoid;
+  /// R_ref of `robot` (a shipped robot name), or nullopt if unset or not a shipped robot.
+  std::optional<double> get(const std::string& robot) const;
+  template <class V>
+  void visit(V& v) {
+    v("hopper", hopper, "R_ref of hopper (null: unavailable)");
+    v("walker2d", walker2d, "R_ref of walker2d");
+    v("half_cheetah", half_cheetah, "R_ref of half_cheetah");
+    v("ant", ant, "R_ref of ant");
+    v("quadruped4", quadruped4, "R_ref of quadruped4");
+    v("quadruped8", quadruped8, "R_ref of quadruped8");
+    v("quadruped12", quadruped12, "R_ref of quadruped12");
+    v("humanoid", humanoid, "R_ref of humanoid");
+  }
+};
+
+/// The CI reproduction check of the paper's claim on the primary metric.
+struct ReproOptions {
+  /// true: the repro test fails unless slope > min_slope and R² ≥ min_r2; false: it only prints.
+  bool enforce = true;
+  double min_r2 = 0.8;     ///< the claim: R² of the benefit on DoF at least this
+  double min_slope = 0.0;  ///< the claim: slope strictly above this
+  std::string metric = "improvement_pct";  ///< improvement_pct, diff_m or normalised_gain
+  template <class V>
+  void visit(V& v) {
+    v("enforce", enforce, "fail the repro test when the claim is not met (false: report only)");
+    v("min_r2", min_r2, "R^2 threshold of the claim", Range::closed(0.0, 1.0));
+    v("min_slope", min_slope, "the slope must be strictly above this");
+    v("metric", metric, "benefit metric checked: improvement_pct, diff_m or normalised_gain");
+  }
+};
+
+/// Model-free arm: PPO on BulletVecEnv with ppo_options_for_budget(|D|, num_envs).
+struct ModelFreeOptions {
+  int num_envs = 4;  ///< real environments stepped together (|D| must be a multiple)
+  template <class V>
+  void visit(V& v) {
+    v("num_envs", num_envs, "real envs of the model-free PPO (|D| must be a multiple)",
+      Range::at_least(1));
+  }
+};
+
+/// The whole sweep (config file root).
+struct SweepConfig {
+  std::uint64_t seed = 0;  ///< root seed; every cell's streams derive from it and the cell key
+  /// Robots (shipped names); DoF is taken from each robot's motor count.
+  std::vector<std::string> robots = {"hopper", "walker2d", "half_cheetah", "ant", "quadruped12",
+                                     "humanoid"};
+  int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
+  std::vector<int> data_sizes = {1000};  ///< |D| values (random-motion transitions)
+  std::vector<std::string> tasks = {"walk"};  ///< task names (make_task)
+  std::vector<std::string> arms = {"self_model", "model_free", "random"};
+  int episode_steps = 100;  ///< steps per episode: collection, training and evaluation
+  int eval_episodes = 10;   ///< deterministic real episodes per policy
+  BulletEnvOptions env;     ///< real env (state, physics, reset); num_envs/threads set per use
+  TaskOptions task;         ///< task options (name and episode_steps are set per cell)
+  SelfModelOptions model;   ///< self-model fit (transitions is set to |D|)
+  DynaOptions dyna;         ///< self-model arm: PPO in the self-model
+  ModelFreeOptions model_free;
+  /// File holding a `reference:` section (relative to the config file; empty: none); loaded
+  /// before the config's own `reference` values, which win.
+  std::string reference_file;
+  ReferenceReturns reference;
+  ReproOptions repro;
+  int bootstrap_resamples = 2000;  ///< bootstrap replicates of the regression CIs
+  /// Throws ConfigError naming the bad field (unknown robot/arm/task, duplicates, |D| not a
+  /// multiple of model_free.num_envs, ...).
+  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "root seed of the sweep");
+    v("robots", robots, "robot names (DoF = motor count)");
+    v("seeds", seeds, "seeds 0..n-1 per robot", Range::at_least(1));
+    v("data_sizes", data_sizes, "|D| values: random-motion transitions", Range::at_least(1));
+    v("tasks", tasks, "task names: walk, jump");
+    v("arms", arms, "arms: self_model, model_free, random");
+    v("episode_steps", episode_steps, "steps per episode (collection, training, evaluation)",
+      Range::at_least(1));
+    v("eval_episodes", eval_episodes, "deterministic real evaluation episodes per policy",
+      Range::at_least(1));
+    v.section("env", env, "the real env (num_envs and threads are set per use)");
+    v.section("task", task, "task options (name and episode_steps set per cell)");
+    v.section("model", model, "self-model fit (transitions = |D|)");
+    v.section("dyna", dyna, "self-model arm: PPO inside the self-model");
+    v.section("model_free", model_free, "model-free arm: PPO on |D| real steps");
+    v("reference_file", reference_file, "YAML file with a reference: section (relative to this file)");
+    v.section("reference", reference, "R_ref per robot: model-free PPO at 1M real steps");
+    v.section("repro", repro, "the CI reproduction check");
+    v("bootstrap_resamples", bootstrap_resamples, "bootstrap replicates of the regression CIs",
+      Range::at_least(10));
+  }
+};
+
+/// Loads a sweep config: the YAML file (empty path: defaults), then `overrides` (--set). The
+/// `reference_file` (relative to the config file) is read first into the `reference` section;
+/// values in the config and overrides win. ConfigError with file:line and
+/// key on bad input; the result is validated.
+SweepConfig load_sweep_config(const std::filesystem::path& path,
+                              const std::vector<std::string>& overrides = {});
+/// As load_sweep_config for YAML text (`source_name` in messages); `reference_yaml` (may be
+/// empty) stands in for the reference file.
+SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view source_name,
+                                   std::string_view reference_yaml,
+                                   const std::vector<std::string>& overrides = {});
+
+/// One cell of the sweep.
+struct SweepCell {
+  std::size_t index = 0;  ///< position in enumerate_cells order
+  std::string robot;
+  int dof = 0;            ///< the robot's motor count
+  std::string task;
+  int data_size = 0;      ///< |D|
+  int seed = 0;           ///< seed index 0..n−1
+  std::string arm;        ///< self_model, model_free or random
+  /// "robot/task/d<|D|>/s<seed>/arm", e.g. "ant/walk/d1000/s3/self_model".
+  std::string key() const;
+};
+
+/// All cells in a fixed order: robots × tasks × data sizes × seeds × arms, as listed in the
+/// config. Loads each robot once for its DoF (RobotError if unknown).
+std::vector<SweepCell> enumerate_cells(const SweepConfig& config);
+
+/// The seeds a cell uses, all derived by name from config.seed:
+/// data  = Rng(seed).derive("data").derive(robot).derive(seed index)      (collection; shared by
+///         every |D| and arm, so a smaller |D| is a prefix of a larger one's collection),
+/// train = Rng(seed).derive("train").derive(key)                          (fit, Dyna, PPO, random actions),
+/// eval  = Rng(seed).derive("eval").derive(robot/task/seed index)         (evaluation resets, shared
+///         by the arms so they face the same start states).
+struct CellSeeds {
+  std::uint64_t data = 0, train = 0, eval = 0;
+};
+/// See CellSeeds.
+CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell);
+
+/// The resolved configuration of one cell (everything that can change its result) as JSON.
+nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell);
+/// 16 hex digits: FNV-1a 64 of cell_config_json(...).dump().
+std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell);
+
+/// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). Returns the
+/// result JSON: {key, config_hash, robot, dof, task, data_size, seed, arm, mean_return,
+/// real_eval, wall_s, cpu_s, ...arm details}. Single-threaded. Throws on failure (no result.json).
+nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell,
+                        const std::filesystem::path& out_dir);
+
+/// A cell's state on disk.
+enum class CellState { kMissing, kFinished, kStale, kFailed };
+/// kFinished if result.json exists with the cell's config hash, kStale if its hash differs,
+/// kFailed if only error.txt exists, else kMissing.
+CellState cell_state(const SweepConfig& config, const SweepCell& cell,
+                     const std::filesystem::path& out_dir);
+
+/// How run_sweep spreads the cells.
+struct SweepRunOptions {
+  int jobs = 1;         ///< cells run at once (threads; each cell is single-threaded)
+  int shard_index = 0;  ///< this shard, 0 ≤ shard_index < shard_count
+  int shard_count = 1;  ///< shards: cell i belongs to shard i mod shard_count
+  /// Called after each cell (key, state after the attempt, seconds, error message or "").
+  std::function<void(const SweepCell&, CellState, double, const std::string&)> on_cell;
+};
+
+/// What run_sweep did.
+struct SweepRunSummary {
+  int skipped = 0;   ///< already finished (matching hash)
+  int finished = 0;  ///< run now
+  int failed = 0;    ///< threw (their error.txt written)
+  double wall_s = 0;
+};
+
+/// Writes out_dir/sweep.yaml (the resolved config) and runs every missing or stale (other
+/// config hash) cell of this shard, `jobs` at a time. Finished cells are skipped (resume). A failing cell writes cells/<key>/error.txt
+/// and the others go on.
+SweepRunSummary run_sweep(const SweepConfig& config, const std::filesystem::path& out_dir,
+                          const SweepRunOptions& options = {});
+
+/// Creates out_dir/cells, writes out_dir/sweep.yaml (the resolved config, reference values
+/// inlined) and returns the cells of shard i of n that are missing, stale or failed, in run order.
+std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const std::filesystem::path& out_dir,
+                                     int shard_index = 0, int shard_count = 1, int* skipped = nullptr);
+
+/// run_cell, but a failure is recorded (cells/<key>/error.txt, `message`) instead of thrown.
+/// Returns kFinished or kFailed.
+CellState run_cell_recorded(const SweepConfig& config, const SweepCell& cell,
+                            const std::filesystem::path& out_dir, std::string* message = nullptr);
+
+/// The cells of shard i of n (cell.index mod n == i), in the order run_sweep runs them
+/// (the costly self-model cells of the largest robots first).
+std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shard_index,
+                                   int shard_count);
+
+/// Merges the finished cells into out_dir/results.csv, summary.json, report.md and the plots
+/// (benefit_vs_dof_<task>_d<|D|>.svg, returns_<task>_d<|D|>.svg). Missing cells are left out
+/// (and listed in summary.json "missing"). Returns summary.json's content.
+nlohmann::json merge_sweep(const SweepConfig& config, const std::filesystem::path& out_dir);
+
+/// Per-robot benefit figures from the seeds' mean returns (index = seed; NaN = missing).
+struct BenefitFigures {
+  double r_sm = 0, r_mf = 0, r_rand = 0;  ///< means over the seeds present
+  double improvement_pct = 0;  ///< 100 (R_sm − R_mf) / |R_mf|
+  double diff_m = 0;           ///< R_sm − R_mf (m)
+  double normalised_gain = 0;  ///< (R_sm − R_mf) / (R_ref − R_rand); NaN without R_ref
+};
+/// The benefit figures of one robot from per-seed returns of the three arms (equal length; NaN
+/// entries are skipped) and R_ref (nullopt: normalised gain NaN).
+BenefitFigures benefit_figures(const std::vector<double>& sm, const std::vector<double>& mf,
+                               const std::vector<double>& rand, std::optional<double> r_ref);
+
+/// One line per cell of `config`: "state key" (state = missing, finished, stale, failed), and a
+/// final count line.
+std::string sweep_status(const SweepConfig& config, const std::filesystem::path& out_dir);
+
+/// The repro check on summary.json (merge_sweep's result) for the first task and |D|: the
+/// figures of config.repro.metric and whether the claim holds. {"metric", "slope", "r2",
+/// "p_value", "paper_r2": 0.90, "claim_met", "enforce"}.
+nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary);
+
+}  // namespace selfmodel

@@ -1,0 +1,277 @@
+// Unit tests of the sweep machinery that need no training: enumeration, keys, seeds, hashes,
+// config errors, the benefit arithmetic and merge on hand-written cell results.
+#include "selfmodel/experiment/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/io.hpp"
+#include "selfmodel/core/run_dir.hpp"
+
+namespace selfmodel {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("selfmodel_sweep_test_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+SweepConfig three_robots() {
+  return load_sweep_config_text(
+      "seed: 7\nrobots: [hopper, walker2d, ant]\nseeds: 2\ndata_sizes: [1000]\nbootstrap_resamples: 200\n"
+      "reference:\n  hopper: 5.1\n  ant: 4.0\n",
+      "<test>", "");
+}
+
+TEST(SweepConfigTest, DefaultsFollowTheProtocol) {
+  const SweepConfig c = load_sweep_config_text("", "<empty>", "");
+  EXPECT_EQ(c.robots, (std::vector<std::string>{"hopper", "walker2d", "half_cheetah", "ant", "quadruped12", "humanoid"}));
+  EXPECT_EQ(c.data_sizes, std::vector<int>{1000});
+  EXPECT_EQ(c.eval_episodes, 10);
+  EXPECT_EQ(c.episode_steps, 100);
+  EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "model_free", "random"}));
+}
+
+TEST(SweepConfigTest, ShippedConfigsLoad) {
+  for (const char* name : {"ci.yaml", "paper.yaml", "data_sweep.yaml"}) {
+    SCOPED_TRACE(name);
+    const SweepConfig c = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs" / name);
+    EXPECT_EQ(c.robots.size(), 6u);
+    EXPECT_EQ(c.episode_steps, 100);
+  }
+  const SweepConfig ci = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/ci.yaml");
+  EXPECT_EQ(ci.seeds, 5);
+  const SweepConfig paper = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/paper.yaml");
+  EXPECT_EQ(paper.seeds, 10);
+  EXPECT_EQ(paper.dyna.ppo.total_steps, 1000000);
+}
+
+TEST(SweepConfigTest, UnknownKeyNamesFileLineAndKey) {
+  const fs::path dir = temp_dir("badkey");
+  write_atomic(dir / "bad.yaml", "seed: 1\nseeds: 2\nrobotz: [hopper]\n");
+  try {
+    load_sweep_config(dir / "bad.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find(":3"), std::string::npos) << m;
+    EXPECT_NE(m.find("robotz"), std::string::npos) << m;
+  }
+}
+
+TEST(SweepConfigTest, BadValuesAreRefused) {
+  auto bad = [](const std::string& yaml, const std::string& needle) {
+    try {
+      load_sweep_config_text(yaml, "<test>", "");
+      ADD_FAILURE() << "expected ConfigError for " << yaml;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  bad("robots: [hopper, octopus]\n", "octopus");
+  bad("robots: [hopper, hopper]\n", "twice");
+  bad("arms: [self_model, oracle]\n", "oracle");
+  bad("tasks: [pybullet]\n", "pybullet");
+  bad("data_sizes: [1002]\n", "multiple of model_free.num_envs");
+  bad("data_sizes: [100]\n", "hold-out");
+  bad("seeds: 0\n", "seeds");
+  bad("seeds: two\n", "seeds");
+  bad("repro:\n  metric: r2\n", "repro.metric");
+}
+
+TEST(SweepConfigTest, ReferenceFileIsReadAndConfigWins) {
+  const fs::path dir = temp_dir("ref");
+  write_atomic(dir / "ref.yaml", "reference:\n  hopper: 3.0\n  ant: 2.0\n");
+  write_atomic(dir / "s.yaml", "reference_file: ref.yaml\nreference:\n  ant: 9.0\n");
+  const SweepConfig c = load_sweep_config(dir / "s.yaml", {"reference.walker2d=1.5"});
+  EXPECT_EQ(c.reference.get("hopper"), 3.0);
+  EXPECT_EQ(c.reference.get("ant"), 9.0);
+  EXPECT_EQ(c.reference.get("walker2d"), 1.5);
+  EXPECT_FALSE(c.reference.get("humanoid").has_value());
+  write_atomic(dir / "t.yaml", "reference_file: nope.yaml\n");
+  EXPECT_THROW(load_sweep_config(dir / "t.yaml"), ConfigError);
+}
+
+TEST(SweepCellsTest, EnumerationIsStableWithKeysAndDof) {
+  const SweepConfig c = three_robots();
+  const auto cells = enumerate_cells(c);
+  ASSERT_EQ(cells.size(), 3u * 2u * 3u);
+  EXPECT_EQ(cells[0].key(), "hopper/walk/d1000/s0/self_model");
+  EXPECT_EQ(cells[1].key(), "hopper/walk/d1000/s0/model_free");
+  EXPECT_EQ(cells[3].key(), "hopper/walk/d1000/s1/self_model");
+  EXPECT_EQ(cells.back().key(), "ant/walk/d1000/s1/random");
+  EXPECT_EQ(cells[0].dof, 3);
+  EXPECT_EQ(cells[6].dof, 6);
+  EXPECT_EQ(cells.back().dof, 8);
+  std::set<std::string> keys;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_EQ(cells[i].index, i);
+    keys.insert(cells[i].key());
+  }
+  EXPECT_EQ(keys.size(), cells.size());
+  const auto again = enumerate_cells(c);
+  for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(again[i].key(), cells[i].key());
+}
+
+TEST(SweepCellsTest, SeedsDeriveFromKeyPartsOnly) {
+  const SweepConfig c = three_robots();
+  const auto cells = enumerate_cells(c);
+  const CellSeeds sm = cell_seeds(c, cells[0]), mf = cell_seeds(c, cells[1]), s1 = cell_seeds(c, cells[3]);
+  EXPECT_EQ(sm.data, mf.data);    // same robot and seed: same collection
+  EXPECT_EQ(sm.eval, mf.eval);    // arms face the same evaluation episodes
+  EXPECT_NE(sm.train, mf.train);  // but train independently
+  EXPECT_NE(sm.data, s1.data);
+  EXPECT_NE(sm.eval, s1.eval);
+  // Another |D| shares the collection (a prefix) but not the training stream.
+  SweepConfig c2 = c;
+  c2.data_sizes = {400, 1000};
+  const auto cells2 = enumerate_cells(c2);
+  EXPECT_EQ(cell_seeds(c2, cells2[0]).data, sm.data);
+  EXPECT_NE(cell_seeds(c2, cells2[0]).train, sm.train);
+  // Another config seed changes everything.
+  SweepConfig c3 = c;
+  c3.seed = 8;
+  EXPECT_NE(cell_seeds(c3, cells[0]).data, sm.data);
+  EXPECT_NE(cell_seeds(c3, cells[0]).train, sm.train);
+}
+
+TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
+  const SweepConfig c = three_robots();
+  const auto cells = enumerate_cells(c);
+  const std::string h = cell_config_hash(c, cells[0]);
+  EXPECT_EQ(h.size(), 16u);
+  EXPECT_EQ(h, cell_config_hash(three_robots(), cells[0]));
+  SweepConfig more = c;
+  more.dyna.ppo.total_steps = 12345;
+  EXPECT_NE(cell_config_hash(more, cells[0]), h);             // self-model arm changes
+  EXPECT_EQ(cell_config_hash(more, cells[1]), cell_config_hash(c, cells[1]));  // model-free does not
+  SweepConfig ref = c;
+  ref.reference.hopper = 99.0;  // merge-only settings leave the cells alone
+  ref.repro.enforce = false;
+  for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
+}
+
+TEST(SweepCellsTest, ShardsPartitionTheCells) {
+  const SweepConfig c = three_robots();
+  const auto cells = enumerate_cells(c);
+  std::multiset<std::string> seen;
+  for (int i = 0; i < 4; ++i)
+    for (const auto& cell : shard_cells(cells, i, 4)) {
+      EXPECT_EQ(static_cast<int>(cell.index % 4), i);
+      seen.insert(cell.key());
+    }
+  EXPECT_EQ(seen.size(), cells.size());
+  for (const auto& cell : cells) EXPECT_EQ(seen.count(cell.key()), 1u);
+  const auto all = shard_cells(cells, 0, 1);
+  EXPECT_EQ(all.front().arm, "self_model");
+  EXPECT_EQ(all.front().robot, "ant");  // the costliest cells first
+  EXPECT_THROW(shard_cells(cells, 4, 4), ConfigError);
+  EXPECT_THROW(shard_cells(cells, 0, 0), ConfigError);
+}
+
+TEST(SweepMergeTest, BenefitFiguresByHand) {
+  const BenefitFigures b = benefit_figures({2, 4}, {1, 1}, {0, 0.2}, 5.1);
+  EXPECT_DOUBLE_EQ(b.r_sm, 3.0);
+  EXPECT_DOUBLE_EQ(b.r_mf, 1.0);
+  EXPECT_DOUBLE_EQ(b.r_rand, 0.1);
+  EXPECT_DOUBLE_EQ(b.improvement_pct, 200.0);
+  EXPECT_DOUBLE_EQ(b.diff_m, 2.0);
+  EXPECT_DOUBLE_EQ(b.normalised_gain, 2.0 / 5.0);
+  // |R_mf| in the denominator: a negative baseline still gives a positive improvement.
+  const BenefitFigures n = benefit_figures({1, 3}, {-1, -3}, {0, 0}, std::nullopt);
+  EXPECT_DOUBLE_EQ(n.improvement_pct, 200.0);
+  EXPECT_TRUE(std::isnan(n.normalised_gain));
+  // Missing seeds (NaN) are skipped.
+  const BenefitFigures m = benefit_figures({2, NAN}, {1, 1}, {0, 0}, std::nullopt);
+  EXPECT_DOUBLE_EQ(m.r_sm, 2.0);
+}
+
+// Writes a finished-looking result.json for `cell` with the given mean return.
+void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& out, double ret) {
+  nlohmann::json r;
+  r["key"] = cell.key();
+  r["config_hash"] = cell_config_hash(c, cell);
+  r["mean_return"] = ret;
+  r["real_training_steps"] = cell.arm == "random" ? 0 : cell.data_size;
+  r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};
+  write_json(out / "cells" / cell.key() / "result.json", r);
+}
+
+TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
+  const SweepConfig c = three_robots();
+  const fs::path out = temp_dir("merge");
+  // robot → arm → per-seed returns; hand-computed figures below.
+  const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
+      {"hopper", {{"self_model", {2, 4}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
+      {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
+      {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
+  for (const auto& cell : enumerate_cells(c))
+    fake_result(c, cell, out, returns.at(cell.robot).at(cell.arm)[static_cast<std::size_t>(cell.seed)]);
+  const nlohmann::json s = merge_sweep(c, out);
+  ASSERT_EQ(s["groups"].size(), 1u);
+  const nlohmann::json& g = s["groups"][0];
+  ASSERT_EQ(g["robots"].size(), 3u);
+  EXPECT_EQ(g["robots"][0]["robot"], "hopper");
+  EXPECT_DOUBLE_EQ(g["robots"][0]["improvement_pct"].get<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(g["robots"][1]["improvement_pct"].get<double>(), 50.0);
+  EXPECT_DOUBLE_EQ(g["robots"][2]["improvement_pct"].get<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(g["robots"][0]["normalised_gain"].get<double>(), 0.4);
+  EXPECT_TRUE(g["robots"][1]["normalised_gain"].is_null());  // no R_ref for walker2d
+  EXPECT_DOUBLE_EQ(g["robots"][2]["normalised_gain"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(g["robots"][2]["diff_m"].get<double>(), 4.0);
+  // x = DoF (3, 6, 8), y = (200, 50, 200): Sxx = 38/3, Sxy = −50, Syy = 15000.
+  const nlohmann::json& reg = g["regression"]["improvement_pct"];
+  EXPECT_NEAR(reg["slope"].get<double>(), -150.0 / 38.0, 1e-9);
+  EXPECT_NEAR(reg["intercept"].get<double>(), 150.0 + 850.0 / 38.0, 1e-9);
+  EXPECT_NEAR(reg["r2"].get<double>(), 1.0 / 76.0, 1e-12);
+  EXPECT_EQ(reg["n"].get<int>(), 3);
+  EXPECT_EQ(g["regression"]["normalised_gain"]["n"].get<int>(), 2);
+  EXPECT_EQ(g["robots"][0]["arms"]["self_model"]["mean"].get<double>(), 3.0);
+  EXPECT_FALSE(s["repro"]["claim_met"].get<bool>());
+  EXPECT_EQ(s["finished"].get<int>(), 18);
+  for (const char* f : {"results.csv", "summary.json", "report.md", "benefit_vs_dof_walk_d1000.svg", "returns_walk_d1000.svg"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string csv = read_file(out / "results.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 19);
+  const std::string md = read_file(out / "report.md");
+  EXPECT_NE(md.find("0.90"), std::string::npos);
+  // Deterministic: merging again gives the same bytes.
+  const std::string summary_bytes = read_file(out / "summary.json");
+  merge_sweep(c, out);
+  EXPECT_EQ(read_file(out / "summary.json"), summary_bytes);
+  EXPECT_EQ(read_file(out / "results.csv"), csv);
+}
+
+TEST(SweepMergeTest, StatusListsMissingStaleAndFailed) {
+  const SweepConfig c = three_robots();
+  const fs::path out = temp_dir("status");
+  const auto cells = enumerate_cells(c);
+  fake_result(c, cells[0], out, 1.0);
+  SweepConfig other = c;
+  other.dyna.ppo.total_steps = 777;
+  fake_result(other, cells[3], out, 1.0);  // written by another config: stale
+  write_atomic(out / "cells" / cells[1].key() / "error.txt", "boom\n");
+  EXPECT_EQ(cell_state(c, cells[0], out), CellState::kFinished);
+  EXPECT_EQ(cell_state(c, cells[3], out), CellState::kStale);
+  EXPECT_EQ(cell_state(c, cells[1], out), CellState::kFailed);
+  EXPECT_EQ(cell_state(c, cells[2], out), CellState::kMissing);
+  const std::string st = sweep_status(c, out);
+  EXPECT_NE(st.find("finished hopper/walk/d1000/s0/self_model"), std::string::npos) << st;
+  EXPECT_NE(st.find("failed hopper/walk/d1000/s0/model_free: boom"), std::string::npos) << st;
+  EXPECT_NE(st.find("1 finished, 15 missing, 1 stale, 1 failed"), std::string::npos) << st;
+  const nlohmann::json s = merge_sweep(c, out);
+  EXPECT_EQ(s["missing"].size(), 17u);
+}
+
+}  // namespace
+}  // namespace selfmodel
