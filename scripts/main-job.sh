@@ -1,18 +1,8 @@
 #!/usr/bin/env bash
-# The main job: the most complete pipeline that exists so far, with default settings.
-# Today, for each robot of the paper's DoF axis: |D| = 1000 random-motion transitions
-# (selfmodel-collect), then a self-model fitted on them (selfmodel-train-model), with its
-# hold-out errors against the "nothing changes" and linear baselines. The DoF-versus-benefit
-# sweep (selfmodel-sweep) replaces this once it lands.
+# The main job: the DoF-versus-benefit sweep at CI scale (the embedded configs/ci.yaml), one job
+# per core, into runs/sweep-ci; prints the R² of the benefit on DoF against the paper's 0.90.
+# Running it again resumes (finished cells are skipped). Any argument is passed on, e.g.
+#   bash scripts/main-job.sh --out runs/my-sweep --jobs 2
 set -euo pipefail
 cd "$(dirname "$0")/.."
-out=runs/quickstart
-mkdir -p "$out"
-for robot in hopper walker2d half_cheetah ant quadruped12 humanoid; do
-  echo "== $robot"
-  ./build/apps/selfmodel-collect --robot "$robot" --steps 1000 --seed 0 --force --quiet \
-    --out "$out/$robot.npz"
-  ./build/apps/selfmodel-train-model --data "$out/$robot.npz" --out "$out/$robot.model" \
-    --seed 0 --force --quiet
-done
-echo "datasets, self-models and their metrics (*.metrics.json) are in $out/"
+exec ./build/apps/selfmodel-sweep "$@"

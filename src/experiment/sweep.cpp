@@ -390,7 +390,7 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
 
 CellState cell_state(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
   const fs::path dir = cell_dir(out_dir, cell);
-  if (fs::exists(dir / "result.json")) {
+  if (fs::is_regular_file(dir / "result.json")) {
     try {
       const nlohmann::json r = read_json(dir / "result.json");
       if (r.value("config_hash", std::string()) == cell_config_hash(config, cell)) return CellState::kFinished;

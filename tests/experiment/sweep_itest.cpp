@@ -128,8 +128,9 @@ TEST_F(SweepItest, FailingCellIsRecordedAndOthersGoOn) {
   SweepConfig c = tiny();
   c.robots = {"hopper"};
   c.seeds = 1;
-  // An impossible PPO option surfaces only inside the self-model cell.
-  c.dyna.ppo.total_steps = 1001;  // not a multiple of the 8 imagined envs
+  // The self-model cell cannot write its result (a directory stands where result.json goes).
+  const auto cells0 = enumerate_cells(c);
+  fs::create_directories(out / "cells" / cells0[0].key() / "result.json");
   const SweepRunSummary s = run_sweep(c, out);
   EXPECT_EQ(s.failed, 1);
   EXPECT_EQ(s.finished, 2);
