@@ -38,3 +38,4 @@
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"
+#include "selfmodel/experiment/sweep.hpp"

@@ -80,41 +80,6 @@ BulletEnvOptions cell_env_options(const SweepConfig& c, int num_envs) {
   return e;
 }
 
-// Uniform random actions in [−1, 1] on the real env, with evaluate_policy's reset protocol.
-PolicyEvaluation evaluate_random_actions(VecEnv& env, int episodes, std::uint64_t eval_seed,
-                                         std::uint64_t action_seed) {
-  const int n = env.num_envs();
-  PolicyEvaluation out;
-  Rng actions_rng = Rng(action_seed).derive("random_actions");
-  Eigen::MatrixXd obs(env.obs_dim(), n), act(env.action_dim(), n);
-  VecStep step;
-  for (int round = 0; static_cast<int>(out.returns.size()) < episodes; ++round) {
-    env.reset(Rng(eval_seed).derive("eval").derive(static_cast<std::uint64_t>(round)).next_u64(), obs);
-    std::vector<std::uint8_t> finished(static_cast<std::size_t>(n), 0);
-    std::vector<double> ret(static_cast<std::size_t>(n), 0.0);
-    std::vector<int> len(static_cast<std::size_t>(n), 0);
-    int left = n;
-    while (left > 0) {
-      for (int i = 0; i < n; ++i)
-        for (int a = 0; a < act.rows(); ++a) act(a, i) = actions_rng.uniform(-1.0, 1.0);
-      env.step(act, step);
-      for (int i = 0; i < n; ++i) {
-        if (finished[static_cast<std::size_t>(i)] || !step.done(i)) continue;
-        finished[static_cast<std::size_t>(i)] = 1;
-        ret[static_cast<std::size_t>(i)] = step.episode_return(i);
-        len[static_cast<std::size_t>(i)] = step.episode_length[static_cast<std::size_t>(i)];
-        --left;
-      }
-    }
-    for (int i = 0; i < n && static_cast<int>(out.returns.size()) < episodes; ++i) {
-      out.returns.push_back(ret[static_cast<std::size_t>(i)]);
-      out.lengths.push_back(len[static_cast<std::size_t>(i)]);
-    }
-  }
-  out.ci = t_confidence_interval(out.returns);
-  return out;
-}
-
 fs::path cell_dir(const fs::path& out, const SweepCell& cell) { return out / "cells" / cell.key(); }
 
 bool is_shipped(const std::string& robot) {
@@ -369,8 +334,10 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
     for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
     r["ppo"] = pj;
   } else {
-    BulletVecEnv env(robot, eval_env, task);
-    evaluation = evaluate_random_actions(env, config.eval_episodes, seeds.eval, seeds.train);
+    // Uniform random actions, on the same evaluation episodes (reset seeds) as the policies.
+    evaluation = evaluate_baseline_in_real_env(robot, eval_env, task_options, Baseline::kRandom, eval_options,
+                                               seeds.eval)
+                     .evaluation;
   }
   r["real_training_steps"] = real_steps;
   r["mean_return"] = evaluation.ci.estimate;
@@ -794,8 +761,9 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
   }
   const nlohmann::json repro = repro_check(config, summary);
   summary["repro"] = repro;
-  md << "## Reproduction check\n\nMetric " << config.repro.metric << ": slope " << fmt(repro.value("slope", NAN))
-     << ", R² " << fmt(repro.value("r2", NAN)) << " (paper 0.90; claim: slope > " << config.repro.min_slope
+  auto jnum = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+  md << "## Reproduction check\n\nMetric " << config.repro.metric << ": slope " << fmt(jnum(repro["slope"]))
+     << ", R² " << fmt(jnum(repro["r2"])) << " (paper 0.90; claim: slope > " << config.repro.min_slope
      << " and R² ≥ " << config.repro.min_r2 << "): " << (repro["claim_met"].get<bool>() ? "met" : "NOT met")
      << (config.repro.enforce ? " (enforced)" : " (repro.enforce is false: reported only)") << ".\n";
   if (!missing.empty()) md << "\n" << missing.size() << " cells are missing; see summary.json \"missing\".\n";

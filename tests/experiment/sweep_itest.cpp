@@ -58,8 +58,12 @@ TEST_F(SweepItest, EveryCellFinishedWithSaneFigures) {
     const nlohmann::json r = read_json(*reference_dir_ / "cells" / cell.key() / "result.json");
     EXPECT_TRUE(r["mean_return"].is_number()) << cell.key();
     EXPECT_EQ(r["real_eval"]["episodes"].get<int>(), 2);
-    if (cell.arm == "model_free") EXPECT_EQ(r["real_training_steps"].get<int>(), 200);
-    if (cell.arm == "self_model") EXPECT_EQ(r["ppo"]["env_steps"].get<int>(), 1024);
+    if (cell.arm == "model_free") {
+      EXPECT_EQ(r["real_training_steps"].get<int>(), 200);
+    }
+    if (cell.arm == "self_model") {
+      EXPECT_EQ(r["ppo"]["env_steps"].get<int>(), 1024);
+    }
   }
   const nlohmann::json s = read_json(*reference_dir_ / "summary.json");
   EXPECT_EQ(s["groups"][0]["robots"].size(), 2u);
