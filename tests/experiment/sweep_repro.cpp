@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "selfmodel/core/io.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/sweep.hpp"
 

@@ -48,6 +48,8 @@ TEST(SweepConfigTest, ShippedConfigsLoad) {
     EXPECT_EQ(c.robots.size(), 6u);
     EXPECT_EQ(c.episode_steps, 100);
   }
+  const SweepConfig q = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/quadruped12_d6000.yaml");
+  EXPECT_EQ(q.data_sizes, std::vector<int>{6000});
   const SweepConfig ci = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/ci.yaml");
   EXPECT_EQ(ci.seeds, 5);
   const SweepConfig paper = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/paper.yaml");
