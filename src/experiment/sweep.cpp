@@ -637,8 +637,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     md << "## " << task << ", |D| = " << d << "\n\n"
        << "| robot | DoF | R_sm (95% CI) | R_mf (95% CI) | R_rand (95% CI) | R_ref | improvement % (95% CI) | R_sm − R_mf (m) | normalised gain |\n"
        << "|---|---|---|---|---|---|---|---|---|\n";
-    SvgSeries pts{"improvement %", {}, {}, "#1f77b4", true}, bars{"", {}, {}, "#1f77b4", false};
-    std::map<std::string, SvgSeries> arm_pts, arm_bars;
+    std::map<std::string, SvgSeries> metric_pts, metric_bars, arm_pts, arm_bars;
     for (const auto& rr : rows) {
       nlohmann::json rj;
       rj["robot"] = rr.robot;
@@ -663,11 +662,24 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       rj["diff_m"] = num_or_null(b.diff_m);
       rj["normalised_gain"] = num_or_null(b.normalised_gain);
       // Per-robot bootstrap over seeds (paired: the same seed indices for every arm).
-      Rng rb = boot_root.derive("robot").derive(rr.robot + "/" + task + "/d" + std::to_string(d));
-      const ConfidenceInterval imp_ci = bootstrap_ci(
-          n_seeds, [&](const std::vector<std::size_t>& idx) { return figures_for(rr, config, idx).improvement_pct; },
-          rb, config.bootstrap_resamples);
-      rj["improvement_pct_ci95"] = ci_json(imp_ci);
+      const Rng rb = boot_root.derive("robot").derive(rr.robot + "/" + task + "/d" + std::to_string(d));
+      std::map<std::string, ConfidenceInterval> metric_ci;
+      for (const char* metric : kMetrics) {
+        Rng r = rb;  // the same resamples for every metric
+        const ConfidenceInterval mci = bootstrap_ci(
+            n_seeds, [&](const std::vector<std::size_t>& idx) { return metric_of(figures_for(rr, config, idx), metric); },
+            r, config.bootstrap_resamples);
+        metric_ci[metric] = mci;
+        rj[std::string(metric) + "_ci95"] = ci_json(mci);
+        const double v = metric_of(b, metric);
+        if (std::isfinite(v)) {
+          SvgSeries& ps = metric_pts[metric];
+          ps.x.insert(ps.x.end(), {static_cast<double>(rr.dof), NAN});
+          ps.y.insert(ps.y.end(), {v, NAN});
+          error_bars(metric_bars[metric], rr.dof, mci.lo, mci.hi);
+        }
+      }
+      const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
       g["robots"].push_back(rj);
       auto cell_txt = [&](const std::string& a) {
         auto it = cis.find(a);
@@ -678,13 +690,6 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
          << " | " << cell_txt("random") << " | " << (ref ? fmt(*ref) : std::string("n/a")) << " | "
          << fmt(b.improvement_pct, 1) << " (" << fmt(imp_ci.lo, 1) << ", " << fmt(imp_ci.hi, 1) << ") | "
          << fmt(b.diff_m) << " | " << fmt(b.normalised_gain) << " |\n";
-      if (std::isfinite(b.improvement_pct)) {
-        pts.x.push_back(rr.dof);
-        pts.y.push_back(b.improvement_pct);
-        pts.x.push_back(NAN);
-        pts.y.push_back(NAN);
-        error_bars(bars, rr.dof, imp_ci.lo, imp_ci.hi);
-      }
       for (const auto& [arm, ci] : cis) {
         if (!std::isfinite(ci.estimate)) continue;
         SvgSeries& s = arm_pts[arm];
@@ -699,7 +704,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     nlohmann::json reg = nlohmann::json::object();
     md << "\nRegression of the benefit on DoF (bootstrap 95% CIs resampling seeds, " << config.bootstrap_resamples
        << " replicates):\n\n| metric | n | slope (95% CI) | intercept | R² (95% CI) | p-value | paper R² |\n|---|---|---|---|---|---|---|\n";
-    LinearFit primary;
+    std::map<std::string, LinearFit> fits;
     for (const char* metric : kMetrics) {
       const LinearFit f = fit_metric(rows, config, identity, metric);
       Rng r1 = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
@@ -720,28 +725,40 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(slci.lo) << ", " << fmt(slci.hi)
          << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(r2ci.lo) << ", " << fmt(r2ci.hi)
          << ") | " << fmt(f.p_value, 4) << " | " << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
-      if (std::string(metric) == "improvement_pct") primary = f;
+      fits[metric] = f;
     }
     g["regression"] = reg;
     summary["groups"].push_back(g);
     md << "\n";
 
     const std::string suffix = task + "_d" + std::to_string(d);
-    std::vector<SvgSeries> series{pts, bars};
-    if (std::isfinite(primary.slope) && !rows.empty()) {
-      const double x0 = rows.front().dof, x1 = rows.back().dof;
-      series.push_back({"fit: R² = " + fmt(primary.r_squared, 2) + " (paper 0.90)",
-                        {x0, x1},
-                        {primary.intercept + primary.slope * x0, primary.intercept + primary.slope * x1},
-                        "#d62728",
-                        false});
+    for (const char* metric : kMetrics) {
+      if (!metric_pts.count(metric)) continue;
+      const std::string m = metric;
+      SvgSeries pts = metric_pts[m], bars = metric_bars[m];
+      pts.label = m == "improvement_pct" ? "improvement % (95% bootstrap CI over seeds)" : m + " (95% bootstrap CI over seeds)";
+      pts.color = bars.color = "#1f77b4";
+      pts.markers = true;
+      std::vector<SvgSeries> series{pts, bars};
+      const LinearFit& f = fits[m];
+      if (std::isfinite(f.slope) && !rows.empty()) {
+        const double x0 = rows.front().dof, x1 = rows.back().dof;
+        series.push_back({"fit: R² = " + fmt(f.r_squared, 2) + (m == "improvement_pct" ? " (paper 0.90)" : ""),
+                          {x0, x1},
+                          {f.intercept + f.slope * x0, f.intercept + f.slope * x1},
+                          "#d62728",
+                          false});
+      }
+      SvgPlotOptions po;
+      po.title = "Benefit of the self-model vs DoF (" + task + ", |D| = " + std::to_string(d) + ")";
+      po.x_label = "degrees of freedom";
+      po.y_label = m == "improvement_pct" ? "improvement over model-free PPO (%)"
+                   : m == "diff_m"        ? "R_sm - R_mf (m)"
+                                          : "(R_sm - R_mf) / (R_ref - R_rand)";
+      po.hlines = {{0.0, "no benefit"}};
+      const std::string name = m == "improvement_pct" ? "benefit_vs_dof_" : "benefit_" + m + "_vs_dof_";
+      write_svg_line_plot(out_dir / (name + suffix + ".svg"), series, po);
     }
-    SvgPlotOptions po;
-    po.title = "Benefit of the self-model vs DoF (" + task + ", |D| = " + std::to_string(d) + ")";
-    po.x_label = "degrees of freedom";
-    po.y_label = "improvement over model-free PPO (%)";
-    po.hlines = {{0.0, "no benefit"}};
-    write_svg_line_plot(out_dir / ("benefit_vs_dof_" + suffix + ".svg"), series, po);
     std::vector<SvgSeries> rs;
     const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c"};
     int ci = 0;
@@ -757,7 +774,8 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     ro.x_label = "degrees of freedom";
     ro.y_label = "return (m walked)";
     write_svg_line_plot(out_dir / ("returns_" + suffix + ".svg"), rs, ro);
-    md << "Plots: `benefit_vs_dof_" << suffix << ".svg`, `returns_" << suffix << ".svg`.\n\n";
+    md << "Plots: `benefit_vs_dof_" << suffix << ".svg` (improvement %), `benefit_diff_m_vs_dof_" << suffix
+       << ".svg`, `returns_" << suffix << ".svg`.\n\n";
   }
   const nlohmann::json repro = repro_check(config, summary);
   summary["repro"] = repro;
