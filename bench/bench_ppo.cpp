@@ -1,6 +1,6 @@
 // PPO throughput (docs/benchmarks.md, "rl"):
-//  * BM_PpoUpdate: the optimisation half of one update at Ant sizes (obs 28, 8 actions, 2×64
-//    tanh actor and critic, double), batch 2048 = CleanRL's 1 env × 2048 steps, 32 minibatches,
+//  * BM_PpoUpdate/<precision>: the optimisation half of one update at Ant sizes (obs 28, 8
+//    actions, 2×64 tanh actor and critic; arg 0 = float nets, the default, 1 = double), batch 2048 = CleanRL's 1 env × 2048 steps, 32 minibatches,
 //    10 epochs. Counters: "samples/s" = collected samples per second of update time (batch /
 //    time of all 10 epochs) and "sample-epochs/s" = samples × epochs / time.
 //  * BM_PpoTrainAnt: end-to-end train_ppo on the real Ant (pybullet task, 1 env, 1 thread),
@@ -21,6 +21,7 @@ namespace {
 void BM_PpoUpdate(benchmark::State& state) {
   const int obs_dim = 28, act_dim = 8, T = 2048, N = 1;
   PpoOptions o;
+  o.update_precision = state.range(0) == 0 ? PpoPrecision::kFloat : PpoPrecision::kDouble;
   Rng rng(1);
   GaussianPolicy policy(obs_dim, act_dim, o.policy, rng);
   RolloutBuffer buf(obs_dim, act_dim, N, T);
@@ -38,12 +39,19 @@ void BM_PpoUpdate(benchmark::State& state) {
   PpoOptimizer opt(policy, o);
   PpoUpdateScratch scratch;
   Rng mb(3);
+  GaussianPolicy p = policy;
+  PpoOptimizer op = opt;
   for (auto _ : state) {
-    // Restart from the same policy each time so the work does not drift.
-    GaussianPolicy p = policy;
-    PpoOptimizer op = opt;
+    // Restart from the same weights and Adam state each time so the work does not drift
+    // (assignments of equal-sized vectors: no allocation, and none of the policy's inference
+    // scratch is copied).
+    p.actor().params() = policy.actor().params();
+    p.critic().params() = policy.critic().params();
+    p.log_std() = policy.log_std();
+    op = opt;
     benchmark::DoNotOptimize(ppo_update(p, buf, o, op, mb, scratch).approx_kl);
   }
+  state.SetLabel(state.range(0) == 0 ? "float" : "double");
   state.counters["samples/s"] = benchmark::Counter(T * N, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["sample-epochs/s"] =
       benchmark::Counter(T * N * o.epochs, benchmark::Counter::kIsIterationInvariantRate);
@@ -74,6 +82,6 @@ void BM_PpoTrainAnt(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PpoUpdate)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PpoUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PpoTrainAnt)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK_MAIN();

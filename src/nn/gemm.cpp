@@ -137,16 +137,19 @@ void gemm(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb
       for (int ip = direct_rows / MR * MR; ip < mc; ip += MR) {
         const int rows = std::min(MR, mc - ip);
         if (!ta && rows % L == 0) continue;  // read in place
+        // The kernel reads only the first ceil(rows / L) vectors of each packed column, so
+        // only those are zero-padded (a 1-row panel, e.g. a value head, pads to L, not MR).
+        const int padded = (rows + L - 1) / L * L;
         S* dst = packA + static_cast<Idx>(ip) * kc;
         if (!ta) {
           for (int k = 0; k < kc; ++k) {
             const S* src = A + (ic + ip) + (pc + k) * lda;
             S* d = dst + k * MR;
             for (int i = 0; i < rows; ++i) d[i] = src[i];
-            for (int i = rows; i < MR; ++i) d[i] = S(0);
+            for (int i = rows; i < padded; ++i) d[i] = S(0);
           }
         } else {
-          for (int i = 0; i < MR; ++i) {
+          for (int i = 0; i < padded; ++i) {
             if (i < rows) {
               const S* src = A + pc + (ic + ip + i) * lda;  // contiguous along k
               for (int k = 0; k < kc; ++k) dst[k * MR + i] = src[k];

@@ -172,5 +172,43 @@ TEST(PpoLoss, FirstMinibatchInvariants) {
   EXPECT_NEAR(t.entropy, p.entropy(), 0.0);
 }
 
+
+TEST(PpoLoss, FloatNetsMatchTheDoubleLoss) {
+  // The float update runs the same loss code with float nets: its terms and gradients agree with
+  // the (finite-difference-checked) double ones to float precision.
+  GaussianPolicy p = make_policy(9);
+  const PpoBatch b = make_batch(p, 64, 10, 0.4, 0.4);
+  PpoOptions o;
+  o.ent_coef = 0.01;
+  PpoLossWorkspace ws;
+  PpoGradients g;
+  g.reset(p);
+  const PpoLossTerms t = ppo_loss(p, b, o, ws, &g);
+
+  const Mlp<float> actor = p.actor().cast<float>(), critic = p.critic().cast<float>();
+  PpoBatchT<float> bf;
+  bf.resize(p.obs_dim(), p.action_dim(), 64);
+  bf.obs = b.obs.cast<float>();
+  bf.actions = b.actions;
+  bf.log_probs = b.log_probs;
+  bf.advantages = b.advantages;
+  bf.returns = b.returns;
+  bf.values = b.values;
+  PpoLossWorkspaceT<float> wsf;
+  PpoGradientsT<float> gf;
+  gf.reset(p);
+  const PpoLossTerms tf = ppo_loss<float>(actor, critic, p.log_std(), bf, o, wsf, &gf);
+  ASSERT_GT(t.clip_fraction, 0.15);  // both branches taken, as in the gradient check
+  EXPECT_EQ(tf.clip_fraction, t.clip_fraction);
+  EXPECT_NEAR(tf.loss, t.loss, 1e-5 * (1 + std::abs(t.loss)));
+  EXPECT_NEAR(tf.policy_loss, t.policy_loss, 1e-5 * (1 + std::abs(t.policy_loss)));
+  EXPECT_NEAR(tf.value_loss, t.value_loss, 1e-5 * (1 + std::abs(t.value_loss)));
+  EXPECT_NEAR(tf.approx_kl, t.approx_kl, 1e-5 * (1 + t.approx_kl));
+  // Gradients: relative to each block's norm (float epsilon 6e-8, a few hundred roundings).
+  EXPECT_LT((gf.actor.cast<double>() - g.actor).norm(), 1e-4 * g.actor.norm());
+  EXPECT_LT((gf.critic.cast<double>() - g.critic).norm(), 1e-4 * g.critic.norm());
+  EXPECT_LT((gf.log_std - g.log_std).norm(), 1e-4 * g.log_std.norm());
+}
+
 }  // namespace
 }  // namespace selfmodel

@@ -5,6 +5,8 @@
 #include "rl/probe_envs.hpp"
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/rl/rollout_buffer.hpp"
+#include "selfmodel/core/rng.hpp"
 
 namespace selfmodel {
 namespace {
@@ -85,20 +87,74 @@ TEST(PpoProbe, TruncationBootstrapsTheValue) {
 TEST(PpoInvariants, NothingLearnedMeansRatioOneEverywhere) {
   // lr 0: the policy never changes, so every minibatch of every epoch sees ratio 1: this checks
   // that the log-probs and observations stored during the rollout are exactly those the loss
-  // recomputes (same normalisation, same layout).
-  test::PointMassEnv env(4);
-  PpoOptions o;
-  o.total_steps = 4 * 200;
-  o.num_steps = 100;
-  o.lr = 0.0;
-  PpoResult r = train_ppo(env, o, 6);
-  ASSERT_EQ(r.history.size(), 2u);
-  for (const PpoUpdateStats& s : r.history) {
-    EXPECT_LT(std::abs(s.approx_kl), 1e-12);
-    EXPECT_LT(std::abs(s.old_approx_kl), 1e-12);
-    EXPECT_EQ(s.clip_fraction, 0.0);
-    EXPECT_EQ(s.epochs_run, 10);
+  // recomputes (same normalisation, same layout). Exact (1e-12) with double nets; with float
+  // nets the recomputed mean differs from the rollout's double one by float rounding (relative
+  // ~1e-7 of a mean of size ~0.01 at the 0.01 output gain), so |mean log r| stays far below
+  // 1e-8 (observed ~5e-11), while a layout or normalisation mismatch gives ~1e-2 and more.
+  for (PpoPrecision prec : {PpoPrecision::kDouble, PpoPrecision::kFloat}) {
+    SCOPED_TRACE(enum_to_string(prec));
+    test::PointMassEnv env(4);
+    PpoOptions o;
+    o.total_steps = 4 * 200;
+    o.num_steps = 100;
+    o.lr = 0.0;
+    o.update_precision = prec;
+    const double tol = prec == PpoPrecision::kDouble ? 1e-12 : 1e-8;
+    PpoResult r = train_ppo(env, o, 6);
+    ASSERT_EQ(r.history.size(), 2u);
+    for (const PpoUpdateStats& s : r.history) {
+      EXPECT_LT(std::abs(s.approx_kl), tol * tol + 1e-15);
+      EXPECT_LT(std::abs(s.old_approx_kl), tol);
+      EXPECT_EQ(s.clip_fraction, 0.0);
+      EXPECT_EQ(s.epochs_run, 10);
+    }
   }
+}
+
+TEST(PpoPrecision, FloatUpdateTracksTheDoubleUpdate) {
+  // One full update (10 epochs × 4 minibatches) from the same policy and rollout in float and
+  // in double: the float weights end within 0.1 % of the update's own size of the double ones
+  // (observed ~7e-6 for actor and critic; float rounding in the nets, not a different update).
+  test::PointMassEnv env(4);
+  PpoOptions o = ppo_options_for_budget(256, 4);
+  PpoResult r = train_ppo(env, o, 21);  // a trained-a-little policy and normaliser to start from
+  GaussianPolicy start = r.policy;
+  RolloutBuffer buf(start.obs_dim(), start.action_dim(), 4, 64);
+  buf.steps = 64;
+  Rng data(22);
+  for (Eigen::Index k = 0; k < buf.obs.size(); ++k) buf.obs.data()[k] = data.normal();
+  start.sample_normalized(buf.obs, data, buf.actions, buf.log_probs);
+  for (int t = 0; t < 64; ++t)
+    for (int i = 0; i < 4; ++i) {
+      buf.rewards(t, i) = data.normal();
+      buf.values(t, i) = data.normal(0.0, 0.1);
+      buf.next_values(t, i) = data.normal(0.0, 0.1);
+      buf.terminated(t, i) = 0.0;
+      buf.done(t, i) = data.uniform() < 0.02 ? 1.0 : 0.0;
+    }
+  buf.finish(o.gamma, o.gae_lambda);
+  auto run = [&](PpoPrecision prec) {
+    GaussianPolicy p = start;
+    PpoOptions q = o;
+    q.update_precision = prec;
+    PpoOptimizer opt(p, q);
+    PpoUpdateScratch sc;
+    Rng rng(23);
+    const PpoUpdateResult res = ppo_update(p, buf, q, opt, rng, sc);
+    EXPECT_EQ(res.epochs_run, 10);
+    EXPECT_FALSE(res.non_finite);
+    return p;
+  };
+  const GaussianPolicy pd = run(PpoPrecision::kDouble), pf = run(PpoPrecision::kFloat);
+  const Eigen::VectorXd step = pd.actor().params() - start.actor().params();
+  const Eigen::VectorXd diff = pf.actor().params() - pd.actor().params();
+  ASSERT_GT(step.norm(), 0.0);
+  EXPECT_LT(diff.norm(), 1e-3 * step.norm());
+  const Eigen::VectorXd cstep = pd.critic().params() - start.critic().params();
+  EXPECT_LT((pf.critic().params() - pd.critic().params()).norm(), 1e-3 * cstep.norm());
+  EXPECT_LT((pf.log_std() - pd.log_std()).norm(), 1e-3 * (pd.log_std() - start.log_std()).norm());
+  // The float result is float-representable (it round-trips exactly through the next update).
+  EXPECT_EQ(pf.actor().params(), pf.actor().params().cast<float>().cast<double>());
 }
 
 TEST(PpoBudget, ExactStepCountWithShortLastRollout) {
@@ -117,13 +173,17 @@ TEST(PpoBudget, ExactStepCountWithShortLastRollout) {
 }
 
 TEST(PpoDeterminism, SameSeedSamePolicyBytes) {
-  test::PointMassEnv env(4);
-  PpoOptions o = ppo_options_for_budget(2000, 4);
-  const std::string a = train_ppo(env, o, 11).policy.serialize();
-  const std::string b = train_ppo(env, o, 11).policy.serialize();
-  const std::string c = train_ppo(env, o, 12).policy.serialize();
-  EXPECT_EQ(a, b);
-  EXPECT_NE(a, c);
+  for (PpoPrecision prec : {PpoPrecision::kFloat, PpoPrecision::kDouble}) {
+    SCOPED_TRACE(enum_to_string(prec));
+    test::PointMassEnv env(4);
+    PpoOptions o = ppo_options_for_budget(2000, 4);
+    o.update_precision = prec;
+    const std::string a = train_ppo(env, o, 11).policy.serialize();
+    const std::string b = train_ppo(env, o, 11).policy.serialize();
+    const std::string c = train_ppo(env, o, 12).policy.serialize();
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+  }
 }
 
 TEST(PolicyFile, RoundTripAndCorruption) {

@@ -29,6 +29,18 @@ namespace selfmodel {
 
 class VecEnv;
 
+/// Scalar type of the actor and critic inside ppo_update (see PpoOptions::update_precision).
+enum class PpoPrecision : std::uint8_t {
+  kFloat = 0,   ///< float nets and Adam moments (the default: about 2× the update throughput)
+  kDouble = 1,  ///< double throughout (the reference path of the gradient checks)
+};
+/// YAML names ("float", "double").
+inline const EnumNames<PpoPrecision>& enum_names(PpoPrecision) {
+  static const EnumNames<PpoPrecision> names{{PpoPrecision::kFloat, "float"},
+                                             {PpoPrecision::kDouble, "double"}};
+  return names;
+}
+
 /// PPO hyper-parameters. Defaults are CleanRL's ppo_continuous_action (with 1 environment,
 /// num_steps 2048 gives its batch of 2048 and minibatch of 64).
 struct PpoOptions {
@@ -55,6 +67,11 @@ struct PpoOptions {
   bool normalize_reward = true;  ///< divide rewards by the running std of the discounted return
   double reward_clip = 10.0;   ///< clip of scaled rewards (0: off)
   double reward_eps = 1e-8;    ///< variance floor of the return normaliser
+  /// Scalar type of the actor and critic inside ppo_update: float (default; about 2× the
+  /// update throughput, see docs/ppo.md) or double (the reference path the gradient checks
+  /// cover). Rollout inference, log σ, the loss's per-sample math and the saved
+  /// policy are double either way; with "float" the policy's weights are float-representable.
+  PpoPrecision update_precision = PpoPrecision::kFloat;
   PolicyNetOptions policy;     ///< actor/critic architecture and initialisation
 
   /// Throws ConfigError naming the bad field.
@@ -82,6 +99,8 @@ struct PpoOptions {
     v("normalize_reward", normalize_reward, "scale rewards by the discounted-return std");
     v("reward_clip", reward_clip, "clip of scaled rewards (0: off)", Range::non_negative());
     v("reward_eps", reward_eps, "variance floor of the return normaliser", Range::positive());
+    v("update_precision", update_precision,
+      "scalar type of the nets in the update: float (fast) or double (reference)");
     v.section("policy", policy, "actor and critic networks");
   }
 };
@@ -93,17 +112,28 @@ struct PpoOptions {
 /// of num_envs (ConfigError otherwise).
 PpoOptions ppo_options_for_budget(std::int64_t budget, int num_envs);
 
-/// One PPO minibatch (B samples), gathered from a rollout. Observations are normalised.
-struct PpoBatch {
-  Eigen::MatrixXd obs;         ///< obs_dim × B
+/// One PPO minibatch (B samples), gathered from a rollout. Observations are normalised and
+/// stored in the nets' scalar type S; the rest is double (the loss's per-sample math is double
+/// for both S).
+template <typename S>
+struct PpoBatchT {
+  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> obs;  ///< obs_dim × B
   Eigen::MatrixXd actions;     ///< action_dim × B, raw sampled actions
   Eigen::VectorXd log_probs;   ///< log π_old(a|s) (B)
   Eigen::VectorXd advantages;  ///< GAE advantages (B), not yet normalised
   Eigen::VectorXd returns;     ///< λ-returns (B), the value targets
   Eigen::VectorXd values;      ///< V_old(s) (B)
   /// Sizes every member for B samples.
-  void resize(int obs_dim, int action_dim, Eigen::Index batch);
+  void resize(int obs_dim, int action_dim, Eigen::Index batch) {
+    obs.resize(obs_dim, batch);
+    actions.resize(action_dim, batch);
+    log_probs.resize(batch);
+    advantages.resize(batch);
+    returns.resize(batch);
+    values.resize(batch);
+  }
 };
+using PpoBatch = PpoBatchT<double>;
 
 /// Loss terms of one minibatch (means over its samples).
 struct PpoLossTerms {
@@ -116,44 +146,84 @@ struct PpoLossTerms {
   double clip_fraction = 0;  ///< fraction of samples with |r − 1| > clip_coef
 };
 
-/// Gradients of the loss, laid out as the parameters (flat Mlp layout for actor and critic).
-struct PpoGradients {
-  Eigen::VectorXd actor, log_std, critic;
+/// Gradients of the loss, laid out as the parameters (flat Mlp layout for actor and critic,
+/// in the nets' scalar type S; log σ in double).
+template <typename S>
+struct PpoGradientsT {
+  Eigen::Matrix<S, Eigen::Dynamic, 1> actor, critic;
+  Eigen::VectorXd log_std;
   /// Sizes and zeroes for a policy.
-  void reset(const GaussianPolicy& policy);
+  void reset(const GaussianPolicy& policy) {
+    actor.setZero(policy.actor().num_params());
+    critic.setZero(policy.critic().num_params());
+    log_std.setZero(policy.action_dim());
+  }
 };
+using PpoGradients = PpoGradientsT<double>;
 
 /// Scratch of ppo_loss (network workspaces and per-sample buffers), sized for one batch size.
-struct PpoLossWorkspace {
-  MlpWorkspace<double> actor, critic;
-  Eigen::MatrixXd d_mean;   // action_dim × B
-  Eigen::MatrixXd d_value;  // 1 × B
-  Eigen::VectorXd adv;      // B
+template <typename S>
+struct PpoLossWorkspaceT {
+  MlpWorkspace<S> actor, critic;
+  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> d_mean;   // action_dim × B
+  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> d_value;  // 1 × B
+  Eigen::VectorXd adv;                                       // B
+  Eigen::VectorXd inv_std, d_log_std;                        // action_dim
 };
+using PpoLossWorkspace = PpoLossWorkspaceT<double>;
 
 /// The PPO loss of `batch` under `policy`'s actor, log σ and critic, with options' clip_coef,
 /// clip_value_loss, norm_adv, ent_coef and vf_coef. If `grads` is non-null the gradient of
 /// `loss` w.r.t. every parameter is ADDED into it (call grads->reset first). Exposed for
-/// gradient checks and for trainers other than train_ppo.
+/// gradient checks and for trainers other than train_ppo. Always double (ignores
+/// options.update_precision).
 PpoLossTerms ppo_loss(const GaussianPolicy& policy, const PpoBatch& batch,
                       const PpoOptions& options, PpoLossWorkspace& ws, PpoGradients* grads);
+
+/// The same loss for nets of scalar type S (float or double): actor (obs_dim → action_dim),
+/// critic (obs_dim → 1), log σ (action_dim), batch of B ≥ 1 samples. One implementation
+/// serves both precisions, so the double gradient checks cover the float path's math; only the
+/// networks' forward/backward run in S. grads->actor/critic must have the nets' sizes and
+/// grads->log_std action_dim.
+template <typename S>
+PpoLossTerms ppo_loss(const Mlp<S>& actor, const Mlp<S>& critic, const Eigen::VectorXd& log_std,
+                      const PpoBatchT<S>& batch, const PpoOptions& options,
+                      PpoLossWorkspaceT<S>& ws, PpoGradientsT<S>* grads);
+extern template PpoLossTerms ppo_loss<float>(const Mlp<float>&, const Mlp<float>&,
+                                             const Eigen::VectorXd&, const PpoBatchT<float>&,
+                                             const PpoOptions&, PpoLossWorkspaceT<float>&,
+                                             PpoGradientsT<float>*);
+extern template PpoLossTerms ppo_loss<double>(const Mlp<double>&, const Mlp<double>&,
+                                              const Eigen::VectorXd&, const PpoBatchT<double>&,
+                                              const PpoOptions&, PpoLossWorkspaceT<double>&,
+                                              PpoGradientsT<double>*);
 
 struct RolloutBuffer;
 
 /// Adam state of actor, critic and log σ (one optimiser over all of them is equivalent: Adam
-/// is per-parameter), with options' lr and adam_eps.
+/// is per-parameter), with options' lr and adam_eps. The float update keeps its actor/critic
+/// moments in actor_f/critic_f (float, as its weights); log σ always uses log_std (double).
 struct PpoOptimizer {
   PpoOptimizer(const GaussianPolicy& policy, const PpoOptions& options);
-  /// Sets the learning rate of all three.
+  /// Sets the learning rate of all of them.
   void set_lr(double lr);
   Adam<double> actor, critic, log_std;
+  Adam<float> actor_f, critic_f;
 };
 
-/// Scratch of ppo_update (minibatch, loss workspace, gradients, permutation).
+/// Scratch of ppo_update (shuffled batch, loss workspace, gradients, permutation, and the
+/// float copies of the nets the float update trains), allocated on first use.
 struct PpoUpdateScratch {
-  PpoBatch batch;
-  PpoLossWorkspace loss;
-  PpoGradients grads;
+  template <typename S>
+  struct Part {
+    PpoBatchT<S> batch;     // the whole rollout in this epoch's shuffled order
+    PpoBatchT<S> unsorted;  // the rollout in sample order k = t·N + i, obs already in S
+    PpoLossWorkspaceT<S> loss;
+    PpoGradientsT<S> grads;
+  };
+  Part<double> d;
+  Part<float> f;
+  Mlp<float> actor_f, critic_f;
   std::vector<Eigen::Index> perm;
 };
 
@@ -171,7 +241,10 @@ struct PpoUpdateResult {
 /// buf.size() samples (advantages and returns already computed by buf.finish), each split into
 /// min(num_minibatches, size) shuffled minibatches of near-equal size (permutations drawn from
 /// `rng`); per minibatch: ppo_loss, global gradient-norm clip, Adam step. Stops the epochs
-/// early when options.target_kl is set and the last minibatch's approx KL exceeds it.
+/// early when options.target_kl is set and the last minibatch's approx KL exceeds it. With
+/// options.update_precision kFloat the actor and critic are copied to float nets at the start,
+/// trained in float (Adam moments in optimizer.actor_f/critic_f) and copied back at the end
+/// (exactly: the weights stay float-representable). Allocation-free after the first call.
 PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
                            PpoOptimizer& optimizer, Rng& rng, PpoUpdateScratch& scratch);
 
