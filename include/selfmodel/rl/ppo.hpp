@@ -70,7 +70,7 @@ struct PpoOptions {
   /// Scalar type of the actor and critic inside ppo_update: float (default; about 2× the
   /// update throughput, see docs/ppo.md) or double (the reference path the gradient checks
   /// cover). Rollout inference, log σ, the loss's per-sample math and the saved
-  /// policy are double either way; with "float" the policy's weights are float-representable.
+  /// policy are double either way; with float the policy's weights are float-representable.
   PpoPrecision update_precision = PpoPrecision::kFloat;
   PolicyNetOptions policy;     ///< actor/critic architecture and initialisation
 
