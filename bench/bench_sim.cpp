@@ -2,8 +2,9 @@
 // observation state (motor positions and velocities, torso position/orientation/Euler/velocity,
 // foot contacts, parts mean) after every step. PyBullet's env.step rates (spec) for comparison:
 // Hopper 5.3k, Walker2D 3.45k, HalfCheetah 3.28k, Ant 2.47k, Humanoid 1.65k steps/s.
-// BM_VecEnv: BulletVecEnv with 8 worlds (walk task, observations, resets included), stepped by
-// 1 or 2 threads; steps_per_s counts env steps (8 per iteration) per wall-clock second.
+// BM_VecEnv/threads/worlds: BulletVecEnv with 8 (or 16) worlds (walk task, observations, resets
+// included), stepped by 1 or 2 threads; steps_per_s counts env steps (worlds per iteration) per
+// wall-clock second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -54,8 +55,8 @@ BENCHMARK_CAPTURE(BM_Step, quadruped12, "quadruped12");
 static void BM_VecEnv(benchmark::State& state, const char* robot) {
   auto model = load_robot(robot);
   BulletEnvOptions o;
-  o.num_envs = 8;
   o.threads = static_cast<int>(state.range(0));
+  o.num_envs = static_cast<int>(state.range(1));
   const StateLayout layout(*model, o.state);
   BulletVecEnv env(model, o, make_task(*model, layout, o.physics.control_dt, TaskOptions{}));
   Eigen::MatrixXd obs(env.obs_dim(), o.num_envs), act(env.action_dim(), o.num_envs);
@@ -71,8 +72,11 @@ static void BM_VecEnv(benchmark::State& state, const char* robot) {
       benchmark::Counter(static_cast<double>(state.iterations()) * o.num_envs, benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(BM_VecEnv, hopper, "hopper")->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_VecEnv, ant, "ant")->Arg(1)->Arg(2)->UseRealTime();
-BENCHMARK_CAPTURE(BM_VecEnv, humanoid, "humanoid")->Arg(1)->Arg(2)->UseRealTime();
+static void vec_env_args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "worlds"})->Args({1, 8})->Args({2, 8})->Args({1, 16})->Args({2, 16})->UseRealTime();
+}
+BENCHMARK_CAPTURE(BM_VecEnv, hopper, "hopper")->Apply(vec_env_args);
+BENCHMARK_CAPTURE(BM_VecEnv, ant, "ant")->Apply(vec_env_args);
+BENCHMARK_CAPTURE(BM_VecEnv, humanoid, "humanoid")->Apply(vec_env_args);
 
 BENCHMARK_MAIN();

@@ -13,9 +13,7 @@ void CollectOptions::validate() const {
   if (episode_steps < 1)
     throw ConfigError("collect.episode_steps: expected an integer >= 1, found " +
                       std::to_string(episode_steps));
-  if (threads < 1)
-    throw ConfigError("collect.threads: expected an integer >= 1, found " + std::to_string(threads));
-  physics.validate();
+  validate_worlds("collect");
 }
 
 namespace {

@@ -184,21 +184,9 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
     } else {
       // The prediction is meaningless: end the episode and report the last finite state.
       next = obs_.col(i);
-      terminated = true;
     }
-    returns_[ui] += reward;
-    ++lengths_[ui];
-    const bool truncated = !terminated && lengths_[ui] >= max_steps;
-    out.reward[i] = reward;
-    out.terminated[ui] = terminated;
-    out.truncated[ui] = truncated;
-    out.numerical_failure[ui] = failed;
-    if (terminated || truncated) {
-      out.final_obs.col(i) = next;
-      out.episode_return[i] = returns_[ui];
-      out.episode_length[ui] = lengths_[ui];
+    if (out.record(i, reward, terminated, failed, max_steps, returns_[ui], lengths_[ui]))
       reset_one(i, next);
-    }
   }
   obs_ = out.obs;
   total_steps_ += n;

@@ -75,6 +75,18 @@ TEST(BulletVecEnv, ThreadCountDoesNotChangeResults) {
   EXPECT_EQ(std::memcmp(a.obs.data(), b.obs.data(), a.obs.size() * sizeof(double)), 0);
 }
 
+// Uneven shards (5 worlds on 3 threads), more threads than worlds, and Hopper's frequent
+// falls (resets inside the parallel step, so the threads' loads differ and items get stolen).
+TEST(BulletVecEnv, ResultsIndependentOfShardingAndStealing) {
+  const Rollout a = run("hopper", 7, 5, 1, 80, "pybullet");
+  for (int threads : {2, 3, 8}) {
+    const Rollout b = run("hopper", 7, 5, threads, 80, "pybullet");
+    ASSERT_EQ(a.obs.size(), b.obs.size());
+    EXPECT_EQ(std::memcmp(a.obs.data(), b.obs.data(), a.obs.size() * sizeof(double)), 0) << threads;
+    EXPECT_EQ(std::memcmp(a.rewards.data(), b.rewards.data(), a.rewards.size() * sizeof(double)), 0) << threads;
+  }
+}
+
 TEST(BulletVecEnv, TruncatesAtEpisodeLengthAndResets) {
   auto robot = load_robot("half_cheetah");
   BulletEnvOptions o;

@@ -5,26 +5,21 @@
 
 #include "selfmodel/env/task.hpp"
 #include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/env/world_options.hpp"
 #include "selfmodel/sim/world.hpp"
 
 namespace selfmodel {
 
-/// Options of BulletVecEnv.
-struct BulletEnvOptions {
+/// Options of BulletVecEnv: the number of worlds plus WorldOptions (threads, reset_mode, state,
+/// physics).
+struct BulletEnvOptions : WorldOptions {
   int num_envs = 1;
-  int threads = 1;   ///< worker threads stepping the worlds (results do not depend on it)
-  StateOptions state;
-  PhysicsOptions physics;
-  ResetMode reset_mode = ResetMode::kNoisy;
   /// Throws ConfigError naming the bad field.
   void validate() const;
   template <class V>
   void visit(V& v) {
     v("num_envs", num_envs, "environments stepped together", Range::at_least(1));
-    v("threads", threads, "worker threads (results do not depend on it)", Range::at_least(1));
-    v("reset_mode", reset_mode, "zero: all joints at 0; noisy: PyBullet's random joint reset");
-    v.section("state", state, "the state vector");
-    v.section("physics", physics, "physics settings (PyBullet's by default)");
+    visit_worlds(v);
   }
 };
 

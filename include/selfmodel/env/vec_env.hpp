@@ -28,6 +28,15 @@ struct VecStep {
   bool done(int i) const { return terminated[i] != 0 || truncated[i] != 0; }
   /// Sizes every member for `num_envs` environments of `obs_dim` values.
   void resize(int obs_dim, int num_envs);
+  /// Episode bookkeeping every VecEnv shares, for environment i after its next observation was
+  /// written to obs.col(i): stores reward (task units) and flags (a numerical failure also
+  /// terminates), adds the step to the environment's running totals `running_return` and
+  /// `running_length` (steps), and truncates at `max_episode_steps` unless terminated. If the
+  /// episode ended, copies obs.col(i) to final_obs.col(i), reports the totals in episode_return
+  /// and episode_length, and returns true: the caller then resets environment i (writing the new
+  /// first observation into obs.col(i) and zeroing its totals). Touches only entry/column i.
+  bool record(int i, double reward, bool terminated, bool numerical_failure, int max_episode_steps,
+              double& running_return, int& running_length);
 };
 
 /// A batch of N independent environments stepped together.
