@@ -20,6 +20,7 @@
 #include "selfmodel/env/state_layout.hpp"
 #include "selfmodel/env/task.hpp"
 #include "selfmodel/env/vec_env.hpp"
+#include "selfmodel/env/world_options.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/nn/adam.hpp"
 #include "selfmodel/nn/loss.hpp"
