@@ -16,7 +16,6 @@
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
-#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -49,8 +48,11 @@ class ShardPool {
   /// Calls fn(i) once for every item i in [0, n), in parallel; returns when all are done.
   /// `steal = false` runs every item on its owner thread (used when an item's memory should be
   /// allocated by its owner). Rethrows the first exception an item threw (the others still run).
-  void run(const std::function<void(int)>& fn, bool steal = true) {
-    fn_ = &fn;
+  /// `fn` is called through a plain function pointer: no allocation per round.
+  template <class F>
+  void run(const F& fn, bool steal = true) {
+    ctx_ = &fn;
+    call_ = [](const void* f, int i) { (*static_cast<const F*>(f))(i); };
     steal_ = steal;
     for (int k = 0; k < threads_; ++k) shards_[static_cast<std::size_t>(k)].range.store(pack(begin(k), begin(k + 1)), std::memory_order_relaxed);
     pending_.store(threads_ - 1, std::memory_order_relaxed);
@@ -63,7 +65,7 @@ class ShardPool {
       done_cv_.wait(lk, [&] { return pending_.load(std::memory_order_acquire) == 0; });
       main_waiting_ = false;
     }
-    fn_ = nullptr;
+    ctx_ = nullptr;
     for (auto& e : errors_) {
       if (e) {
         std::exception_ptr first = e;
@@ -96,10 +98,9 @@ class ShardPool {
   }
 
   void work(int k) {
-    const auto& fn = *fn_;
     auto run_item = [&](int i) {
       try {
-        fn(i);
+        call_(ctx_, i);
       } catch (...) {
         if (!errors_[static_cast<std::size_t>(k)]) errors_[static_cast<std::size_t>(k)] = std::current_exception();
       }
@@ -164,7 +165,8 @@ class ShardPool {
   const int threads_;
   std::vector<Shard> shards_;
   std::vector<std::exception_ptr> errors_;  // per thread; read by the caller after the round
-  const std::function<void(int)>* fn_ = nullptr;
+  const void* ctx_ = nullptr;                     // the current round's callable
+  void (*call_)(const void*, int) = nullptr;      // calls it
   bool steal_ = true;
   std::atomic<bool> stop_{false};
   alignas(64) std::atomic<std::uint64_t> generation_{0};
