@@ -11,6 +11,7 @@
 # of the jump policy, the walk policy and no policy (zero actions).
 #
 #   scripts/dyna_results.sh collect-fit-train ROBOT   # one robot's runs (resumable)
+#   scripts/dyna_results.sh mbpo ROBOT                # (a) with MBPO-style 10-step branches, |D| = max
 #   scripts/dyna_results.sh figures                   # ant jump policy + Figures 4, 5
 #   scripts/dyna_results.sh summary                   # OUT/summary.md and OUT/summary.json
 #
@@ -60,6 +61,18 @@ run_robot() {
         mv "$OUT/$tag.real.eval.json.tmp" "$OUT/$tag.real.eval.json"
       fi
     done
+  done
+}
+
+# (a) again at |D| = max size, with MBPO-style branches of 10 steps from any dataset state.
+run_mbpo() {
+  local robot=$1
+  for seed in $SEEDS; do
+    local tag=$robot.s$seed.d$max_size
+    [[ -f $OUT/$tag.mbpo10/summary.json ]] || $NICE "$B/selfmodel-train-policy" --env model \
+      --robot "$robot" --task walk --model "$OUT/$tag.smself" --data "$OUT/$robot.s$seed.npz" \
+      --steps "$DYNA_STEPS" --eval-every "$EVAL_EVERY" --rollout-length 10 --seed "$seed" -q --force \
+      --out "$OUT/$tag.mbpo10" > "$OUT/$tag.mbpo10.log"
   done
 }
 
@@ -113,7 +126,7 @@ def fmt(c):
     if c is None: return "—"
     m, h, n = c
     return ("%.3f ± %.3f" % (m, h) if h == h else "%.3f" % m) + (" (n=%d)" % n if n != len(seeds) else "")
-rows, js = [], {}
+rows, js, mbpo_rows = [], {}, []
 for robot in ("ant", "half_cheetah"):
     rnd = [j["mean_return"] for s in seeds if (j := load(f"{out}/{robot}.s{s}.random.json"))]
     for size in sizes:
@@ -129,6 +142,18 @@ for robot in ("ant", "half_cheetah"):
             c0 = load(f"{out}/{robot}.s{s}.random.json")
             if d and r: a_b.append(d["real_eval"]["mean_return"] - r["mean_return"])
             if d and c0: a_c.append(d["real_eval"]["mean_return"] - c0["mean_return"])
+        mb, mb_gap, mb_b, mb_a = [], [], [], []
+        for s in seeds:
+            tag = f"{out}/{robot}.s{s}.d{size}"
+            m = load(tag + ".mbpo10/summary.json")
+            r = load(tag + ".real.eval.json")
+            if m:
+                mb.append(m["real_eval"]["mean_return"]); mb_gap.append(m["imagined_minus_real"])
+                if r: mb_b.append(m["real_eval"]["mean_return"] - r["mean_return"])
+                a0 = load(tag + ".dyna/summary.json")
+                if a0: mb_a.append(m["real_eval"]["mean_return"] - a0["real_eval"]["mean_return"])
+        if mb:
+            mbpo_rows.append(f"| {robot} | {size} | {fmt(ci(mb))} | {fmt(ci(mb_a))} | {fmt(ci(mb_b))} | {fmt(ci(mb_gap))} |")
         c = dict(dyna=ci(dyna), imagined=ci(imag), gap=ci(gap), real_ppo=ci(real), random=ci(rnd),
                  dyna_minus_real_ppo=ci(a_b), dyna_minus_random=ci(a_c))
         js[f"{robot}/{size}"] = {k: v and {"mean": v[0], "ci95_half": v[1], "n": v[2]} for k, v in c.items()}
@@ -136,13 +161,19 @@ for robot in ("ant", "half_cheetah"):
 print("| robot | \\|D\\| | (a) PPO in the self-model | (b) PPO on \\|D\\| real steps | (c) random | (a) − (b), paired | (a) − (c), paired | (a) imagined return | (a) imagined − real |")
 print("|---|---|---|---|---|---|---|---|---|")
 print("\n".join(rows))
+if mbpo_rows:
+    print()
+    print("| robot | \\|D\\| | (a') MBPO-style, k = 10 | (a') − (a), paired | (a') − (b), paired | (a') imagined − real |")
+    print("|---|---|---|---|---|---|")
+    print("\n".join(mbpo_rows))
 with open(os.path.join(out, "summary.json"), "w") as f: json.dump(js, f, indent=1)
 PY
 }
 
 case ${1:-} in
   collect-fit-train) run_robot "${2:?robot}" ;;
+  mbpo) run_mbpo "${2:?robot}" ;;
   figures) figures ;;
   summary) summary | tee "$OUT/summary.md" ;;
-  *) echo "usage: $0 collect-fit-train ROBOT | figures | summary" >&2; exit 2 ;;
+  *) echo "usage: $0 collect-fit-train ROBOT | mbpo ROBOT | figures | summary" >&2; exit 2 ;;
 esac
