@@ -64,15 +64,17 @@ run_robot() {
   done
 }
 
-# (a) again at |D| = max size, with MBPO-style branches of 10 steps from any dataset state.
+# (a) again at |D| = $MBPO_SIZES (default: the largest size), with MBPO-style branches of 10 steps from any dataset state.
 run_mbpo() {
   local robot=$1
   for seed in $SEEDS; do
-    local tag=$robot.s$seed.d$max_size
+   for size in ${MBPO_SIZES:-$max_size}; do
+    local tag=$robot.s$seed.d$size
     [[ -f $OUT/$tag.mbpo10/summary.json ]] || $NICE "$B/selfmodel-train-policy" --env model \
       --robot "$robot" --task walk --model "$OUT/$tag.smself" --data "$OUT/$robot.s$seed.npz" \
       --steps "$DYNA_STEPS" --eval-every "$EVAL_EVERY" --rollout-length 10 --seed "$seed" -q --force \
       --out "$OUT/$tag.mbpo10" > "$OUT/$tag.mbpo10.log"
+   done
   done
 }
 
