@@ -14,36 +14,14 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
+#include "support/hopper_model_fixture.hpp"
 
 using namespace selfmodel;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Fixture {
-  std::shared_ptr<const RobotModel> robot;
-  Dataset data;
-  std::shared_ptr<const SelfModel> model;
-};
-
-const Fixture& hopper() {
-  static const Fixture f = [] {
-    Fixture x;
-    x.robot = load_robot("hopper");
-    CollectOptions c;
-    c.steps = 400;
-    c.episode_steps = 50;
-    x.data = collect_random_motion(x.robot, c, 1);
-    SelfModelOptions o;
-    o.hidden = {32};
-    o.ensemble = 3;
-    o.batch_size = 64;
-    o.max_epochs = 5;
-    x.model = std::make_shared<const SelfModel>(fit_self_model(x.data, o, 2));
-    return x;
-  }();
-  return f;
-}
+using test_support::hopper;
 
 std::shared_ptr<const Task> task(const std::string& name, int steps) {
   TaskOptions t;
@@ -51,7 +29,7 @@ std::shared_ptr<const Task> task(const std::string& name, int steps) {
   t.walk.episode_steps = steps;
   t.jump.episode_steps = steps;
   t.pybullet.episode_steps = steps;
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   return make_task(*f.robot, StateLayout(*f.robot, StateOptions{}), f.model->control_dt(), t);
 }
 
@@ -68,7 +46,7 @@ DynaOptions tiny() {
 }
 
 DynaResult run(const DynaOptions& o, std::uint64_t seed, const std::string& task_name = "walk") {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   return train_dyna(f.robot, BulletEnvOptions{}, task(task_name, 20), f.model,
                     model_env_data(f.data), o, seed);
 }
@@ -92,7 +70,7 @@ std::string config_error(F&& f) {
 }  // namespace
 
 TEST(ModelEnvBranching, DatasetStatesAreEveryStateOfTheFirstTransitions) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   const ModelEnvData all = model_env_data(f.data);
   EXPECT_EQ(all.dataset_states.cols(), f.data.num_transitions());
   EXPECT_EQ(all.start_states.cols(), f.data.num_episodes());
@@ -102,7 +80,7 @@ TEST(ModelEnvBranching, DatasetStatesAreEveryStateOfTheFirstTransitions) {
 }
 
 TEST(ModelEnvBranching, StartsFromAnyDatasetStateAndTruncatesAtK) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   const ModelEnvData d = model_env_data(f.data);
   ModelEnvOptions o;
   o.num_envs = 8;
@@ -143,7 +121,7 @@ TEST(ModelEnvBranching, StartsFromAnyDatasetStateAndTruncatesAtK) {
 }
 
 TEST(ModelEnvBranching, DefaultStartsAreEpisodeStartsAndKCappedByTheTask) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   const ModelEnvData d = model_env_data(f.data);
   ModelEnvOptions o;
   o.num_envs = 16;
@@ -157,7 +135,7 @@ TEST(ModelEnvBranching, DefaultStartsAreEpisodeStartsAndKCappedByTheTask) {
 }
 
 TEST(ModelEnvBranching, RefusesBadBranchingOptions) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   ModelEnvOptions o;
   o.rollout_length = -1;
   EXPECT_NE(config_error([&] { o.validate(); }).find("model_env.rollout_length"), std::string::npos);
@@ -255,7 +233,7 @@ TEST(Dyna, RefusesBadOptionsNamingTheKey) {
   o.model_env.num_envs = 0;
   EXPECT_NE(message(o).find("dyna.model_env.num_envs"), std::string::npos);
 
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   const ModelEnvData d = model_env_data(f.data);
   // A model of another robot (or another state layout) is refused.
   auto ant = load_robot("ant");
@@ -283,7 +261,7 @@ TEST(Dyna, CallbacksCsvAndPlot) {
     ++evals;
     EXPECT_EQ(p.update % 2, 0);
   };
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   const DynaResult r = train_dyna(f.robot, BulletEnvOptions{}, task("walk", 20), f.model,
                                   model_env_data(f.data), o, 3, cb);
   EXPECT_EQ(updates, 4);
@@ -305,7 +283,7 @@ TEST(Dyna, CallbacksCsvAndPlot) {
 }
 
 TEST(Baselines, ZeroAndRandomActionsInTheRealEnv) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   TaskOptions t;
   t.walk.episode_steps = 15;
   RealEvalOptions eo;

@@ -12,35 +12,13 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/sim/robot_model.hpp"
+#include "support/hopper_model_fixture.hpp"
 
 using namespace selfmodel;
 
 namespace {
 
-struct Fixture {
-  std::shared_ptr<const RobotModel> robot;
-  Dataset data;
-  std::shared_ptr<const SelfModel> model;
-};
-
-const Fixture& hopper() {
-  static const Fixture f = [] {
-    Fixture x;
-    x.robot = load_robot("hopper");
-    CollectOptions c;
-    c.steps = 400;
-    c.episode_steps = 50;
-    x.data = collect_random_motion(x.robot, c, 1);
-    SelfModelOptions o;
-    o.hidden = {32};
-    o.ensemble = 3;
-    o.batch_size = 64;
-    o.max_epochs = 5;
-    x.model = std::make_shared<const SelfModel>(fit_self_model(x.data, o, 2));
-    return x;
-  }();
-  return f;
-}
+using test_support::hopper;
 
 StateLayout hopper_layout(const StateOptions& so = {}) { return StateLayout(*hopper().robot, so); }
 
@@ -73,7 +51,7 @@ bool same_bytes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }  // namespace
 
 TEST(ModelVecEnv, ShapesAndStartStatesComeFromTheDataset) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   ModelEnvOptions o;
   o.num_envs = 6;
   ModelVecEnv env(f.model, walk_task(10), f.data, o);
@@ -97,7 +75,7 @@ TEST(ModelVecEnv, ShapesAndStartStatesComeFromTheDataset) {
 }
 
 TEST(ModelVecEnv, BatchEqualsEachEnvironmentAlone) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   // One start state, so every environment's episodes start alike whatever its reset draws.
   ModelEnvData one = model_env_data(f.data);
   one.start_states = one.start_states.col(2).eval();
@@ -136,7 +114,7 @@ TEST(ModelVecEnv, BatchEqualsEachEnvironmentAlone) {
 }
 
 TEST(ModelVecEnv, RewardsAreTheTasksOnThePredictedStates) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   for (const auto& task : {walk_task(12), jump_task(12)}) {
     const int n = 4;
     ModelEnvOptions o;
@@ -171,7 +149,7 @@ TEST(ModelVecEnv, RewardsAreTheTasksOnThePredictedStates) {
 }
 
 TEST(ModelVecEnv, TruncationIsNotTermination) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   ModelEnvOptions o;
   o.num_envs = 3;
   ModelVecEnv env(f.model, walk_task(7), f.data, o);
@@ -199,7 +177,7 @@ TEST(ModelVecEnv, TruncationIsNotTermination) {
 }
 
 TEST(ModelVecEnv, PredictedStatesStayInTheClipBox) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   // A narrow box (the start states' own range, no margin) so that clipping is active.
   ModelEnvData d = model_env_data(f.data);
   d.state_min = d.start_states.rowwise().minCoeff();
@@ -233,7 +211,7 @@ TEST(ModelVecEnv, PredictedStatesStayInTheClipBox) {
 }
 
 TEST(ModelVecEnv, NonFinitePredictionsEndTheEpisode) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   // A start state far outside float range: the float networks overflow to inf/NaN.
   ModelEnvData d = model_env_data(f.data);
   d.start_states = Eigen::MatrixXd::Constant(f.data.state_dim(), 1, 1e300);
@@ -261,7 +239,7 @@ TEST(ModelVecEnv, NonFinitePredictionsEndTheEpisode) {
 }
 
 TEST(ModelVecEnv, DisagreementPenaltyLowersTheReward) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   ModelEnvOptions o;
   o.num_envs = 4;
   o.member_mode = MemberMode::kMean;
@@ -287,7 +265,7 @@ TEST(ModelVecEnv, DisagreementPenaltyLowersTheReward) {
 }
 
 TEST(ModelVecEnv, DeterministicForASeed) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   auto run = [&](std::uint64_t seed) {
     ModelEnvOptions o;
     o.num_envs = 4;  // random member per env per step (the default)
@@ -312,7 +290,7 @@ TEST(ModelVecEnv, DeterministicForASeed) {
 }
 
 TEST(ModelVecEnv, RandomMembersDifferFromTheMean) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   ModelEnvData one = model_env_data(f.data);
   one.start_states = one.start_states.col(0).eval();
   ModelEnvOptions o;
@@ -329,7 +307,7 @@ TEST(ModelVecEnv, RandomMembersDifferFromTheMean) {
 }
 
 TEST(ModelVecEnv, RefusesMismatchesAndBadOptions) {
-  const Fixture& f = hopper();
+  const auto& f = hopper();
   StateOptions z;
   z.torso_height = true;
   EXPECT_THROW(ModelVecEnv(f.model, walk_task(10, z), f.data, ModelEnvOptions{}), ConfigError);
