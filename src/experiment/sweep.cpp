@@ -351,6 +351,9 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   fs::create_directories(dir);
   std::error_code ec;
   fs::remove(dir / "error.txt", ec);
+  // Provenance (git revision, library versions, host, time) apart from result.json, whose bytes
+  // must not depend on when or where the cell ran.
+  write_json(dir / "run.json", make_run_info(config.seed, {cell.key()}));
   write_json(dir / "result.json", r);  // last, atomically: its presence means "finished"
   return r;
 }
@@ -392,6 +395,10 @@ std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const fs::path& 
   SweepConfig resolved = config;
   resolved.reference_file.clear();  // its values are inlined in `reference`
   write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + to_yaml(resolved));
+  // Provenance of this invocation (each shard or rank rewrites it atomically; the cells keep
+  // their own run.json).
+  write_json(out_dir / "run.json", make_run_info(config.seed, {"shard", std::to_string(shard_index),
+                                                               std::to_string(shard_count)}));
   std::vector<SweepCell> todo;
   int skip = 0;
   for (const auto& c : shard_cells(enumerate_cells(config), shard_index, shard_count)) {

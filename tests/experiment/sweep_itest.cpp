@@ -64,12 +64,17 @@ TEST_F(SweepItest, EveryCellFinishedWithSaneFigures) {
     if (cell.arm == "self_model") {
       EXPECT_EQ(r["ppo"]["env_steps"].get<int>(), 1024);
     }
+    // Provenance sits beside the result, never inside it (result bytes are run-independent).
+    const nlohmann::json info = read_json(*reference_dir_ / "cells" / cell.key() / "run.json");
+    EXPECT_TRUE(info.contains("git_revision") && info.contains("library_versions")) << cell.key();
+    EXPECT_FALSE(r.contains("git_revision"));
   }
   const nlohmann::json s = read_json(*reference_dir_ / "summary.json");
   EXPECT_EQ(s["groups"][0]["robots"].size(), 2u);
   EXPECT_TRUE(s["groups"][0]["regression"]["improvement_pct"]["r2"].is_number());
   EXPECT_TRUE(fs::exists(*reference_dir_ / "report.md"));
   EXPECT_TRUE(fs::exists(*reference_dir_ / "sweep.yaml"));
+  EXPECT_EQ(read_json(*reference_dir_ / "run.json")["seed"].get<std::uint64_t>(), c.seed);
 }
 
 TEST_F(SweepItest, TwoJobsGiveIdenticalResults) {
