@@ -49,14 +49,16 @@ btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1]
 constexpr double kBlowUp = 1e8;  // any state magnitude beyond this is treated as a blow-up
 constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) is no limit
 
-// Joint limit as in the bullet3 snapshot PyBullet's reference runs came from: both rows (lower and
-// upper) are created every substep, also while the joint is inside its range; a row that is not
-// yet violated gets the velocity target -distance/dt, so the joint may reach but not cross the
-// limit within the substep (speculative limit). Debian's Bullet 3.24 skips rows that are not
-// violated, which lets fast joints overshoot by a whole substep and then (beyond the
-// split-impulse threshold) never be pushed back. Otherwise identical to
-// btMultiBodyJointLimitConstraint (ERP m_erp within the threshold, velocity-only beyond it).
-class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
+// Joint limit with the row semantics of Bullet's btMultiBodyJointLimitConstraint (3.24, and the
+// snapshot PyBullet's reference runs came from): each substep a row (lower or upper) is created
+// only while that limit is reached or violated (distance <= 0); ERP m_erp within the
+// split-impulse threshold, velocity-only beyond it. Measured against the reference: this
+// matches PyBullet on 9 of the 10 fidelity cases (docs/robots.md). An earlier version created
+// both rows every substep with a speculative velocity target -distance/dt (the 2014 bullet3
+// code); that was not PyBullet's behaviour and cost Hopper B, HalfCheetah A, Ant B and
+// Humanoid B their match. Only the row filling is ours (faster, same numbers), plus the island
+// lookup for shapeless links.
+class LimitConstraint : public btMultiBodyJointLimitConstraint {
  public:
   using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
 
@@ -80,41 +82,31 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
     setPosition(0, m_bodyA->getJointPos(m_linkA) - m_lowerBound);
     setPosition(1, m_upperBound - m_bodyA->getJointPos(m_linkA));
+    const bool need[2] = {getPosition(0) <= 0, getPosition(1) <= 0};
+    if (!need[0] && !need[1]) return;
     // Cost: the base class fills each row against body A *and* body B, which are the same
-    // multibody, with one of the two Jacobians zero, so it runs four O(links) unit-impulse
-    // responses (calcAccelerationDeltasMultiDof) per joint and substep; this was 40-60 % of
-    // all step time. Here each row is filled against body A only (B = the solver's fixed
-    // body, which contributes exactly 0), and the upper row's response is the lower row's
-    // negated (the response is linear and IEEE negation is exact): one response per joint.
-    // Every number the solver uses is bit-identical; only the signs of zero terms can differ.
-    btMultiBody* const body_b = m_bodyB;
-    m_bodyB = nullptr;
-    const int first = rows.size();
-    btMultiBodySolverConstraint& lower = rows.expandNonInitializing();
-    lower.m_solverBodyIdA = -1;
-    lower.m_solverBodyIdB = data.m_fixedBodyId;
-    lower.m_orgConstraint = this;
-    lower.m_orgDofIndex = 0;
-    const btVector3 zero(0, 0, 0);
-    const btScalar rel_vel_lower = fillMultiBodyConstraint(lower, data, jacobianA(0), nullptr, zero, zero, zero, zero,
-                                                           0, info, 0, m_maxAppliedImpulse);
-    m_bodyB = body_b;
+    // multibody, with one of the two Jacobians zero, so it runs two O(links) unit-impulse
+    // responses (calcAccelerationDeltasMultiDof) per row. Here a row is filled against body A
+    // only (B = the solver's fixed body, which contributes exactly 0) with the row's nonzero
+    // Jacobian (+e_dof lower, -e_dof upper). Every number the solver uses is bit-identical to
+    // the base class (checked on all fidelity cases); only the signs of zero terms can differ.
     const int ndof = m_bodyA->getNumDofs() + 6;
-    {
-      btMultiBodySolverConstraint& upper = rows.expandNonInitializing();
-      upper = rows[first];
-      upper.m_orgDofIndex = 1;
-      upper.m_jacAindex = data.m_jacobians.size();
-      data.m_jacobians.resize(upper.m_jacAindex + ndof);
-      data.m_deltaVelocitiesUnitImpulse.resize(upper.m_jacAindex + ndof);
-      const int from = rows[first].m_jacAindex;
-      for (int i = 0; i < ndof; ++i) {
-        data.m_jacobians[upper.m_jacAindex + i] = -data.m_jacobians[from + i];
-        data.m_deltaVelocitiesUnitImpulse[upper.m_jacAindex + i] = -data.m_deltaVelocitiesUnitImpulse[from + i];
-      }
-    }
+    upper_jacobian_.resize(static_cast<std::size_t>(ndof));
+    btScalar* lower_jacobian = jacobianA(0);
+    for (int i = 0; i < ndof; ++i) upper_jacobian_[static_cast<std::size_t>(i)] = -lower_jacobian[i];
+    const btVector3 zero(0, 0, 0);
+    btMultiBody* const body_b = m_bodyB;
     for (int row = 0; row < 2; ++row) {
-      btMultiBodySolverConstraint& c = rows[first + row];
+      if (!need[row]) continue;
+      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+      c.m_solverBodyIdA = -1;
+      c.m_solverBodyIdB = data.m_fixedBodyId;
+      c.m_orgConstraint = this;
+      c.m_orgDofIndex = row;
+      m_bodyB = nullptr;
+      const btScalar rel_vel = fillMultiBodyConstraint(c, data, row ? upper_jacobian_.data() : lower_jacobian, nullptr,
+                                                       zero, zero, zero, zero, 0, info, 0, m_maxAppliedImpulse);
+      m_bodyB = body_b;
       // Row-to-link force write-back is unused (no joint feedback); zero as the A+B pair summed to.
       c.m_contactNormal1.setZero();
       c.m_contactNormal2.setZero();
@@ -122,19 +114,11 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
       c.m_relpos2CrossNormal.setZero();
       c.m_angularComponentA.setZero();
       c.m_angularComponentB.setZero();
-      const btScalar penetration = getPosition(row);
-      const btScalar rel_vel = row ? -rel_vel_lower : rel_vel_lower;
-      btScalar positional_error = 0;
-      btScalar velocity_error = -rel_vel;
+      const btScalar penetration = getPosition(row);  // <= 0 here
       const bool split = info.m_splitImpulse && penetration <= info.m_splitImpulsePenetrationThreshold;
       const btScalar erp = split ? info.m_erp2 : info.m_erp;
-      if (penetration > 0) {
-        velocity_error = -penetration / info.m_timeStep;
-      } else {
-        positional_error = -penetration * erp / info.m_timeStep;
-      }
-      const btScalar penetration_impulse = positional_error * c.m_jacDiagABInv;
-      const btScalar velocity_impulse = velocity_error * c.m_jacDiagABInv;
+      const btScalar penetration_impulse = -penetration * erp / info.m_timeStep * c.m_jacDiagABInv;
+      const btScalar velocity_impulse = -rel_vel * c.m_jacDiagABInv;
       if (!split) {
         c.m_rhs = penetration_impulse + velocity_impulse;
         c.m_rhsPenetration = 0;
@@ -144,6 +128,9 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
       }
     }
   }
+
+ private:
+  std::vector<btScalar> upper_jacobian_;
 };
 
 // The order in which btMultiBodyDynamicsWorld hands k multibody constraints of one island to
@@ -190,7 +177,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<SpeculativeJointLimit>> limits;
+  std::vector<std::unique_ptr<LimitConstraint>> limits;
 
   // per-step caches (preallocated; links() order, index 0 = base)
   std::vector<btQuaternion> world_to_local;
@@ -293,7 +280,7 @@ void World::Impl::build() {
   // without shapes (the massless joint links of the MJCF port) get none: PyBullet gives them
   // an empty collider, but in the Dbvt broadphase (margin 0) an empty compound's inverted AABB
   // is re-inserted into the tree every substep, a fifth of the collision cost for Ant and
-  // Humanoid. Their joint limits find their island through SpeculativeJointLimit::island_of.
+  // Humanoid. Their joint limits find their island through LimitConstraint::island_of.
   // A robot without any shape keeps empty colliders (else no island would exist at all).
   bool any_shape = false;
   for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
@@ -382,7 +369,7 @@ void World::Impl::build() {
   for (std::size_t i = 0; i < wanted.size(); ++i) insert[static_cast<std::size_t>(perm[i])] = wanted[i];
   for (int l : insert) {
     const auto& j = joints[l - 1];
-    auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), l - 1, j.lower, j.upper);
+    auto c = std::make_unique<LimitConstraint>(mb.get(), l - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
     world->addMultiBodyConstraint(c.get());
     limits.push_back(std::move(c));

@@ -140,15 +140,15 @@ void PrintTo(const Case& c, std::ostream* os) {
 // velocities 40x that. Hopper/Walker2D A: pointwise only through step 5 (free fall).
 const std::vector<Case> kCases = {
     {"hopper", "Hopper", 'A', 5, {0, 0, 0}},
-    {"hopper", "Hopper", 'B', 0, {3e-2, 2e-3, 3e-3}, true},
+    {"hopper", "Hopper", 'B', 0, {3e-2, 2e-3, 3e-3}},
     {"walker2d", "Walker2D", 'A', 5, {0, 0, 0}, true},
     {"walker2d", "Walker2D", 'B', 0, {2e-2, 2e-2, 4e-2}},
-    {"half_cheetah", "HalfCheetah", 'A', 7, {5e-5, 4e-5, 3e-4}, true},
+    {"half_cheetah", "HalfCheetah", 'A', 7, {5e-5, 4e-5, 3e-4}},
     {"half_cheetah", "HalfCheetah", 'B', 0, {2e-4, 7e-2, 1e-1}},
     {"ant", "Ant", 'A', 19, {1e-5, 2e-5, 2e-5}},
-    {"ant", "Ant", 'B', 0, {1e-5, 1e-4, 9e-4}, true},
+    {"ant", "Ant", 'B', 0, {1e-5, 1e-4, 9e-4}},
     {"humanoid", "Humanoid", 'A', 0, {1e-5, 8e-4, 2e-3}},
-    {"humanoid", "Humanoid", 'B', 0, {5e-5, 3e-4, 2e-3}, true},
+    {"humanoid", "Humanoid", 'B', 0, {5e-5, 3e-4, 2e-3}},
 };
 
 class Fidelity : public ::testing::TestWithParam<Case> {};
@@ -215,7 +215,7 @@ TEST_P(Fidelity, MatchesPyBullet) {
   }
   EXPECT_LE(std::abs(first - first_ref), 1) << "first foot contact step " << first << " vs " << first_ref;
   if (cs.known_deviation && !misses.empty())
-    GTEST_SKIP() << "known deviation from PyBullet beyond the README tolerance (Bullet 3.24 vs the 2025 snapshot, "
+    GTEST_SKIP() << "known deviation from PyBullet beyond the README tolerance (knife-edge landing, "
                     "see docs/robots.md):" << misses;
   if (cs.known_deviation && misses.empty()) ADD_FAILURE() << "marked as a known deviation but now within tolerance: unmark it";
 }
