@@ -52,8 +52,8 @@ constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) i
 // Joint limit with the row semantics of Bullet's btMultiBodyJointLimitConstraint (3.24, and the
 // snapshot PyBullet's reference runs came from): each substep a row (lower or upper) is created
 // only while that limit is reached or violated (distance <= 0); ERP m_erp within the
-// split-impulse threshold, velocity-only beyond it. Measured against the reference: this
-// matches PyBullet on 9 of the 10 fidelity cases (docs/robots.md). An earlier version created
+// split-impulse threshold, velocity-only beyond it. Measured against the reference: with it 9
+// of the 10 fidelity cases pass (docs/robots.md). An earlier version created
 // both rows every substep with a speculative velocity target -distance/dt (the 2014 bullet3
 // code); that was not PyBullet's behaviour and cost Hopper B, HalfCheetah A, Ant B and
 // Humanoid B their match. Only the row filling is ours (faster, same numbers), plus the island
@@ -89,7 +89,8 @@ class LimitConstraint : public btMultiBodyJointLimitConstraint {
     // responses (calcAccelerationDeltasMultiDof) per row. Here a row is filled against body A
     // only (B = the solver's fixed body, which contributes exactly 0) with the row's nonzero
     // Jacobian (+e_dof lower, -e_dof upper). Every number the solver uses is bit-identical to
-    // the base class (checked on all fidelity cases); only the signs of zero terms can differ.
+    // the base class (replayed trajectories byte-identical on all ten fidelity runs); only the
+    // signs of zero terms can differ.
     const int ndof = m_bodyA->getNumDofs() + 6;
     upper_jacobian_.resize(static_cast<std::size_t>(ndof));
     btScalar* lower_jacobian = jacobianA(0);
