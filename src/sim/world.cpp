@@ -201,7 +201,11 @@ struct World::Impl {
 
 void World::Impl::build() {
   model = &robot->impl();
-  gDbvtMargin = btScalar(0);  // PyBullet sets this process-wide too
+  // PyBullet sets this process-wide too. Worlds are built concurrently by BulletVecEnv's
+  // workers: write it once (a thread-safe static), not on every build (ThreadSanitizer
+  // reported the repeated writes as a data race).
+  static const bool dbvt_margin_set = (gDbvtMargin = btScalar(0), true);
+  (void)dbvt_margin_set;
   pair_cache.setOverlapFilterCallback(&filter);
   broadphase.setVelocityPrediction(0);
   world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &collision_config);
