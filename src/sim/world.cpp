@@ -30,6 +30,29 @@ void PhysicsOptions::validate() const {
 
 namespace {
 
+// A link collider that decides self-collision from a table computed once at build time on
+// the robot's original link tree (PyBullet's rule; see World::Impl::build), instead of
+// Bullet's walk up the ancestor chain of the (possibly merged) Bullet tree. Bullet asks it in
+// the broadphase filter below and again in the narrowphase (needsCollision).
+class LinkCollider : public btMultiBodyLinkCollider {
+ public:
+  LinkCollider(btMultiBody* mb, int bullet_link, int original_link, const std::vector<char>* allowed, int stride)
+      : btMultiBodyLinkCollider(mb, bullet_link), original_link_(original_link), stride_(stride), allowed_(allowed) {}
+  int original_link() const { return original_link_; }
+  bool checkCollideWithOverride(const btCollisionObject* co) const override {
+    const btMultiBodyLinkCollider* other = btMultiBodyLinkCollider::upcast(co);
+    if (!other || other->m_multiBody != m_multiBody) return true;
+    // Every collider of our multibody is a LinkCollider (World::Impl::build makes them all).
+    const int o = static_cast<const LinkCollider*>(other)->original_link_;
+    return (*allowed_)[static_cast<std::size_t>(original_link_ * stride_ + o)] != 0;
+  }
+
+ private:
+  int original_link_;
+  int stride_;
+  const std::vector<char>* allowed_;  // (links x links), owned by World::Impl
+};
+
 // PyBullet's filter mode B3_FILTER_GROUPAMASKB_OR_GROUPBMASKA, plus the multibody's own
 // self-collision rule applied already in the broadphase (so excluded pairs cost nothing).
 struct OverlapFilter : public btOverlapFilterCallback {
@@ -189,14 +212,23 @@ struct World::Impl {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<LinkCollider>> colliders;
   std::vector<std::unique_ptr<SpeculativeJointLimit>> limits;
 
-  // per-step caches (preallocated; links() order, index 0 = base)
-  std::vector<btQuaternion> world_to_local;
+  // Original links (links() order, index 0 = base) -> Bullet bodies (0 = base, k + 1 = Bullet
+  // link k). With merge_fixed_links several original links can share one Bullet body.
+  std::vector<int> body_of;
+  std::vector<btTransform> body_to_com;  // Bullet body COM frame -> the original link's COM frame
+  std::vector<char> com_is_body;         // body_to_com is the identity (no arithmetic needed)
+  std::vector<char> allowed_pairs;       // self-collision table on original links, (n+1) x (n+1)
+
+  // per-step caches (preallocated)
+  std::vector<btQuaternion> body_world_to_local;  // per Bullet body
+  std::vector<btVector3> body_com_world;
+  std::vector<btQuaternion> world_to_local;  // per original link
   std::vector<btVector3> com_world;
-  std::vector<btVector3> omega_local, vel_local;
-  std::vector<char> ground_contact;
+  std::vector<btVector3> omega_local, vel_local;  // per Bullet body
+  std::vector<char> ground_contact;               // per original link
   std::vector<int> motor_link;  // Bullet link index of each motor
   Eigen::VectorXd last_torque;
   bool ok = true;
@@ -205,10 +237,8 @@ struct World::Impl {
   void refresh();
   void check_finite();
   void clear_contacts();
-  int bt_link(int link_index) const { return link_index - 1; }
-  btTransform link_com_world(int link) const {
-    return btTransform(world_to_local[link].inverse(), com_world[link]);
-  }
+  // World COM velocity and angular velocity of original link `link` (world frame).
+  void link_velocity(int link, btVector3& v, btVector3& w);
 };
 
 void World::Impl::build() {
@@ -249,34 +279,97 @@ void World::Impl::build() {
   const auto& desc = model->link_desc;
   const int n = static_cast<int>(links.size()) - 1;
   auto inertial_frame = [&](int l) { return btTransform(bq(desc[l].inertial_quat), bv(desc[l].inertial_xyz)); };
-  mb = std::make_unique<btMultiBody>(n, links[0].mass, bv(links[0].inertia_diagonal), model->fixed_base, false);
-  mb->setHasSelfCollision(model->self_collision);
+  auto joint_origin = [&](int l) { return btTransform(bq(desc[l].joint_quat), bv(desc[l].joint_xyz)); };
+
+  // Bodies. Each original link either starts a Bullet body of its own or, across a fixed
+  // joint, joins its parent's body. A fixed joint is a rigid attachment in Featherstone, so a
+  // merged body moves exactly as the two links did, with two exceptions that the merge rule
+  // avoids: btMultiBody damps every link separately (force -m v (k + k|v|) at the link's COM,
+  // torque -I w (k + k|w|)), which is not additive over links, so a body keeps at most one
+  // link with mass; and contact manifolds (at most 4 points) are per collider pair, so a body
+  // keeps at most one link with shapes (one collider, its Bullet m_collider, as before). The
+  // children of a fixed base are not merged into it. With one massive link per body, the
+  // body's COM frame is that link's inertial frame and its mass and inertia are that link's
+  // own: nothing is summed, only the frames are composed once at build time instead of
+  // through the fixed joints every substep (rounding differences only). The MJCF ports'
+  // massless joint links merge with the massive link below them this way.
+  struct Body {
+    int root = 0;        // original link whose joint is this body's joint
+    int frame = 0;       // original link whose inertial frame is the body's COM frame
+    bool massive = false, shaped = false;
+  };
+  std::vector<Body> bodies;
+  body_of.assign(n + 1, 0);
+  std::vector<btTransform> root_to_link(n + 1, btTransform::getIdentity());  // body root link frame -> link frame
+  bodies.push_back({0, 0, links[0].mass > 0, !desc[0].shapes.empty()});
   for (int l = 1; l <= n; ++l) {
+    const int p = links[l].parent;
+    Body& pb = bodies[static_cast<std::size_t>(body_of[p])];
+    const bool massive = links[l].mass > 0;  // a massless link has zero inertia (validated)
+    const bool shaped = !desc[l].shapes.empty();
+    const bool merge = options.merge_fixed_links && joints[l - 1].type == JointType::kFixed &&
+                       !(body_of[p] == 0 && model->fixed_base) && !(massive && pb.massive) && !(shaped && pb.shaped);
+    if (merge) {
+      body_of[l] = body_of[p];
+      root_to_link[l] = root_to_link[p] * joint_origin(l);
+      if (massive) pb.frame = l;
+      pb.massive = pb.massive || massive;
+      pb.shaped = pb.shaped || shaped;
+    } else {
+      body_of[l] = static_cast<int>(bodies.size());
+      bodies.push_back({l, l, massive, shaped});
+    }
+  }
+  const int nb = static_cast<int>(bodies.size()) - 1;  // Bullet links
+  // link_to_body[l]: original link frame -> its body's COM frame. For the body's frame link
+  // this is its own inverse inertial frame, computed exactly as without merging.
+  std::vector<btTransform> link_to_body(n + 1);
+  body_to_com.assign(n + 1, btTransform::getIdentity());
+  com_is_body.assign(n + 1, 1);
+  for (int l = 0; l <= n; ++l) {
+    const Body& b = bodies[static_cast<std::size_t>(body_of[l])];
+    if (l == b.frame) {
+      link_to_body[l] = inertial_frame(l).inverse();
+    } else {
+      const btTransform root_to_com = root_to_link[b.frame] * inertial_frame(b.frame);
+      link_to_body[l] = root_to_com.inverse() * root_to_link[l];
+      body_to_com[l] = link_to_body[l] * inertial_frame(l);
+      com_is_body[l] = 0;
+    }
+  }
+
+  const Body& base = bodies[0];
+  mb = std::make_unique<btMultiBody>(nb, links[base.frame].mass, bv(links[base.frame].inertia_diagonal), model->fixed_base,
+                                     false);
+  mb->setHasSelfCollision(model->self_collision);
+  for (int k = 1; k <= nb; ++k) {
+    const Body& b = bodies[static_cast<std::size_t>(k)];
+    const int l = b.root;
     const auto& j = joints[l - 1];
     const int parent = links[l].parent;
-    const btTransform parent2joint(bq(desc[l].joint_quat), bv(desc[l].joint_xyz));
-    const btTransform offset_a = inertial_frame(parent).inverse() * parent2joint;
-    const btTransform offset_b = inertial_frame(l).inverse();
+    const int parent_body = body_of[parent];
+    const btTransform offset_a = link_to_body[parent] * joint_origin(l);
+    const btTransform offset_b = link_to_body[l];
     const btQuaternion parent_rot_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
     const btVector3 axis = quatRotate(offset_b.getRotation(), bv(j.axis));  // not normalised
-    const double mass = links[l].mass;
-    const btVector3 inertia = bv(links[l].inertia_diagonal);
+    const double mass = links[b.frame].mass;
+    const btVector3 inertia = bv(links[b.frame].inertia_diagonal);
     switch (j.type) {
       case JointType::kFixed:
-        mb->setupFixed(l - 1, mass, inertia, parent - 1, parent_rot_to_this, offset_a.getOrigin(), -offset_b.getOrigin(),
-                       true);
+        mb->setupFixed(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, offset_a.getOrigin(),
+                       -offset_b.getOrigin(), true);
         break;
       case JointType::kRevolute:
       case JointType::kContinuous:
-        mb->setupRevolute(l - 1, mass, inertia, parent - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+        mb->setupRevolute(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
                           -offset_b.getOrigin(), true);
         break;
       case JointType::kPrismatic:
-        mb->setupPrismatic(l - 1, mass, inertia, parent - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+        mb->setupPrismatic(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
                            -offset_b.getOrigin(), true);
         break;
     }
-    auto& link = mb->getLink(l - 1);
+    auto& link = mb->getLink(k - 1);
     link.m_jointDamping = 0;
     link.m_jointFriction = 0;
     if (j.limited) {
@@ -289,17 +382,38 @@ void World::Impl::build() {
   mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
   world->addMultiBody(mb.get());
 
-  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Links
-  // without shapes (the massless joint links of the MJCF port) get none: PyBullet gives them
-  // an empty collider, but in the Dbvt broadphase (margin 0) an empty compound's inverted AABB
-  // is re-inserted into the tree every substep, a fifth of the collision cost for Ant and
-  // Humanoid. Their joint limits find their island through SpeculativeJointLimit::island_of.
-  // A robot without any shape keeps empty colliders (else no island would exist at all).
+  // Self-collision table on the original links, Bullet's btMultiBodyLinkCollider rule as
+  // PyBullet applies it to the URDF's tree: no pairs without self-collision; with
+  // exclude_all_parents (URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS) no pair where one link is
+  // an ancestor of the other; otherwise every pair. Links merged into one body never form a
+  // pair (a body has one collider), and all those pairs are ancestor pairs or involve a
+  // shapeless link. Looked up by LinkCollider in the broadphase filter and the narrowphase.
+  allowed_pairs.assign(static_cast<std::size_t>((n + 1) * (n + 1)), 0);
+  if (model->self_collision) {
+    auto is_ancestor = [&](int a, int b) {  // a is a strict ancestor of b
+      for (int l = links[b].parent; l >= 0; l = links[l].parent)
+        if (l == a) return true;
+      return false;
+    };
+    for (int a = 0; a <= n; ++a)
+      for (int b = 0; b <= n; ++b)
+        allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] =
+            a != b && !(model->exclude_all_parents && (is_ancestor(a, b) || is_ancestor(b, a)));
+  }
+
+  // Colliders, in link order (PyBullet creates them during the same depth-first pass), one per
+  // original link with shapes, attached to its Bullet body. Links without shapes (the massless
+  // joint links of the MJCF port) get none: PyBullet gives them an empty collider, but in the
+  // Dbvt broadphase (margin 0) an empty compound's inverted AABB is re-inserted into the tree
+  // every substep, a fifth of the collision cost for Ant and Humanoid. Their joint limits find
+  // their island through SpeculativeJointLimit::island_of. A robot without any shape keeps one
+  // empty collider per Bullet body (else no island would exist at all).
   bool any_shape = false;
   for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
   for (int l = 0; l <= n; ++l) {
-    if (desc[l].shapes.empty() && (l == 0 || any_shape)) continue;
-    const btTransform inv_inertial = inertial_frame(l).inverse();
+    const int body = body_of[l];
+    if (any_shape ? desc[l].shapes.empty() : (l == 0 || bodies[static_cast<std::size_t>(body)].root != l)) continue;
+    const btTransform& inv_inertial = link_to_body[l];
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
       const btTransform origin(bq(s.quat), bv(s.xyz));
@@ -329,7 +443,7 @@ void World::Impl::build() {
       compound->addChildShape(child, shape.get());
       shapes.push_back(std::move(shape));
     }
-    auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), l - 1);
+    auto col = std::make_unique<LinkCollider>(mb.get(), body - 1, l, &allowed_pairs, n + 1);
     col->setCollisionShape(compound.get());
     col->setFriction(desc[l].friction);
     col->setRestitution(0);
@@ -343,10 +457,10 @@ void World::Impl::build() {
     const int mask = shapeless  ? 0
                      : is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
                                  : int(btBroadphaseProxy::AllFilter);
-    if (l == 0)
+    if (body == 0)
       mb->setBaseCollider(col.get());
     else
-      mb->getLink(l - 1).m_collider = col.get();
+      mb->getLink(body - 1).m_collider = col.get();
     world->addCollisionObject(col.get(), group, mask);
     compounds.push_back(std::move(compound));
     colliders.push_back(std::move(col));
@@ -382,28 +496,40 @@ void World::Impl::build() {
   for (std::size_t i = 0; i < wanted.size(); ++i) insert[static_cast<std::size_t>(perm[i])] = wanted[i];
   for (int l : insert) {
     const auto& j = joints[l - 1];
-    auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), l - 1, j.lower, j.upper);
+    auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), body_of[l] - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
     world->addMultiBodyConstraint(c.get());
     limits.push_back(std::move(c));
   }
+  body_world_to_local.resize(nb + 1);
+  body_com_world.resize(nb + 1);
   world_to_local.resize(n + 1);
   com_world.resize(n + 1);
-  omega_local.resize(n + 1);
-  vel_local.resize(n + 1);
+  omega_local.resize(nb + 1);
+  vel_local.resize(nb + 1);
   ground_contact.assign(n + 1, 0);
-  for (const auto& m : model->motors) motor_link.push_back(joints[m.joint_index].child_link - 1);
+  for (const auto& m : model->motors) motor_link.push_back(body_of[joints[m.joint_index].child_link] - 1);
   last_torque = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model->motors.size()));
 }
 
 void World::Impl::refresh() {
-  const int n = mb->getNumLinks();
-  world_to_local[0] = mb->getWorldToBaseRot();
-  com_world[0] = mb->getBasePos();
-  for (int k = 0; k < n; ++k) {
+  const int nb = mb->getNumLinks();
+  body_world_to_local[0] = mb->getWorldToBaseRot();
+  body_com_world[0] = mb->getBasePos();
+  for (int k = 0; k < nb; ++k) {
     const int p = mb->getParent(k);
-    world_to_local[k + 1] = mb->getParentToLocalRot(k) * world_to_local[p + 1];
-    com_world[k + 1] = com_world[p + 1] + quatRotate(world_to_local[k + 1].inverse(), mb->getRVector(k));
+    body_world_to_local[k + 1] = mb->getParentToLocalRot(k) * body_world_to_local[p + 1];
+    body_com_world[k + 1] = body_com_world[p + 1] + quatRotate(body_world_to_local[k + 1].inverse(), mb->getRVector(k));
+  }
+  for (std::size_t l = 0; l < com_world.size(); ++l) {
+    const auto b = static_cast<std::size_t>(body_of[l]);
+    if (com_is_body[l]) {
+      world_to_local[l] = body_world_to_local[b];
+      com_world[l] = body_com_world[b];
+    } else {
+      world_to_local[l] = body_to_com[l].getRotation().inverse() * body_world_to_local[b];
+      com_world[l] = body_com_world[b] + quatRotate(body_world_to_local[b].inverse(), body_to_com[l].getOrigin());
+    }
   }
   std::fill(ground_contact.begin(), ground_contact.end(), 0);
   const int nm = dispatcher.getNumManifolds();
@@ -417,9 +543,24 @@ void World::Impl::refresh() {
       other = m->getBody0();
     if (!other) continue;
     const auto* col = btMultiBodyLinkCollider::upcast(other);
-    if (col && col->m_multiBody == mb.get()) ground_contact[col->m_link + 1] = 1;
+    if (col && col->m_multiBody == mb.get()) ground_contact[static_cast<const LinkCollider*>(col)->original_link()] = 1;
   }
   check_finite();
+}
+
+void World::Impl::link_velocity(int link, btVector3& v, btVector3& w) {
+  const auto b = static_cast<std::size_t>(body_of[static_cast<std::size_t>(link)]);
+  if (b == 0) {
+    v = mb->getBaseVel();
+    w = mb->getBaseOmega();
+  } else {
+    mb->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+    const btQuaternion to_world = body_world_to_local[b].inverse();
+    v = quatRotate(to_world, vel_local[b]);
+    w = quatRotate(to_world, omega_local[b]);
+  }
+  if (!com_is_body[static_cast<std::size_t>(link)])  // the link's COM is offset from its body's
+    v += w.cross(quatRotate(body_world_to_local[b].inverse(), body_to_com[static_cast<std::size_t>(link)].getOrigin()));
 }
 
 void World::Impl::check_finite() {
@@ -553,27 +694,13 @@ std::array<double, 3> World::torso_rpy() const {
           std::atan2(2 * (x * y + w * z), w * w + x * x - y * y - z * z)};
 }
 std::array<double, 3> World::torso_linear_velocity() const {
-  auto& I = *impl_;
-  const int t = I.model->torso_index;
-  btVector3 v;
-  if (t == 0) {
-    v = I.mb->getBaseVel();
-  } else {
-    I.mb->compTreeLinkVelocities(I.omega_local.data(), I.vel_local.data());
-    v = quatRotate(I.world_to_local[static_cast<std::size_t>(t)].inverse(), I.vel_local[static_cast<std::size_t>(t)]);
-  }
+  btVector3 v, w;
+  impl_->link_velocity(impl_->model->torso_index, v, w);
   return {v.x(), v.y(), v.z()};
 }
 std::array<double, 3> World::torso_angular_velocity() const {
-  auto& I = *impl_;
-  const int t = I.model->torso_index;
-  btVector3 w;
-  if (t == 0) {
-    w = I.mb->getBaseOmega();
-  } else {
-    I.mb->compTreeLinkVelocities(I.omega_local.data(), I.vel_local.data());
-    w = quatRotate(I.world_to_local[static_cast<std::size_t>(t)].inverse(), I.omega_local[static_cast<std::size_t>(t)]);
-  }
+  btVector3 v, w;
+  impl_->link_velocity(impl_->model->torso_index, v, w);
   return {w.x(), w.y(), w.z()};
 }
 void World::foot_contacts(Eigen::Ref<Eigen::VectorXd> contacts) const {

@@ -24,6 +24,12 @@ struct PhysicsOptions {
   double contact_erp = 0.9;
   double ground_friction = 0.8;
   double ground_restitution = 0.5;
+  /// Build one Bullet link for a fixed-joint child and its parent where that is exact: the
+  /// merged body keeps at most one link with mass and at most one link with shapes, so
+  /// Bullet's per-link damping and the contacts are those of the separate links (rounding
+  /// aside). Fewer links make every O(links) Featherstone pass shorter (docs/robots.md, Speed).
+  /// The public API (links(), joints, state readers) is unchanged either way.
+  bool merge_fixed_links = true;
   /// Throws ConfigError naming the first field out of range.
   void validate() const;
   template <class V>
@@ -35,6 +41,8 @@ struct PhysicsOptions {
     v("contact_erp", contact_erp, "contact error reduction parameter", Range::closed(0.0, 1.0));
     v("ground_friction", ground_friction, "lateral friction of the ground", Range::non_negative());
     v("ground_restitution", ground_restitution, "restitution of the ground", Range::closed(0.0, 1.0));
+    v("merge_fixed_links", merge_fixed_links,
+      "merge fixed-joint links into their parent's Bullet link where exact (faster, same physics up to rounding)");
   }
 };
 
