@@ -2,8 +2,11 @@
 // (spec §2): see docs/robots.md for the conventions.
 #include "selfmodel/sim/world.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <new>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -53,6 +56,77 @@ class LinkCollider : public btMultiBodyLinkCollider {
   const std::vector<char>* allowed_;  // (links x links), owned by World::Impl
 };
 
+// A collider of an original link whose COM frame is not its Bullet body's COM frame (links
+// merged into a body, see World::Impl::build). Bullet places a link's m_collider at the body's
+// COM frame; these stay at their own link's COM frame, so their compound shapes, and with them
+// the contact breaking threshold Bullet derives from the shape's extent about the collider
+// origin, are exactly those of the unmerged link. RobotWorld moves them.
+struct ExtraCollider {
+  btCollisionObject* collider;
+  int body;            // Bullet body (0 = base, k + 1 = link k)
+  btTransform offset;  // body COM frame -> the link's COM frame
+};
+
+// Unites the islands of all the robot's colliders before Bullet stores the island ids
+// (calculateSimulationIslands), as Bullet itself does for the link colliders of a multibody:
+// the robot stays one island, so its contacts and limits are solved together as before.
+class IslandManager : public btSimulationIslandManager {
+ public:
+  explicit IslandManager(const std::vector<btCollisionObject*>* colliders) : colliders_(colliders) {}
+  void storeIslandActivationState(btCollisionWorld* world) override {
+    for (std::size_t i = 1; i < colliders_->size(); ++i)
+      getUnionFind().unite((*colliders_)[i]->getIslandTag(), (*colliders_)[0]->getIslandTag());
+    btSimulationIslandManager::storeIslandActivationState(world);
+  }
+
+ private:
+  const std::vector<btCollisionObject*>* colliders_;
+};
+
+// btMultiBodyDynamicsWorld plus the hooks merged bodies need: extra colliders are moved at
+// exactly the points where Bullet moves the link colliders (after integrating the positions;
+// interpolation transforms after predicting them), from the same body frames Bullet computed
+// there, and `before_substep` runs at the start of every internal step, where the velocities
+// the ABA will use are final.
+class RobotWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RobotWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s, btCollisionConfiguration* c)
+      : btMultiBodyDynamicsWorld(d, b, s, c) {
+    m_islandManager->~btSimulationIslandManager();  // allocated so by btDiscreteDynamicsWorld
+    btAlignedFree(m_islandManager);
+    void* mem = btAlignedAlloc(sizeof(IslandManager), 16);
+    m_islandManager = new (mem) IslandManager(&robot_colliders);
+  }
+  std::vector<ExtraCollider> extras;
+  std::vector<btCollisionObject*> robot_colliders;
+  std::function<void()> before_substep;
+
+  // Body frames as btMultiBody::updateCollisionObjectWorldTransforms computes them.
+  void place_extras(const btAlignedObjectArray<btQuaternion>& world_to_local,
+                    const btAlignedObjectArray<btVector3>& origin, bool world_transform) {
+    for (auto& e : extras) {
+      const btQuaternion& q = world_to_local[e.body];
+      const btTransform t = btTransform(btQuaternion(-q.x(), -q.y(), -q.z(), q.w()), origin[e.body]) * e.offset;
+      if (world_transform) e.collider->setWorldTransform(t);
+      e.collider->setInterpolationWorldTransform(t);
+    }
+  }
+
+ protected:
+  void internalSingleStepSimulation(btScalar dt) override {
+    if (before_substep) before_substep();
+    btMultiBodyDynamicsWorld::internalSingleStepSimulation(dt);
+  }
+  void predictUnconstraintMotion(btScalar dt) override {
+    btMultiBodyDynamicsWorld::predictUnconstraintMotion(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, false);
+  }
+  void integrateTransforms(btScalar dt) override {
+    btMultiBodyDynamicsWorld::integrateTransforms(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, true);
+  }
+};
+
 // PyBullet's filter mode B3_FILTER_GROUPAMASKB_OR_GROUPBMASKA, plus the multibody's own
 // self-collision rule applied already in the broadphase (so excluded pairs cost nothing).
 struct OverlapFilter : public btOverlapFilterCallback {
@@ -88,14 +162,15 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
   // the nearest ancestor (else any link) that has a collider is this joint's island.
   int getIslandIdA() const override { return island_of(m_bodyA, m_linkA); }
   int getIslandIdB() const override { return island_of(m_bodyB, m_linkB); }
+  const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
 
-  static int island_of(const btMultiBody* mb, int link) {
+  int island_of(const btMultiBody* mb, int link) const {
     for (int l = link; l >= 0; l = mb->getParent(l))
       if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
     if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
     for (int l = 0; l < mb->getNumLinks(); ++l)
       if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
-    return -1;
+    return anchor ? anchor->getIslandTag() : -1;  // every collider of a merged body is an extra one
   }
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -203,7 +278,7 @@ struct World::Impl {
   btHashedOverlappingPairCache pair_cache;
   btDbvtBroadphase broadphase{&pair_cache};
   btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<RobotWorld> world;
 
   btStaticPlaneShape ground_plane{btVector3(0, 0, 1), 0};
   btCompoundShape ground_compound;
@@ -221,6 +296,23 @@ struct World::Impl {
   std::vector<btTransform> body_to_com;  // Bullet body COM frame -> the original link's COM frame
   std::vector<char> com_is_body;         // body_to_com is the identity (no arithmetic needed)
   std::vector<char> allowed_pairs;       // self-collision table on original links, (n+1) x (n+1)
+  btTransform base_start;                // Bullet base COM pose at reset
+
+  // Bodies with more than one massive link and the damping correction they need.
+  struct DampedMember {
+    double mass;
+    btVector3 inertia;  // principal, in the link's inertial frame
+    btMatrix3x3 rot;    // link inertial axes -> body axes
+    btVector3 offset;   // link COM in the body COM frame
+  };
+  struct DampedBody {
+    int body = 0;
+    double mass = 0;
+    btVector3 inertia{0, 0, 0};
+    std::vector<DampedMember> members;
+    btVector3 force{0, 0, 0}, torque{0, 0, 0};  // correction applied so far in this control step (world)
+  };
+  std::vector<DampedBody> damped;
 
   // per-step caches (preallocated)
   std::vector<btQuaternion> body_world_to_local;  // per Bullet body
@@ -234,6 +326,7 @@ struct World::Impl {
   bool ok = true;
 
   void build();
+  void correct_damping();
   void refresh();
   void check_finite();
   void clear_contacts();
@@ -246,7 +339,7 @@ void World::Impl::build() {
   gDbvtMargin = btScalar(0);  // PyBullet sets this process-wide too
   pair_cache.setOverlapFilterCallback(&filter);
   broadphase.setVelocityPrediction(0);
-  world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &collision_config);
+  world = std::make_unique<RobotWorld>(&dispatcher, &broadphase, &solver, &collision_config);
   world->setForceUpdateAllAabbs(false);
   world->setGravity(btVector3(0, 0, options.gravity));
   auto& si = world->getSolverInfo();
@@ -282,65 +375,150 @@ void World::Impl::build() {
   auto joint_origin = [&](int l) { return btTransform(bq(desc[l].joint_quat), bv(desc[l].joint_xyz)); };
 
   // Bodies. Each original link either starts a Bullet body of its own or, across a fixed
-  // joint, joins its parent's body. A fixed joint is a rigid attachment in Featherstone, so a
-  // merged body moves exactly as the two links did, with two exceptions that the merge rule
-  // avoids: btMultiBody damps every link separately (force -m v (k + k|v|) at the link's COM,
-  // torque -I w (k + k|w|)), which is not additive over links, so a body keeps at most one
-  // link with mass; and contact manifolds (at most 4 points) are per collider pair, so a body
-  // keeps at most one link with shapes (one collider, its Bullet m_collider, as before). The
-  // children of a fixed base are not merged into it. With one massive link per body, the
-  // body's COM frame is that link's inertial frame and its mass and inertia are that link's
-  // own: nothing is summed, only the frames are composed once at build time instead of
-  // through the fixed joints every substep (rounding differences only). The MJCF ports'
-  // massless joint links merge with the massive link below them this way.
+  // joint, joins its parent's body: a fixed joint is a rigid attachment, so the merged body
+  // moves as the links did (Featherstone's Coriolis and gyroscopic terms, gravity and contact
+  // Jacobians of a rigid group are those of one body with the summed spatial inertia). Three
+  // things are per link in Bullet and are kept so:
+  //  - contacts: one collider per original link with shapes (a manifold is per collider pair
+  //    and holds at most 4 points); the first one is the body's link.m_collider, the others
+  //    are ExtraColliders that RobotWorld moves and puts into the robot's island;
+  //  - self-collision: decided on the original tree (allowed_pairs); a link does not join a
+  //    body that holds a link it may collide with (then it stays a Bullet link of its own);
+  //  - damping: btMultiBody damps every link at its own COM (force m v (k + k|v|), torque
+  //    I w (k + k|w|)), which does not add up over links; for a body with more than one
+  //    massive link, correct_damping() applies the difference before every substep.
+  // With one massive link (the MJCF ports' massless joint links above a massive link) the
+  // body's COM frame is that link's inertial frame and nothing is summed. The children of a
+  // fixed base are not merged into it.
+  allowed_pairs.assign(static_cast<std::size_t>((n + 1) * (n + 1)), 0);
+  if (model->self_collision) {
+    auto is_ancestor = [&](int a, int b) {  // a is a strict ancestor of b
+      for (int l = links[b].parent; l >= 0; l = links[l].parent)
+        if (l == a) return true;
+      return false;
+    };
+    for (int a = 0; a <= n; ++a)
+      for (int b = 0; b <= n; ++b)
+        allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] =
+            a != b && !(model->exclude_all_parents && (is_ancestor(a, b) || is_ancestor(b, a)));
+  }
+  auto allowed = [&](int a, int b) { return allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] != 0; };
   struct Body {
-    int root = 0;        // original link whose joint is this body's joint
-    int frame = 0;       // original link whose inertial frame is the body's COM frame
-    bool massive = false, shaped = false;
+    int root = 0;                        // original link whose joint is this body's joint
+    std::vector<int> members, massive;   // original links (link order)
   };
   std::vector<Body> bodies;
   body_of.assign(n + 1, 0);
   std::vector<btTransform> root_to_link(n + 1, btTransform::getIdentity());  // body root link frame -> link frame
-  bodies.push_back({0, 0, links[0].mass > 0, !desc[0].shapes.empty()});
+  bodies.push_back({0, {0}, {}});
   for (int l = 1; l <= n; ++l) {
     const int p = links[l].parent;
-    Body& pb = bodies[static_cast<std::size_t>(body_of[p])];
-    const bool massive = links[l].mass > 0;  // a massless link has zero inertia (validated)
-    const bool shaped = !desc[l].shapes.empty();
-    const bool merge = options.merge_fixed_links && joints[l - 1].type == JointType::kFixed &&
-                       !(body_of[p] == 0 && model->fixed_base) && !(massive && pb.massive) && !(shaped && pb.shaped);
+    const int pb = body_of[p];
+    bool merge = options.merge_fixed_links && joints[l - 1].type == JointType::kFixed && !(pb == 0 && model->fixed_base);
+    if (merge && !desc[l].shapes.empty())
+      for (int m : bodies[static_cast<std::size_t>(pb)].members)
+        if (!desc[m].shapes.empty() && allowed(m, l)) merge = false;
     if (merge) {
-      body_of[l] = body_of[p];
+      body_of[l] = pb;
       root_to_link[l] = root_to_link[p] * joint_origin(l);
-      if (massive) pb.frame = l;
-      pb.massive = pb.massive || massive;
-      pb.shaped = pb.shaped || shaped;
     } else {
       body_of[l] = static_cast<int>(bodies.size());
-      bodies.push_back({l, l, massive, shaped});
+      bodies.push_back({l, {}, {}});
     }
+    bodies[static_cast<std::size_t>(body_of[l])].members.push_back(l);
   }
+  for (int l = 0; l <= n; ++l)
+    if (links[l].mass > 0) bodies[static_cast<std::size_t>(body_of[l])].massive.push_back(l);  // massless => zero inertia
   const int nb = static_cast<int>(bodies.size()) - 1;  // Bullet links
-  // link_to_body[l]: original link frame -> its body's COM frame. For the body's frame link
-  // this is its own inverse inertial frame, computed exactly as without merging.
+
+  // Each body's COM frame (in its root link's frame), mass and principal inertia.
+  // link_to_body[l]: original link frame -> its body's COM frame.
   std::vector<btTransform> link_to_body(n + 1);
+  std::vector<double> body_mass(nb + 1, 0.0);
+  std::vector<btVector3> body_inertia(nb + 1, btVector3(0, 0, 0));
   body_to_com.assign(n + 1, btTransform::getIdentity());
   com_is_body.assign(n + 1, 1);
-  for (int l = 0; l <= n; ++l) {
-    const Body& b = bodies[static_cast<std::size_t>(body_of[l])];
-    if (l == b.frame) {
-      link_to_body[l] = inertial_frame(l).inverse();
+  for (int k = 0; k <= nb; ++k) {
+    const Body& b = bodies[static_cast<std::size_t>(k)];
+    if (b.massive.size() <= 1) {
+      // The one massive link (else the root) gives the frame, mass and inertia, exactly as
+      // without merging; for it link_to_body is computed exactly as without merging too.
+      const int f = b.massive.empty() ? b.root : b.massive[0];
+      const btTransform root_to_com = root_to_link[f] * inertial_frame(f);
+      for (int l : b.members) {
+        if (l == f) {
+          link_to_body[l] = inertial_frame(l).inverse();
+        } else {
+          link_to_body[l] = root_to_com.inverse() * root_to_link[l];
+          body_to_com[l] = link_to_body[l] * inertial_frame(l);
+          com_is_body[l] = 0;
+        }
+      }
+      body_mass[k] = links[f].mass;
+      body_inertia[k] = bv(links[f].inertia_diagonal);
+      continue;
+    }
+    // Several massive links: combined COM; inertia about it by the parallel-axis theorem in
+    // the first massive link's inertial axes, diagonalised (axes kept when it is diagonal to
+    // rounding, as for the symmetric Ant torso with its four legs).
+    double mass = 0;
+    btVector3 com(0, 0, 0);
+    for (int l : b.massive) {
+      mass += links[l].mass;
+      com += links[l].mass * (root_to_link[l] * inertial_frame(l)).getOrigin();
+    }
+    com /= mass;
+    const btMatrix3x3 axes0 = (root_to_link[b.massive[0]] * inertial_frame(b.massive[0])).getBasis();
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    for (int l : b.massive) {
+      const btTransform frame = root_to_link[l] * inertial_frame(l);
+      const btMatrix3x3 rot = axes0.transpose() * frame.getBasis();  // link inertial axes -> axes0
+      const btVector3 d = axes0.transpose() * (frame.getOrigin() - com);
+      const btVector3 in = bv(links[l].inertia_diagonal);
+      Eigen::Matrix3d r, dd;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          r(i, j) = rot[i][j];
+          dd(i, j) = d[i] * d[j];
+        }
+      inertia += r * Eigen::Vector3d(in.x(), in.y(), in.z()).asDiagonal() * r.transpose();
+      inertia += links[l].mass * (d.length2() * Eigen::Matrix3d::Identity() - dd);
+    }
+    btMatrix3x3 axes = axes0;
+    const double scale = inertia.diagonal().cwiseAbs().maxCoeff();
+    const double off = std::max({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))});
+    if (off <= 1e-12 * scale) {
+      body_inertia[k] = btVector3(inertia(0, 0), inertia(1, 1), inertia(2, 2));
     } else {
-      const btTransform root_to_com = root_to_link[b.frame] * inertial_frame(b.frame);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+      Eigen::Matrix3d v = eig.eigenvectors();
+      if (v.determinant() < 0) v.col(2) = -v.col(2);
+      const btMatrix3x3 vb(v(0, 0), v(0, 1), v(0, 2), v(1, 0), v(1, 1), v(1, 2), v(2, 0), v(2, 1), v(2, 2));
+      axes = axes0 * vb;
+      body_inertia[k] = btVector3(eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2));
+    }
+    body_mass[k] = mass;
+    btQuaternion q;
+    axes.getRotation(q);
+    const btTransform root_to_com(q, com);
+    for (int l : b.members) {
       link_to_body[l] = root_to_com.inverse() * root_to_link[l];
       body_to_com[l] = link_to_body[l] * inertial_frame(l);
       com_is_body[l] = 0;
     }
+    DampedBody db;
+    db.body = k;
+    db.mass = mass;
+    db.inertia = body_inertia[k];
+    for (int l : b.massive)
+      db.members.push_back({links[l].mass, bv(links[l].inertia_diagonal), body_to_com[l].getBasis(), body_to_com[l].getOrigin()});
+    damped.push_back(db);
   }
+  // The Bullet base's COM pose for the robot's nominal base pose (that of link 0's COM frame).
+  base_start = btTransform(bq(model->base_orientation), bv(model->base_position));
+  if (!com_is_body[0]) base_start = base_start * body_to_com[0].inverse();
 
-  const Body& base = bodies[0];
-  mb = std::make_unique<btMultiBody>(nb, links[base.frame].mass, bv(links[base.frame].inertia_diagonal), model->fixed_base,
-                                     false);
+  mb = std::make_unique<btMultiBody>(nb, body_mass[0], body_inertia[0], model->fixed_base, false);
   mb->setHasSelfCollision(model->self_collision);
   for (int k = 1; k <= nb; ++k) {
     const Body& b = bodies[static_cast<std::size_t>(k)];
@@ -352,8 +530,8 @@ void World::Impl::build() {
     const btTransform offset_b = link_to_body[l];
     const btQuaternion parent_rot_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
     const btVector3 axis = quatRotate(offset_b.getRotation(), bv(j.axis));  // not normalised
-    const double mass = links[b.frame].mass;
-    const btVector3 inertia = bv(links[b.frame].inertia_diagonal);
+    const double mass = body_mass[k];
+    const btVector3 inertia = body_inertia[k];
     switch (j.type) {
       case JointType::kFixed:
         mb->setupFixed(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, offset_a.getOrigin(),
@@ -379,27 +557,8 @@ void World::Impl::build() {
     if (model->exclude_all_parents) link.m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
   }
   mb->finalizeMultiDof();
-  mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
+  mb->setBaseWorldTransform(base_start);
   world->addMultiBody(mb.get());
-
-  // Self-collision table on the original links, Bullet's btMultiBodyLinkCollider rule as
-  // PyBullet applies it to the URDF's tree: no pairs without self-collision; with
-  // exclude_all_parents (URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS) no pair where one link is
-  // an ancestor of the other; otherwise every pair. Links merged into one body never form a
-  // pair (a body has one collider), and all those pairs are ancestor pairs or involve a
-  // shapeless link. Looked up by LinkCollider in the broadphase filter and the narrowphase.
-  allowed_pairs.assign(static_cast<std::size_t>((n + 1) * (n + 1)), 0);
-  if (model->self_collision) {
-    auto is_ancestor = [&](int a, int b) {  // a is a strict ancestor of b
-      for (int l = links[b].parent; l >= 0; l = links[l].parent)
-        if (l == a) return true;
-      return false;
-    };
-    for (int a = 0; a <= n; ++a)
-      for (int b = 0; b <= n; ++b)
-        allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] =
-            a != b && !(model->exclude_all_parents && (is_ancestor(a, b) || is_ancestor(b, a)));
-  }
 
   // Colliders, in link order (PyBullet creates them during the same depth-first pass), one per
   // original link with shapes, attached to its Bullet body. Links without shapes (the massless
@@ -413,7 +572,7 @@ void World::Impl::build() {
   for (int l = 0; l <= n; ++l) {
     const int body = body_of[l];
     if (any_shape ? desc[l].shapes.empty() : (l == 0 || bodies[static_cast<std::size_t>(body)].root != l)) continue;
-    const btTransform& inv_inertial = link_to_body[l];
+    const btTransform inv_inertial = inertial_frame(l).inverse();  // the collider sits at the link's own COM frame
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
       const btTransform origin(bq(s.quat), bv(s.xyz));
@@ -457,11 +616,15 @@ void World::Impl::build() {
     const int mask = shapeless  ? 0
                      : is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
                                  : int(btBroadphaseProxy::AllFilter);
-    if (body == 0)
+    const bool taken = (body == 0 ? mb->getBaseCollider() : mb->getLink(body - 1).m_collider) != nullptr;
+    if (taken || !(com_is_body[l] || shapeless))
+      world->extras.push_back({col.get(), body, body_to_com[l]});
+    else if (body == 0)
       mb->setBaseCollider(col.get());
     else
       mb->getLink(body - 1).m_collider = col.get();
     world->addCollisionObject(col.get(), group, mask);
+    world->robot_colliders.push_back(col.get());
     compounds.push_back(std::move(compound));
     colliders.push_back(std::move(col));
   }
@@ -498,11 +661,13 @@ void World::Impl::build() {
     const auto& j = joints[l - 1];
     auto c = std::make_unique<SpeculativeJointLimit>(mb.get(), body_of[l] - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
+    c->anchor = colliders.empty() ? nullptr : colliders.front().get();
     world->addMultiBodyConstraint(c.get());
     limits.push_back(std::move(c));
   }
   body_world_to_local.resize(nb + 1);
   body_com_world.resize(nb + 1);
+  if (!damped.empty()) world->before_substep = [this] { correct_damping(); };
   world_to_local.resize(n + 1);
   com_world.resize(n + 1);
   omega_local.resize(nb + 1);
@@ -510,6 +675,48 @@ void World::Impl::build() {
   ground_contact.assign(n + 1, 0);
   for (const auto& m : model->motors) motor_link.push_back(body_of[joints[m.joint_index].child_link] - 1);
   last_torque = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model->motors.size()));
+}
+
+// btMultiBody damps each link at its own COM: bias force m v (k + k|v|) and torque
+// I w (k + k|w|) in the link frame (computeAccelerationsArticulatedBodyAlgorithmMultiDof, at
+// the velocities of the start of the substep). For a body made of several massive links it
+// damps the body instead; the difference (body's damping minus the links' damping moved to the
+// body's COM) is applied here as an external force and torque on the body, so that the ABA
+// sees the links' damping. Called at the start of every substep (RobotWorld).
+void World::Impl::correct_damping() {
+  const double kl = mb->getLinearDamping(), ka = mb->getAngularDamping();
+  bool tree = false;
+  for (auto& d : damped) {
+    btVector3 w, v;  // body frame
+    if (d.body == 0) {
+      w = quatRotate(mb->getWorldToBaseRot(), mb->getBaseOmega());
+      v = quatRotate(mb->getWorldToBaseRot(), mb->getBaseVel());
+    } else {
+      if (!tree) mb->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+      tree = true;
+      w = omega_local[static_cast<std::size_t>(d.body)];
+      v = vel_local[static_cast<std::size_t>(d.body)];
+    }
+    btVector3 f = d.mass * v * (kl + kl * v.safeNorm());
+    btVector3 t = d.inertia * w * (ka + ka * w.safeNorm());
+    for (const auto& m : d.members) {
+      const btVector3 wm = m.rot.transpose() * w;
+      const btVector3 vm = m.rot.transpose() * (v + w.cross(m.offset));
+      const btVector3 fm = m.rot * (m.mass * vm * (kl + kl * vm.safeNorm()));
+      f -= fm;
+      t -= m.rot * (m.inertia * wm * (ka + ka * wm.safeNorm())) + m.offset.cross(fm);
+    }
+    const btVector3 fw = mb->localDirToWorld(d.body - 1, f), tw = mb->localDirToWorld(d.body - 1, t);
+    if (d.body == 0) {
+      mb->addBaseForce(fw - d.force);
+      mb->addBaseTorque(tw - d.torque);
+    } else {
+      mb->addLinkForce(d.body - 1, fw - d.force);
+      mb->addLinkTorque(d.body - 1, tw - d.torque);
+    }
+    d.force = fw;
+    d.torque = tw;
+  }
 }
 
 void World::Impl::refresh() {
@@ -618,7 +825,7 @@ void World::reset(ResetMode mode, Rng& rng) {
   auto& mb = *I.mb;
   I.clear_contacts();
   mb.clearForcesAndTorques();
-  mb.setBaseWorldTransform(btTransform(bq(I.model->base_orientation), bv(I.model->base_position)));
+  mb.setBaseWorldTransform(I.base_start);
   mb.setBaseVel(btVector3(0, 0, 0));
   mb.setBaseOmega(btVector3(0, 0, 0));
   for (int k = 0; k < mb.getNumLinks(); ++k) {
@@ -634,6 +841,8 @@ void World::reset(ResetMode mode, Rng& rng) {
   btAlignedObjectArray<btVector3> m;
   mb.forwardKinematics(q, m);
   mb.updateCollisionObjectWorldTransforms(q, m);
+  I.world->place_extras(q, m, true);
+  for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);
   I.last_torque.setZero();
   I.ok = true;
   I.refresh();
@@ -658,6 +867,7 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
     I.last_torque[i] = tau;
     I.mb->addJointTorque(I.motor_link[static_cast<std::size_t>(i)], tau);
   }
+  for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);  // stepSimulation cleared them
   const double h = I.options.control_dt / I.options.substeps;
   I.world->stepSimulation(I.options.control_dt, I.options.substeps, h);
   I.refresh();
