@@ -1,9 +1,11 @@
 // World behaviour: determinism, non-finite handling, readers, PyBullet conventions.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/world.hpp"
@@ -151,4 +153,56 @@ TEST(World, PitchConventionPlanar) {
   EXPECT_EQ(rpy[0], 0.0);
   EXPECT_EQ(rpy[1], 0.0);
   EXPECT_EQ(rpy[2], 0.0);
+}
+
+// merge_fixed_links (the default) builds fewer Bullet links; it must simulate the same robot as
+// the one-Bullet-link-per-URDF-link build up to rounding. Measured through step 20: positions
+// <= 2e-10, velocities <= 4e-9 (both Quadruped4, stiff contacts), contacts identical (HalfCheetah
+// and Quadruped12 bit-identical); without the damping correction for bodies with
+// several massive links, Humanoid's joints differed by 6e-3 rad and Ant's by 8e-5 rad by step 10.
+TEST(World, MergedFixedLinksSimulateTheSameRobot) {
+  for (const char* robot :
+       {"hopper", "walker2d", "half_cheetah", "ant", "humanoid", "quadruped12", "quadruped8", "quadruped4"}) {
+    auto model = load_robot(robot);
+    PhysicsOptions merged, separate;
+    separate.merge_fixed_links = false;
+    ASSERT_TRUE(merged.merge_fixed_links) << "the fast path must be the default";
+    World a(model, merged), b(model, separate);
+    Rng ra(7), rb(7);
+    a.reset(ResetMode::kNoisy, ra);
+    b.reset(ResetMode::kNoisy, rb);
+    const int m = model->num_motors();
+    Eigen::VectorXd act(m);
+    std::vector<std::array<double, 3>> la, lb;
+    for (int t = 0; t <= 20; ++t) {
+      if (t > 0) {
+        for (int j = 0; j < m; ++j) act[j] = std::sin(2 * M_PI * t / 30.0 + j);
+        a.step(act);
+        b.step(act);
+      }
+      const auto sa = snapshot(a), sb = snapshot(b);
+      ASSERT_EQ(sa.size(), sb.size());
+      // snapshot: q (m), qd (m), foot contacts, torso position (3), orientation (4), velocity (3).
+      // Velocities get 1e-7: rounding differences grow fastest in them through stiff contacts
+      // (Quadruped4's joint velocities differ by 2e-9 at step 14, as two unmerged runs do
+      // whose first torque differs by 1 ulp within 10x).
+      const std::size_t nf = static_cast<std::size_t>(model->num_feet()), mm = static_cast<std::size_t>(m);
+      for (std::size_t i = 0; i < sa.size(); ++i) {
+        const bool velocity = (i >= mm && i < 2 * mm) || i >= 2 * mm + nf + 7;
+        EXPECT_NEAR(sa[i], sb[i], velocity ? 1e-7 : 1e-9) << robot << " step " << t << " value " << i;
+      }
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(a.torso_angular_velocity()[k], b.torso_angular_velocity()[k], 1e-7) << robot << " step " << t;
+      for (int k = 0; k < 2; ++k) EXPECT_NEAR(a.parts_mean_xy()[k], b.parts_mean_xy()[k], 1e-9) << robot << " step " << t;
+      a.link_positions(la);
+      b.link_positions(lb);
+      ASSERT_EQ(la.size(), model->links().size());
+      ASSERT_EQ(la.size(), lb.size());
+      for (std::size_t l = 0; l < la.size(); ++l)
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(la[l][k], lb[l][k], 1e-9) << robot << " step " << t << " link " << l;
+      for (std::size_t l = 0; l < la.size(); ++l)
+        EXPECT_EQ(a.link_touches_ground(static_cast<int>(l)), b.link_touches_ground(static_cast<int>(l)))
+            << robot << " step " << t << " link " << l;
+    }
+  }
 }
