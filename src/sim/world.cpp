@@ -390,6 +390,9 @@ void World::Impl::build() {
   // With one massive link (the MJCF ports' massless joint links above a massive link) the
   // body's COM frame is that link's inertial frame and nothing is summed. The children of a
   // fixed base are not merged into it.
+  // Self-collision table on the original links: btMultiBodyLinkCollider's rule as it acted on
+  // the unmerged tree (no pairs without self-collision; with exclude_all_parents, PyBullet's
+  // URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS, no ancestor pairs). LinkCollider looks it up.
   allowed_pairs.assign(static_cast<std::size_t>((n + 1) * (n + 1)), 0);
   if (model->self_collision) {
     auto is_ancestor = [&](int a, int b) {  // a is a strict ancestor of b
@@ -397,10 +400,14 @@ void World::Impl::build() {
         if (l == a) return true;
       return false;
     };
+    // Every link is set up with disableParentCollision (BT_MULTIBODYLINKFLAGS_DISABLE_PARENT_COLLISION),
+    // so without exclude_all_parents a link still never collides with its direct parent.
+    auto excluded = [&](int a, int b) {
+      return model->exclude_all_parents ? is_ancestor(a, b) || is_ancestor(b, a)
+                                        : (b > 0 && links[b].parent == a) || (a > 0 && links[a].parent == b);
+    };
     for (int a = 0; a <= n; ++a)
-      for (int b = 0; b <= n; ++b)
-        allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] =
-            a != b && !(model->exclude_all_parents && (is_ancestor(a, b) || is_ancestor(b, a)));
+      for (int b = 0; b <= n; ++b) allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] = a != b && !excluded(a, b);
   }
   auto allowed = [&](int a, int b) { return allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] != 0; };
   struct Body {
