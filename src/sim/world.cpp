@@ -165,6 +165,9 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
   const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
 
   int island_of(const btMultiBody* mb, int link) const {
+    // All the robot's colliders are one island (IslandManager), so any of them gives it: O(1)
+    // instead of the walk below, which Bullet's island sort calls for every comparison.
+    if (anchor) return anchor->getIslandTag();
     for (int l = link; l >= 0; l = mb->getParent(l))
       if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
     if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
