@@ -383,8 +383,10 @@ void World::Impl::build() {
   // Jacobians of a rigid group are those of one body with the summed spatial inertia). Three
   // things are per link in Bullet and are kept so:
   //  - contacts: one collider per original link with shapes (a manifold is per collider pair
-  //    and holds at most 4 points); the first one is the body's link.m_collider, the others
-  //    are ExtraColliders that RobotWorld moves and puts into the robot's island;
+  //    and holds at most 4 points), at that link's own COM frame with its own compound (the
+  //    contact breaking threshold depends on the shape's extent about the collider origin);
+  //    the one whose frame is the body's COM frame is the body's link.m_collider, the others
+  //    are ExtraColliders that RobotWorld moves (all in the robot's one island);
   //  - self-collision: decided on the original tree (allowed_pairs); a link does not join a
   //    body that holds a link it may collide with (then it stays a Bullet link of its own);
   //  - damping: btMultiBody damps every link at its own COM (force m v (k + k|v|), torque
@@ -393,6 +395,7 @@ void World::Impl::build() {
   // With one massive link (the MJCF ports' massless joint links above a massive link) the
   // body's COM frame is that link's inertial frame and nothing is summed. The children of a
   // fixed base are not merged into it.
+  //
   // Self-collision table on the original links: btMultiBodyLinkCollider's rule as it acted on
   // the unmerged tree (no pairs without self-collision; with exclude_all_parents, PyBullet's
   // URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS, no ancestor pairs). LinkCollider looks it up.
@@ -576,7 +579,7 @@ void World::Impl::build() {
   // Dbvt broadphase (margin 0) an empty compound's inverted AABB is re-inserted into the tree
   // every substep, a fifth of the collision cost for Ant and Humanoid. Their joint limits find
   // their island through SpeculativeJointLimit::island_of. A robot without any shape keeps one
-  // empty collider per Bullet body (else no island would exist at all).
+  // empty collider per Bullet link, the base excepted as before (else no island would exist).
   bool any_shape = false;
   for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
   for (int l = 0; l <= n; ++l) {
