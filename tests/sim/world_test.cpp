@@ -159,7 +159,8 @@ TEST(World, PitchConventionPlanar) {
 // the one-Bullet-link-per-URDF-link build up to rounding. Measured through step 20: positions
 // <= 2e-10, velocities <= 4e-9 (both Quadruped4, stiff contacts), contacts identical (HalfCheetah
 // and Quadruped12 bit-identical); without the damping correction for bodies with
-// several massive links, Humanoid's joints differed by 6e-3 rad and Ant's by 8e-5 rad by step 10.
+// several massive links, Humanoid's joints differed by 6e-3 rad by step 8 and Ant's by 8e-5 rad by
+// step 11 (reset seed 3, actions sin(2 pi t / 30 + j) from t = 0).
 TEST(World, MergedFixedLinksSimulateTheSameRobot) {
   for (const char* robot :
        {"hopper", "walker2d", "half_cheetah", "ant", "humanoid", "quadruped12", "quadruped8", "quadruped4"}) {
