@@ -2,8 +2,11 @@
 // (spec §2): see docs/robots.md for the conventions.
 #include "selfmodel/sim/world.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <new>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -29,6 +32,100 @@ void PhysicsOptions::validate() const {
 }
 
 namespace {
+
+// A link collider that decides self-collision from a table computed once at build time on
+// the robot's original link tree (PyBullet's rule; see World::Impl::build), instead of
+// Bullet's walk up the ancestor chain of the (possibly merged) Bullet tree. Bullet asks it in
+// the broadphase filter below and again in the narrowphase (needsCollision).
+class LinkCollider : public btMultiBodyLinkCollider {
+ public:
+  LinkCollider(btMultiBody* mb, int bullet_link, int original_link, const std::vector<char>* allowed, int stride)
+      : btMultiBodyLinkCollider(mb, bullet_link), original_link_(original_link), stride_(stride), allowed_(allowed) {}
+  int original_link() const { return original_link_; }
+  bool checkCollideWithOverride(const btCollisionObject* co) const override {
+    const btMultiBodyLinkCollider* other = btMultiBodyLinkCollider::upcast(co);
+    if (!other || other->m_multiBody != m_multiBody) return true;
+    // Every collider of our multibody is a LinkCollider (World::Impl::build makes them all).
+    const int o = static_cast<const LinkCollider*>(other)->original_link_;
+    return (*allowed_)[static_cast<std::size_t>(original_link_ * stride_ + o)] != 0;
+  }
+
+ private:
+  int original_link_;
+  int stride_;
+  const std::vector<char>* allowed_;  // (links x links), owned by World::Impl
+};
+
+// A collider of an original link whose COM frame is not its Bullet body's COM frame (links
+// merged into a body, see World::Impl::build). Bullet places a link's m_collider at the body's
+// COM frame; these stay at their own link's COM frame, so their compound shapes, and with them
+// the contact breaking threshold Bullet derives from the shape's extent about the collider
+// origin, are exactly those of the unmerged link. RobotWorld moves them.
+struct ExtraCollider {
+  btCollisionObject* collider;
+  int body;            // Bullet body (0 = base, k + 1 = link k)
+  btTransform offset;  // body COM frame -> the link's COM frame
+};
+
+// Unites the islands of all the robot's colliders before Bullet stores the island ids
+// (calculateSimulationIslands), as Bullet itself does for the link colliders of a multibody:
+// the robot stays one island, so its contacts and limits are solved together as before.
+class IslandManager : public btSimulationIslandManager {
+ public:
+  explicit IslandManager(const std::vector<btCollisionObject*>* colliders) : colliders_(colliders) {}
+  void storeIslandActivationState(btCollisionWorld* world) override {
+    for (std::size_t i = 1; i < colliders_->size(); ++i)
+      getUnionFind().unite((*colliders_)[i]->getIslandTag(), (*colliders_)[0]->getIslandTag());
+    btSimulationIslandManager::storeIslandActivationState(world);
+  }
+
+ private:
+  const std::vector<btCollisionObject*>* colliders_;
+};
+
+// btMultiBodyDynamicsWorld plus the hooks merged bodies need: extra colliders are moved at
+// exactly the points where Bullet moves the link colliders (after integrating the positions;
+// interpolation transforms after predicting them), from the same body frames Bullet computed
+// there, and `before_substep` runs at the start of every internal step, where the velocities
+// the ABA will use are final.
+class RobotWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RobotWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s, btCollisionConfiguration* c)
+      : btMultiBodyDynamicsWorld(d, b, s, c) {
+    m_islandManager->~btSimulationIslandManager();  // allocated so by btDiscreteDynamicsWorld
+    btAlignedFree(m_islandManager);
+    void* mem = btAlignedAlloc(sizeof(IslandManager), 16);
+    m_islandManager = new (mem) IslandManager(&robot_colliders);
+  }
+  std::vector<ExtraCollider> extras;
+  std::vector<btCollisionObject*> robot_colliders;
+  std::function<void()> before_substep;
+
+  // Body frames as btMultiBody::updateCollisionObjectWorldTransforms computes them.
+  void place_extras(const btAlignedObjectArray<btQuaternion>& world_to_local,
+                    const btAlignedObjectArray<btVector3>& origin, bool world_transform) {
+    for (auto& e : extras) {
+      const btQuaternion& q = world_to_local[e.body];
+      const btTransform t = btTransform(btQuaternion(-q.x(), -q.y(), -q.z(), q.w()), origin[e.body]) * e.offset;
+      if (world_transform) e.collider->setWorldTransform(t);
+      e.collider->setInterpolationWorldTransform(t);
+    }
+  }
+
+ protected:
+  void internalSingleStepSimulation(btScalar dt) override {
+    if (before_substep) before_substep();
+    btMultiBodyDynamicsWorld::internalSingleStepSimulation(dt);
+  }
+  void predictUnconstraintMotion(btScalar dt) override {
+    btMultiBodyDynamicsWorld::predictUnconstraintMotion(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, false);
+  }
+  void integrateTransforms(btScalar dt) override {
+    btMultiBodyDynamicsWorld::integrateTransforms(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, true);
+  }
+};
 
 // PyBullet's filter mode B3_FILTER_GROUPAMASKB_OR_GROUPBMASKA, plus the multibody's own
 // self-collision rule applied already in the broadphase (so excluded pairs cost nothing).
@@ -67,14 +164,18 @@ class LimitConstraint : public btMultiBodyJointLimitConstraint {
   // the nearest ancestor (else any link) that has a collider is this joint's island.
   int getIslandIdA() const override { return island_of(m_bodyA, m_linkA); }
   int getIslandIdB() const override { return island_of(m_bodyB, m_linkB); }
+  const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
 
-  static int island_of(const btMultiBody* mb, int link) {
+  int island_of(const btMultiBody* mb, int link) const {
+    // All the robot's colliders are one island (IslandManager), so any of them gives it: O(1)
+    // instead of the walk below, which Bullet's island sort calls for every comparison.
+    if (anchor) return anchor->getIslandTag();
     for (int l = link; l >= 0; l = mb->getParent(l))
       if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
     if (mb->getBaseCollider()) return mb->getBaseCollider()->getIslandTag();
     for (int l = 0; l < mb->getNumLinks(); ++l)
       if (mb->getLink(l).m_collider) return mb->getLink(l).m_collider->getIslandTag();
-    return -1;
+    return anchor ? anchor->getIslandTag() : -1;  // every collider of a merged body is an extra one
   }
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -168,7 +269,7 @@ struct World::Impl {
   btHashedOverlappingPairCache pair_cache;
   btDbvtBroadphase broadphase{&pair_cache};
   btMultiBodyConstraintSolver solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<RobotWorld> world;
 
   btStaticPlaneShape ground_plane{btVector3(0, 0, 1), 0};
   btCompoundShape ground_compound;
@@ -177,26 +278,51 @@ struct World::Impl {
   std::unique_ptr<btMultiBody> mb;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<LinkCollider>> colliders;
   std::vector<std::unique_ptr<LimitConstraint>> limits;
 
-  // per-step caches (preallocated; links() order, index 0 = base)
-  std::vector<btQuaternion> world_to_local;
+  // Original links (links() order, index 0 = base) -> Bullet bodies (0 = base, k + 1 = Bullet
+  // link k). With merge_fixed_links several original links can share one Bullet body.
+  std::vector<int> body_of;
+  std::vector<btTransform> body_to_com;  // Bullet body COM frame -> the original link's COM frame
+  std::vector<char> com_is_body;         // body_to_com is the identity (no arithmetic needed)
+  std::vector<char> allowed_pairs;       // self-collision table on original links, (n+1) x (n+1)
+  btTransform base_start;                // Bullet base COM pose at reset
+
+  // Bodies with more than one massive link and the damping correction they need.
+  struct DampedMember {
+    double mass;
+    btVector3 inertia;  // principal, in the link's inertial frame
+    btMatrix3x3 rot;    // link inertial axes -> body axes
+    btVector3 offset;   // link COM in the body COM frame
+  };
+  struct DampedBody {
+    int body = 0;
+    double mass = 0;
+    btVector3 inertia{0, 0, 0};
+    std::vector<DampedMember> members;
+    btVector3 force{0, 0, 0}, torque{0, 0, 0};  // correction applied so far in this control step (world)
+  };
+  std::vector<DampedBody> damped;
+
+  // per-step caches (preallocated)
+  std::vector<btQuaternion> body_world_to_local;  // per Bullet body
+  std::vector<btVector3> body_com_world;
+  std::vector<btQuaternion> world_to_local;  // per original link
   std::vector<btVector3> com_world;
-  std::vector<btVector3> omega_local, vel_local;
-  std::vector<char> ground_contact;
+  std::vector<btVector3> omega_local, vel_local;  // per Bullet body
+  std::vector<char> ground_contact;               // per original link
   std::vector<int> motor_link;  // Bullet link index of each motor
   Eigen::VectorXd last_torque;
   bool ok = true;
 
   void build();
+  void correct_damping();
   void refresh();
   void check_finite();
   void clear_contacts();
-  int bt_link(int link_index) const { return link_index - 1; }
-  btTransform link_com_world(int link) const {
-    return btTransform(world_to_local[link].inverse(), com_world[link]);
-  }
+  // World COM velocity and angular velocity of original link `link` (world frame).
+  void link_velocity(int link, btVector3& v, btVector3& w);
 };
 
 void World::Impl::build() {
@@ -208,7 +334,7 @@ void World::Impl::build() {
   (void)dbvt_margin_set;
   pair_cache.setOverlapFilterCallback(&filter);
   broadphase.setVelocityPrediction(0);
-  world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &collision_config);
+  world = std::make_unique<RobotWorld>(&dispatcher, &broadphase, &solver, &collision_config);
   world->setForceUpdateAllAabbs(false);
   world->setGravity(btVector3(0, 0, options.gravity));
   auto& si = world->getSolverInfo();
@@ -241,34 +367,192 @@ void World::Impl::build() {
   const auto& desc = model->link_desc;
   const int n = static_cast<int>(links.size()) - 1;
   auto inertial_frame = [&](int l) { return btTransform(bq(desc[l].inertial_quat), bv(desc[l].inertial_xyz)); };
-  mb = std::make_unique<btMultiBody>(n, links[0].mass, bv(links[0].inertia_diagonal), model->fixed_base, false);
-  mb->setHasSelfCollision(model->self_collision);
+  auto joint_origin = [&](int l) { return btTransform(bq(desc[l].joint_quat), bv(desc[l].joint_xyz)); };
+
+  // Bodies. Each original link either starts a Bullet body of its own or, across a fixed
+  // joint, joins its parent's body: a fixed joint is a rigid attachment, so the merged body
+  // moves as the links did (Featherstone's Coriolis and gyroscopic terms, gravity and contact
+  // Jacobians of a rigid group are those of one body with the summed spatial inertia). Three
+  // things are per link in Bullet and are kept so:
+  //  - contacts: one collider per original link with shapes (a manifold is per collider pair
+  //    and holds at most 4 points), at that link's own COM frame with its own compound (the
+  //    contact breaking threshold depends on the shape's extent about the collider origin);
+  //    the one whose frame is the body's COM frame is the body's link.m_collider, the others
+  //    are ExtraColliders that RobotWorld moves (all in the robot's one island);
+  //  - self-collision: decided on the original tree (allowed_pairs); a link does not join a
+  //    body that holds a link it may collide with (then it stays a Bullet link of its own);
+  //  - damping: btMultiBody damps every link at its own COM (force m v (k + k|v|), torque
+  //    I w (k + k|w|)), which does not add up over links; for a body with more than one
+  //    massive link, correct_damping() applies the difference before every substep.
+  // With one massive link (the MJCF ports' massless joint links above a massive link) the
+  // body's COM frame is that link's inertial frame and nothing is summed. The children of a
+  // fixed base are not merged into it.
+  //
+  // Self-collision table on the original links: btMultiBodyLinkCollider's rule as it acted on
+  // the unmerged tree (no pairs without self-collision; with exclude_all_parents, PyBullet's
+  // URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS, no ancestor pairs). LinkCollider looks it up.
+  allowed_pairs.assign(static_cast<std::size_t>((n + 1) * (n + 1)), 0);
+  if (model->self_collision) {
+    auto is_ancestor = [&](int a, int b) {  // a is a strict ancestor of b
+      for (int l = links[b].parent; l >= 0; l = links[l].parent)
+        if (l == a) return true;
+      return false;
+    };
+    // Every link is set up with disableParentCollision (BT_MULTIBODYLINKFLAGS_DISABLE_PARENT_COLLISION),
+    // so without exclude_all_parents a link still never collides with its direct parent.
+    auto excluded = [&](int a, int b) {
+      return model->exclude_all_parents ? is_ancestor(a, b) || is_ancestor(b, a)
+                                        : (b > 0 && links[b].parent == a) || (a > 0 && links[a].parent == b);
+    };
+    for (int a = 0; a <= n; ++a)
+      for (int b = 0; b <= n; ++b) allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] = a != b && !excluded(a, b);
+  }
+  auto allowed = [&](int a, int b) { return allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] != 0; };
+  struct Body {
+    int root = 0;                        // original link whose joint is this body's joint
+    std::vector<int> members, massive;   // original links (link order)
+  };
+  std::vector<Body> bodies;
+  body_of.assign(n + 1, 0);
+  std::vector<btTransform> root_to_link(n + 1, btTransform::getIdentity());  // body root link frame -> link frame
+  bodies.push_back({0, {0}, {}});
   for (int l = 1; l <= n; ++l) {
+    const int p = links[l].parent;
+    const int pb = body_of[p];
+    bool merge = options.merge_fixed_links && joints[l - 1].type == JointType::kFixed && !(pb == 0 && model->fixed_base);
+    if (merge && !desc[l].shapes.empty())
+      for (int m : bodies[static_cast<std::size_t>(pb)].members)
+        if (!desc[m].shapes.empty() && allowed(m, l)) merge = false;
+    if (merge) {
+      body_of[l] = pb;
+      root_to_link[l] = root_to_link[p] * joint_origin(l);
+    } else {
+      body_of[l] = static_cast<int>(bodies.size());
+      bodies.push_back({l, {}, {}});
+    }
+    bodies[static_cast<std::size_t>(body_of[l])].members.push_back(l);
+  }
+  for (int l = 0; l <= n; ++l)
+    if (links[l].mass > 0) bodies[static_cast<std::size_t>(body_of[l])].massive.push_back(l);  // massless => zero inertia
+  const int nb = static_cast<int>(bodies.size()) - 1;  // Bullet links
+
+  // Each body's COM frame (in its root link's frame), mass and principal inertia.
+  // link_to_body[l]: original link frame -> its body's COM frame.
+  std::vector<btTransform> link_to_body(n + 1);
+  std::vector<double> body_mass(nb + 1, 0.0);
+  std::vector<btVector3> body_inertia(nb + 1, btVector3(0, 0, 0));
+  body_to_com.assign(n + 1, btTransform::getIdentity());
+  com_is_body.assign(n + 1, 1);
+  for (int k = 0; k <= nb; ++k) {
+    const Body& b = bodies[static_cast<std::size_t>(k)];
+    if (b.massive.size() <= 1) {
+      // The one massive link (else the root) gives the frame, mass and inertia, exactly as
+      // without merging; for it link_to_body is computed exactly as without merging too.
+      const int f = b.massive.empty() ? b.root : b.massive[0];
+      const btTransform root_to_com = root_to_link[f] * inertial_frame(f);
+      for (int l : b.members) {
+        if (l == f) {
+          link_to_body[l] = inertial_frame(l).inverse();
+        } else {
+          link_to_body[l] = root_to_com.inverse() * root_to_link[l];
+          body_to_com[l] = link_to_body[l] * inertial_frame(l);
+          com_is_body[l] = 0;
+        }
+      }
+      body_mass[k] = links[f].mass;
+      body_inertia[k] = bv(links[f].inertia_diagonal);
+      continue;
+    }
+    // Several massive links: combined COM; inertia about it by the parallel-axis theorem in
+    // the first massive link's inertial axes, diagonalised (axes kept when it is diagonal to
+    // rounding, as for the symmetric Ant torso with its four legs).
+    double mass = 0;
+    btVector3 com(0, 0, 0);
+    for (int l : b.massive) {
+      mass += links[l].mass;
+      com += links[l].mass * (root_to_link[l] * inertial_frame(l)).getOrigin();
+    }
+    com /= mass;
+    const btMatrix3x3 axes0 = (root_to_link[b.massive[0]] * inertial_frame(b.massive[0])).getBasis();
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    for (int l : b.massive) {
+      const btTransform frame = root_to_link[l] * inertial_frame(l);
+      const btMatrix3x3 rot = axes0.transpose() * frame.getBasis();  // link inertial axes -> axes0
+      const btVector3 d = axes0.transpose() * (frame.getOrigin() - com);
+      const btVector3 in = bv(links[l].inertia_diagonal);
+      Eigen::Matrix3d r, dd;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          r(i, j) = rot[i][j];
+          dd(i, j) = d[i] * d[j];
+        }
+      inertia += r * Eigen::Vector3d(in.x(), in.y(), in.z()).asDiagonal() * r.transpose();
+      inertia += links[l].mass * (d.length2() * Eigen::Matrix3d::Identity() - dd);
+    }
+    btMatrix3x3 axes = axes0;
+    const double scale = inertia.diagonal().cwiseAbs().maxCoeff();
+    const double off = std::max({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))});
+    if (off <= 1e-12 * scale) {
+      body_inertia[k] = btVector3(inertia(0, 0), inertia(1, 1), inertia(2, 2));
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+      Eigen::Matrix3d v = eig.eigenvectors();
+      if (v.determinant() < 0) v.col(2) = -v.col(2);
+      const btMatrix3x3 vb(v(0, 0), v(0, 1), v(0, 2), v(1, 0), v(1, 1), v(1, 2), v(2, 0), v(2, 1), v(2, 2));
+      axes = axes0 * vb;
+      body_inertia[k] = btVector3(eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2));
+    }
+    body_mass[k] = mass;
+    btQuaternion q;
+    axes.getRotation(q);
+    const btTransform root_to_com(q, com);
+    for (int l : b.members) {
+      link_to_body[l] = root_to_com.inverse() * root_to_link[l];
+      body_to_com[l] = link_to_body[l] * inertial_frame(l);
+      com_is_body[l] = 0;
+    }
+    DampedBody db;
+    db.body = k;
+    db.mass = mass;
+    db.inertia = body_inertia[k];
+    for (int l : b.massive)
+      db.members.push_back({links[l].mass, bv(links[l].inertia_diagonal), body_to_com[l].getBasis(), body_to_com[l].getOrigin()});
+    damped.push_back(db);
+  }
+  // The Bullet base's COM pose for the robot's nominal base pose (that of link 0's COM frame).
+  base_start = btTransform(bq(model->base_orientation), bv(model->base_position));
+  if (!com_is_body[0]) base_start = base_start * body_to_com[0].inverse();
+
+  mb = std::make_unique<btMultiBody>(nb, body_mass[0], body_inertia[0], model->fixed_base, false);
+  mb->setHasSelfCollision(model->self_collision);
+  for (int k = 1; k <= nb; ++k) {
+    const Body& b = bodies[static_cast<std::size_t>(k)];
+    const int l = b.root;
     const auto& j = joints[l - 1];
     const int parent = links[l].parent;
-    const btTransform parent2joint(bq(desc[l].joint_quat), bv(desc[l].joint_xyz));
-    const btTransform offset_a = inertial_frame(parent).inverse() * parent2joint;
-    const btTransform offset_b = inertial_frame(l).inverse();
+    const int parent_body = body_of[parent];
+    const btTransform offset_a = link_to_body[parent] * joint_origin(l);
+    const btTransform offset_b = link_to_body[l];
     const btQuaternion parent_rot_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
     const btVector3 axis = quatRotate(offset_b.getRotation(), bv(j.axis));  // not normalised
-    const double mass = links[l].mass;
-    const btVector3 inertia = bv(links[l].inertia_diagonal);
+    const double mass = body_mass[k];
+    const btVector3 inertia = body_inertia[k];
     switch (j.type) {
       case JointType::kFixed:
-        mb->setupFixed(l - 1, mass, inertia, parent - 1, parent_rot_to_this, offset_a.getOrigin(), -offset_b.getOrigin(),
-                       true);
+        mb->setupFixed(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, offset_a.getOrigin(),
+                       -offset_b.getOrigin(), true);
         break;
       case JointType::kRevolute:
       case JointType::kContinuous:
-        mb->setupRevolute(l - 1, mass, inertia, parent - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+        mb->setupRevolute(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
                           -offset_b.getOrigin(), true);
         break;
       case JointType::kPrismatic:
-        mb->setupPrismatic(l - 1, mass, inertia, parent - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+        mb->setupPrismatic(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
                            -offset_b.getOrigin(), true);
         break;
     }
-    auto& link = mb->getLink(l - 1);
+    auto& link = mb->getLink(k - 1);
     link.m_jointDamping = 0;
     link.m_jointFriction = 0;
     if (j.limited) {
@@ -278,20 +562,22 @@ void World::Impl::build() {
     if (model->exclude_all_parents) link.m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
   }
   mb->finalizeMultiDof();
-  mb->setBaseWorldTransform(btTransform(bq(model->base_orientation), bv(model->base_position)));
+  mb->setBaseWorldTransform(base_start);
   world->addMultiBody(mb.get());
 
-  // Colliders, in link order (PyBullet creates them during the same depth-first pass). Links
-  // without shapes (the massless joint links of the MJCF port) get none: PyBullet gives them
-  // an empty collider, but in the Dbvt broadphase (margin 0) an empty compound's inverted AABB
-  // is re-inserted into the tree every substep, a fifth of the collision cost for Ant and
-  // Humanoid. Their joint limits find their island through LimitConstraint::island_of.
-  // A robot without any shape keeps empty colliders (else no island would exist at all).
+  // Colliders, in link order (PyBullet creates them during the same depth-first pass), one per
+  // original link with shapes, attached to its Bullet body. Links without shapes (the massless
+  // joint links of the MJCF port) get none: PyBullet gives them an empty collider, but in the
+  // Dbvt broadphase (margin 0) an empty compound's inverted AABB is re-inserted into the tree
+  // every substep, a fifth of the collision cost for Ant and Humanoid. Their joint limits find
+  // their island through LimitConstraint::island_of. A robot without any shape keeps one
+  // empty collider per Bullet link, the base excepted as before (else no island would exist).
   bool any_shape = false;
   for (int l = 0; l <= n; ++l) any_shape = any_shape || !desc[l].shapes.empty();
   for (int l = 0; l <= n; ++l) {
-    if (desc[l].shapes.empty() && (l == 0 || any_shape)) continue;
-    const btTransform inv_inertial = inertial_frame(l).inverse();
+    const int body = body_of[l];
+    if (any_shape ? desc[l].shapes.empty() : (l == 0 || bodies[static_cast<std::size_t>(body)].root != l)) continue;
+    const btTransform inv_inertial = inertial_frame(l).inverse();  // the collider sits at the link's own COM frame
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& s : desc[l].shapes) {
       const btTransform origin(bq(s.quat), bv(s.xyz));
@@ -321,7 +607,7 @@ void World::Impl::build() {
       compound->addChildShape(child, shape.get());
       shapes.push_back(std::move(shape));
     }
-    auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), l - 1);
+    auto col = std::make_unique<LinkCollider>(mb.get(), body - 1, l, &allowed_pairs, n + 1);
     col->setCollisionShape(compound.get());
     col->setFriction(desc[l].friction);
     col->setRestitution(0);
@@ -335,11 +621,15 @@ void World::Impl::build() {
     const int mask = shapeless  ? 0
                      : is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
                                  : int(btBroadphaseProxy::AllFilter);
-    if (l == 0)
+    const bool taken = (body == 0 ? mb->getBaseCollider() : mb->getLink(body - 1).m_collider) != nullptr;
+    if (taken || !(com_is_body[l] || shapeless))
+      world->extras.push_back({col.get(), body, body_to_com[l]});
+    else if (body == 0)
       mb->setBaseCollider(col.get());
     else
-      mb->getLink(l - 1).m_collider = col.get();
+      mb->getLink(body - 1).m_collider = col.get();
     world->addCollisionObject(col.get(), group, mask);
+    world->robot_colliders.push_back(col.get());
     compounds.push_back(std::move(compound));
     colliders.push_back(std::move(col));
   }
@@ -374,28 +664,84 @@ void World::Impl::build() {
   for (std::size_t i = 0; i < wanted.size(); ++i) insert[static_cast<std::size_t>(perm[i])] = wanted[i];
   for (int l : insert) {
     const auto& j = joints[l - 1];
-    auto c = std::make_unique<LimitConstraint>(mb.get(), l - 1, j.lower, j.upper);
+    auto c = std::make_unique<LimitConstraint>(mb.get(), body_of[l] - 1, j.lower, j.upper);
     c->setMaxAppliedImpulse(100);
+    c->anchor = colliders.empty() ? nullptr : colliders.front().get();
     world->addMultiBodyConstraint(c.get());
     limits.push_back(std::move(c));
   }
+  body_world_to_local.resize(nb + 1);
+  body_com_world.resize(nb + 1);
+  if (!damped.empty()) world->before_substep = [this] { correct_damping(); };
   world_to_local.resize(n + 1);
   com_world.resize(n + 1);
-  omega_local.resize(n + 1);
-  vel_local.resize(n + 1);
+  omega_local.resize(nb + 1);
+  vel_local.resize(nb + 1);
   ground_contact.assign(n + 1, 0);
-  for (const auto& m : model->motors) motor_link.push_back(joints[m.joint_index].child_link - 1);
+  for (const auto& m : model->motors) motor_link.push_back(body_of[joints[m.joint_index].child_link] - 1);
   last_torque = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model->motors.size()));
 }
 
+// btMultiBody damps each link at its own COM: bias force m v (k + k|v|) and torque
+// I w (k + k|w|) in the link frame (computeAccelerationsArticulatedBodyAlgorithmMultiDof, at
+// the velocities of the start of the substep). For a body made of several massive links it
+// damps the body instead; the difference (body's damping minus the links' damping moved to the
+// body's COM) is applied here as an external force and torque on the body, so that the ABA
+// sees the links' damping. Called at the start of every substep (RobotWorld).
+void World::Impl::correct_damping() {
+  const double kl = mb->getLinearDamping(), ka = mb->getAngularDamping();
+  bool tree = false;
+  for (auto& d : damped) {
+    btVector3 w, v;  // body frame
+    if (d.body == 0) {
+      w = quatRotate(mb->getWorldToBaseRot(), mb->getBaseOmega());
+      v = quatRotate(mb->getWorldToBaseRot(), mb->getBaseVel());
+    } else {
+      if (!tree) mb->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+      tree = true;
+      w = omega_local[static_cast<std::size_t>(d.body)];
+      v = vel_local[static_cast<std::size_t>(d.body)];
+    }
+    btVector3 f = d.mass * v * (kl + kl * v.safeNorm());
+    btVector3 t = d.inertia * w * (ka + ka * w.safeNorm());
+    for (const auto& m : d.members) {
+      const btVector3 wm = m.rot.transpose() * w;
+      const btVector3 vm = m.rot.transpose() * (v + w.cross(m.offset));
+      const btVector3 fm = m.rot * (m.mass * vm * (kl + kl * vm.safeNorm()));
+      f -= fm;
+      t -= m.rot * (m.inertia * wm * (ka + ka * wm.safeNorm())) + m.offset.cross(fm);
+    }
+    const btVector3 fw = mb->localDirToWorld(d.body - 1, f), tw = mb->localDirToWorld(d.body - 1, t);
+    if (d.body == 0) {
+      mb->addBaseForce(fw - d.force);
+      mb->addBaseTorque(tw - d.torque);
+    } else {
+      mb->addLinkForce(d.body - 1, fw - d.force);
+      mb->addLinkTorque(d.body - 1, tw - d.torque);
+    }
+    d.force = fw;
+    d.torque = tw;
+  }
+}
+
 void World::Impl::refresh() {
-  const int n = mb->getNumLinks();
-  world_to_local[0] = mb->getWorldToBaseRot();
-  com_world[0] = mb->getBasePos();
-  for (int k = 0; k < n; ++k) {
+  const int nb = mb->getNumLinks();
+  body_world_to_local[0] = mb->getWorldToBaseRot();
+  body_com_world[0] = mb->getBasePos();
+  for (int k = 0; k < nb; ++k) {
     const int p = mb->getParent(k);
-    world_to_local[k + 1] = mb->getParentToLocalRot(k) * world_to_local[p + 1];
-    com_world[k + 1] = com_world[p + 1] + quatRotate(world_to_local[k + 1].inverse(), mb->getRVector(k));
+    body_world_to_local[k + 1] = mb->getParentToLocalRot(k) * body_world_to_local[p + 1];
+    body_com_world[k + 1] = body_com_world[p + 1] + quatRotate(body_world_to_local[k + 1].inverse(), mb->getRVector(k));
+  }
+  for (std::size_t l = 0; l < com_world.size(); ++l) {
+    const auto b = static_cast<std::size_t>(body_of[l]);
+    if (com_is_body[l]) {
+      world_to_local[l] = body_world_to_local[b];
+      com_world[l] = body_com_world[b];
+    } else {
+      world_to_local[l] = body_to_com[l].getRotation().inverse() * body_world_to_local[b];
+      com_world[l] = body_com_world[b] + quatRotate(body_world_to_local[b].inverse(), body_to_com[l].getOrigin());
+    }
   }
   std::fill(ground_contact.begin(), ground_contact.end(), 0);
   const int nm = dispatcher.getNumManifolds();
@@ -409,9 +755,24 @@ void World::Impl::refresh() {
       other = m->getBody0();
     if (!other) continue;
     const auto* col = btMultiBodyLinkCollider::upcast(other);
-    if (col && col->m_multiBody == mb.get()) ground_contact[col->m_link + 1] = 1;
+    if (col && col->m_multiBody == mb.get()) ground_contact[static_cast<const LinkCollider*>(col)->original_link()] = 1;
   }
   check_finite();
+}
+
+void World::Impl::link_velocity(int link, btVector3& v, btVector3& w) {
+  const auto b = static_cast<std::size_t>(body_of[static_cast<std::size_t>(link)]);
+  if (b == 0) {
+    v = mb->getBaseVel();
+    w = mb->getBaseOmega();
+  } else {
+    mb->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+    const btQuaternion to_world = body_world_to_local[b].inverse();
+    v = quatRotate(to_world, vel_local[b]);
+    w = quatRotate(to_world, omega_local[b]);
+  }
+  if (!com_is_body[static_cast<std::size_t>(link)])  // the link's COM is offset from its body's
+    v += w.cross(quatRotate(body_world_to_local[b].inverse(), body_to_com[static_cast<std::size_t>(link)].getOrigin()));
 }
 
 void World::Impl::check_finite() {
@@ -469,7 +830,7 @@ void World::reset(ResetMode mode, Rng& rng) {
   auto& mb = *I.mb;
   I.clear_contacts();
   mb.clearForcesAndTorques();
-  mb.setBaseWorldTransform(btTransform(bq(I.model->base_orientation), bv(I.model->base_position)));
+  mb.setBaseWorldTransform(I.base_start);
   mb.setBaseVel(btVector3(0, 0, 0));
   mb.setBaseOmega(btVector3(0, 0, 0));
   for (int k = 0; k < mb.getNumLinks(); ++k) {
@@ -485,6 +846,8 @@ void World::reset(ResetMode mode, Rng& rng) {
   btAlignedObjectArray<btVector3> m;
   mb.forwardKinematics(q, m);
   mb.updateCollisionObjectWorldTransforms(q, m);
+  I.world->place_extras(q, m, true);
+  for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);
   I.last_torque.setZero();
   I.ok = true;
   I.refresh();
@@ -509,6 +872,7 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
     I.last_torque[i] = tau;
     I.mb->addJointTorque(I.motor_link[static_cast<std::size_t>(i)], tau);
   }
+  for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);  // stepSimulation cleared them
   const double h = I.options.control_dt / I.options.substeps;
   I.world->stepSimulation(I.options.control_dt, I.options.substeps, h);
   I.refresh();
@@ -545,27 +909,13 @@ std::array<double, 3> World::torso_rpy() const {
           std::atan2(2 * (x * y + w * z), w * w + x * x - y * y - z * z)};
 }
 std::array<double, 3> World::torso_linear_velocity() const {
-  auto& I = *impl_;
-  const int t = I.model->torso_index;
-  btVector3 v;
-  if (t == 0) {
-    v = I.mb->getBaseVel();
-  } else {
-    I.mb->compTreeLinkVelocities(I.omega_local.data(), I.vel_local.data());
-    v = quatRotate(I.world_to_local[static_cast<std::size_t>(t)].inverse(), I.vel_local[static_cast<std::size_t>(t)]);
-  }
+  btVector3 v, w;
+  impl_->link_velocity(impl_->model->torso_index, v, w);
   return {v.x(), v.y(), v.z()};
 }
 std::array<double, 3> World::torso_angular_velocity() const {
-  auto& I = *impl_;
-  const int t = I.model->torso_index;
-  btVector3 w;
-  if (t == 0) {
-    w = I.mb->getBaseOmega();
-  } else {
-    I.mb->compTreeLinkVelocities(I.omega_local.data(), I.vel_local.data());
-    w = quatRotate(I.world_to_local[static_cast<std::size_t>(t)].inverse(), I.omega_local[static_cast<std::size_t>(t)]);
-  }
+  btVector3 v, w;
+  impl_->link_velocity(impl_->model->torso_index, v, w);
   return {w.x(), w.y(), w.z()};
 }
 void World::foot_contacts(Eigen::Ref<Eigen::VectorXd> contacts) const {
