@@ -141,7 +141,7 @@ void PrintTo(const Case& c, std::ostream* os) {
 const std::vector<Case> kCases = {
     {"hopper", "Hopper", 'A', 5, {0, 0, 0}},
     {"hopper", "Hopper", 'B', 0, {3e-2, 2e-3, 3e-3}},
-    {"walker2d", "Walker2D", 'A', 5, {0, 0, 0}, true},
+    {"walker2d", "Walker2D", 'A', 5, {0, 0, 0}},
     {"walker2d", "Walker2D", 'B', 0, {2e-2, 2e-2, 4e-2}},
     {"half_cheetah", "HalfCheetah", 'A', 7, {5e-5, 4e-5, 3e-4}},
     {"half_cheetah", "HalfCheetah", 'B', 0, {2e-4, 7e-2, 1e-1}},
