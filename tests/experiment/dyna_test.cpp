@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <unistd.h>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -273,7 +274,7 @@ TEST(Dyna, CallbacksCsvAndPlot) {
   EXPECT_EQ(row.rfind("4,256,", 0), 0u) << row;
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), 8);
   EXPECT_NEAR(r.curve.back().gap(), r.imagined_eval.ci.estimate - r.real_eval.ci.estimate, 1e-12);
-  const fs::path svg = fs::temp_directory_path() / "selfmodel_dyna_test.svg";
+  const fs::path svg = fs::temp_directory_path() / ("selfmodel_dyna_test_" + std::to_string(::getpid()) + ".svg");
   write_dyna_plot(svg, r.curve, "hopper / walk");
   std::ifstream in(svg);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

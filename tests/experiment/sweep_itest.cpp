@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/run_dir.hpp"
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("selfmodel_sweep_itest_" + name);
+  const fs::path p = fs::temp_directory_path() / ("selfmodel_sweep_itest_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/model/model_metrics.hpp"
@@ -30,7 +31,7 @@ TEST(SelfModelRobot, AntAt10kBeatsBothBaselines) {
   EXPECT_NO_THROW(m.check_layout(StateLayout(*ant, c.state)));
   EXPECT_THROW(m.check_layout(StateLayout(*load_robot("hopper"), c.state)), ConfigError);
   // Loading the saved model for another robot's layout is refused; for its own, accepted.
-  const auto path = std::filesystem::temp_directory_path() / "selfmodel_itest_ant.model";
+  const auto path = std::filesystem::temp_directory_path() / ("selfmodel_itest_ant_" + std::to_string(::getpid()) + ".model");
   save_self_model(path, m);
   const StateLayout hopper_layout(*load_robot("hopper"), c.state);
   EXPECT_THROW(load_self_model(path, &hopper_layout), ConfigError);

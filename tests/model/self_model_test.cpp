@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "model/linear_system.hpp"
 #include "selfmodel/core/error.hpp"
@@ -30,7 +31,7 @@ const test::LinearSystem& system4() {
 }
 
 std::filesystem::path temp_file(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / "selfmodel_self_model_test";
+  auto dir = std::filesystem::temp_directory_path() / ("selfmodel_self_model_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

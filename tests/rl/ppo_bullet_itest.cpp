@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
@@ -30,7 +31,7 @@ TEST(PpoBullet, BudgetModeOnHopperThenEvaluate) {
     EXPECT_TRUE(std::isfinite(s.approx_kl));
   }
 
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "selfmodel_ppo_bullet_itest";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("selfmodel_ppo_bullet_itest_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   save_policy(dir / "policy.smpol", r.policy);
