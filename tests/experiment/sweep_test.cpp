@@ -12,6 +12,7 @@
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
+#include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/run_dir.hpp"
 
 namespace selfmodel {
@@ -162,6 +163,11 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   ref.reference.hopper = 99.0;  // merge-only settings leave the cells alone
   ref.repro.enforce = false;
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
+  // The results revision is hashed: a cell of an older revision is stale, not finished.
+  nlohmann::json j = cell_config_json(c, cells[0]);
+  EXPECT_EQ(j.at("results_revision").get<int>(), kSweepResultsRevision);
+  j["results_revision"] = kSweepResultsRevision - 1;
+  EXPECT_NE(fnv1a64(j.dump()), fnv1a64(cell_config_json(c, cells[0]).dump()));
 }
 
 TEST(SweepCellsTest, ShardsPartitionTheCells) {
