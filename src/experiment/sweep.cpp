@@ -266,8 +266,11 @@ std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell) {
 }
 
 nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
-  // Single-threaded inside: Eigen's GEMM blocking depends on its thread count.
-  Eigen::setNbThreads(1);
+  // Single-threaded inside: Eigen's GEMM blocking depends on its thread count. Eigen keeps that
+  // count in a process-wide static and run_cell runs on several threads at once, so it is set
+  // once (a thread-safe static; ThreadSanitizer reported the repeated writes as a data race).
+  static const bool eigen_single_threaded = (Eigen::setNbThreads(1), true);
+  (void)eigen_single_threaded;
 #ifdef _OPENMP
   omp_set_num_threads(1);
 #endif
