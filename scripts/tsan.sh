@@ -3,7 +3,7 @@
 # job pool): builds the library and the chosen tests with -fsanitize=thread in a separate build
 # directory and runs them; exits non-zero on any race report. Debian's Bullet is not
 # instrumented, so races inside Bullet itself (it keeps a few process-wide statistics counters)
-# are not seen. About 10 min on 2 cores for the first build.
+# are not seen. About 5 min on 2 cores for the first build.
 #   bash scripts/tsan.sh [BUILD_DIR] [ctest regex]
 set -euo pipefail
 cd "$(dirname "$0")/.."
