@@ -192,10 +192,12 @@ class LimitConstraint : public btMultiBodyJointLimitConstraint {
     // Jacobian (+e_dof lower, -e_dof upper). Every number the solver uses is bit-identical to
     // the base class (replayed trajectories byte-identical on all ten fidelity runs); only the
     // signs of zero terms can differ.
-    const int ndof = m_bodyA->getNumDofs() + 6;
-    upper_jacobian_.resize(static_cast<std::size_t>(ndof));
     btScalar* lower_jacobian = jacobianA(0);
-    for (int i = 0; i < ndof; ++i) upper_jacobian_[static_cast<std::size_t>(i)] = -lower_jacobian[i];
+    if (need[1]) {  // the negated Jacobian only when the upper row exists
+      const int ndof = m_bodyA->getNumDofs() + 6;
+      upper_jacobian_.resize(static_cast<std::size_t>(ndof));
+      for (int i = 0; i < ndof; ++i) upper_jacobian_[static_cast<std::size_t>(i)] = -lower_jacobian[i];
+    }
     const btVector3 zero(0, 0, 0);
     btMultiBody* const body_b = m_bodyB;
     for (int row = 0; row < 2; ++row) {
