@@ -12,6 +12,7 @@
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
+#include "support/synthetic_rollout.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 using namespace selfmodel;
@@ -25,17 +26,8 @@ void BM_PpoUpdate(benchmark::State& state) {
   Rng rng(1);
   GaussianPolicy policy(obs_dim, act_dim, o.policy, rng);
   RolloutBuffer buf(obs_dim, act_dim, N, T);
-  buf.steps = T;
   Rng data(2);
-  for (Eigen::Index k = 0; k < buf.obs.size(); ++k) buf.obs.data()[k] = data.normal();
-  policy.sample_normalized(buf.obs, data, buf.actions, buf.log_probs);
-  for (int t = 0; t < T; ++t) {
-    buf.rewards(t, 0) = data.normal();
-    buf.values(t, 0) = data.normal();
-    buf.next_values(t, 0) = data.normal();
-    buf.done(t, 0) = data.uniform() < 0.001;
-  }
-  buf.finish(o.gamma, o.gae_lambda);
+  test_support::fill_synthetic_rollout(policy, buf, data, 0.001, o);
   PpoOptimizer opt(policy, o);
   PpoUpdateScratch scratch;
   Rng mb(3);

@@ -8,6 +8,7 @@
 #include "selfmodel/rl/rollout_buffer.hpp"
 
 #include "support/malloc_counter.hpp"
+#include "support/synthetic_rollout.hpp"
 
 namespace selfmodel {
 namespace {
@@ -22,19 +23,8 @@ long allocs_after_first_update(PpoPrecision prec) {
   Rng rng(1);
   GaussianPolicy policy(obs_dim, act_dim, o.policy, rng);
   RolloutBuffer buf(obs_dim, act_dim, N, T);
-  buf.steps = T;
   Rng data(2);
-  for (Eigen::Index k = 0; k < buf.obs.size(); ++k) buf.obs.data()[k] = data.normal();
-  policy.sample_normalized(buf.obs, data, buf.actions, buf.log_probs);
-  for (int t = 0; t < T; ++t)
-    for (int i = 0; i < N; ++i) {
-      buf.rewards(t, i) = data.normal();
-      buf.values(t, i) = data.normal();
-      buf.next_values(t, i) = data.normal();
-      buf.terminated(t, i) = 0.0;
-      buf.done(t, i) = data.uniform() < 0.05 ? 1.0 : 0.0;
-    }
-  buf.finish(o.gamma, o.gae_lambda);
+  test_support::fill_synthetic_rollout(policy, buf, data, 0.05, o);
   PpoOptimizer opt(policy, o);
   PpoUpdateScratch scratch;
   Rng mb(3);
