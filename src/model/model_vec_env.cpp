@@ -32,6 +32,119 @@ void ModelEnvOptions::validate() const {
   if (rollout_length < 0)
     throw ConfigError("model_env.rollout_length: expected an integer >= 0 (0 = the task's "
                       "episode length), found " + std::to_string(rollout_length));
+  if (!(halt_threshold >= 0.0) || !std::isfinite(halt_threshold))
+    throw ConfigError("model_env.halt_threshold: expected a finite number >= 0 (0 = off), found " +
+                      std::to_string(halt_threshold));
+  if (!std::isfinite(halt_reward))
+    throw ConfigError("model_env.halt_reward: expected a finite number, found " +
+                      std::to_string(halt_reward));
+  if (!(uncertainty_penalty >= 0.0) || !std::isfinite(uncertainty_penalty))
+    throw ConfigError("model_env.uncertainty_penalty: expected a finite number >= 0 (0 = off), "
+                      "found " + std::to_string(uncertainty_penalty));
+}
+
+GuardStats GuardStats::since(const GuardStats& e) const {
+  GuardStats d;
+  d.steps = steps - e.steps;
+  d.halts = halts - e.halts;
+  d.penalty_sum = penalty_sum - e.penalty_sum;
+  d.disagreement_sum = disagreement_sum - e.disagreement_sum;
+  d.measured = measured - e.measured;
+  return d;
+}
+
+void max_pairwise_disagreement(const MemberPredictions& m, Eigen::Ref<Eigen::VectorXd> d) {
+  const Eigen::Index b = m.cols;
+  if (d.size() != b)
+    throw ConfigError("max_pairwise_disagreement: d has " + std::to_string(d.size()) +
+                      " values for " + std::to_string(b) + " columns");
+  const std::size_t k_count = m.mean.size();
+  for (Eigen::Index j = 0; j < b; ++j) {
+    double best = 0.0;
+    for (std::size_t p = 0; p < k_count; ++p)
+      for (std::size_t q = p + 1; q < k_count; ++q) {
+        const double dist = (m.mean[p].col(j) - m.mean[q].col(j)).cast<double>().squaredNorm();
+        best = std::max(best, dist);
+      }
+    d[j] = std::sqrt(best);
+  }
+}
+
+namespace {
+
+/// u(s, a) of every column (see Uncertainty), into u (B).
+void uncertainty_of(const MemberPredictions& m, Uncertainty kind, const Eigen::VectorXd& pairwise,
+                    Eigen::Ref<Eigen::VectorXd> u) {
+  const Eigen::Index b = m.cols;
+  const std::size_t k_count = m.mean.size();
+  switch (kind) {
+    case Uncertainty::kMaxPairwise:
+      u = pairwise.head(b);
+      return;
+    case Uncertainty::kMeanSpread:
+      for (Eigen::Index j = 0; j < b; ++j) {
+        const Eigen::Index s = m.mean[0].rows();
+        double total = 0.0;
+        for (Eigen::Index i = 0; i < s; ++i) {
+          double sum = 0.0, sq = 0.0;
+          for (std::size_t k = 0; k < k_count; ++k) {
+            const double y = m.mean[k](i, j);
+            sum += y;
+            sq += y * y;
+          }
+          const double mean = sum / static_cast<double>(k_count);
+          total += std::max(sq / static_cast<double>(k_count) - mean * mean, 0.0);
+        }
+        u[j] = std::sqrt(total);
+      }
+      return;
+    case Uncertainty::kMaxSigma:
+      for (Eigen::Index j = 0; j < b; ++j) {
+        double best = 0.0;
+        for (std::size_t k = 0; k < k_count; ++k)
+          best = std::max(best, m.stddev[k].col(j).cast<double>().squaredNorm());
+        u[j] = std::sqrt(best);
+      }
+      return;
+  }
+}
+
+}  // namespace
+
+DisagreementStats measure_disagreement(const SelfModel& model, const Dataset& data,
+                                       std::int64_t transitions) {
+  model.check_layout(data.layout_signature, "the dataset");
+  if (transitions < 0 || data.num_transitions() < 1)
+    throw ConfigError("measure_disagreement: expected a non-empty dataset and transitions >= 0");
+  const Eigen::Index n = transitions > 0 ? std::min<Eigen::Index>(transitions, data.num_transitions())
+                                         : data.num_transitions();
+  PredictWorkspace ws;
+  MemberPredictions mp;
+  const Eigen::Index chunk = 1024;
+  model.prepare(ws, chunk);
+  std::vector<double> all(static_cast<std::size_t>(n));
+  Eigen::VectorXd d(chunk);
+  for (Eigen::Index at = 0; at < n; at += chunk) {
+    const Eigen::Index c = std::min(chunk, n - at);
+    model.predict_members(data.states.middleCols(at, c), data.actions.middleCols(at, c), mp, ws);
+    max_pairwise_disagreement(mp, d.head(c));
+    for (Eigen::Index j = 0; j < c; ++j) all[static_cast<std::size_t>(at + j)] = d[j];
+  }
+  DisagreementStats st;
+  st.count = n;
+  double sum = 0.0;
+  for (double x : all) sum += x;
+  st.mean = sum / static_cast<double>(n);
+  std::sort(all.begin(), all.end());
+  auto q = [&](double f) {
+    return all[static_cast<std::size_t>(std::min<double>(static_cast<double>(n - 1),
+                                                         std::floor(f * static_cast<double>(n - 1))))];
+  };
+  st.p50 = q(0.5);
+  st.p90 = q(0.9);
+  st.p99 = q(0.99);
+  st.max = all.back();
+  return st;
 }
 
 void ModelEnvData::validate(int state_dim) const {
@@ -46,7 +159,7 @@ void ModelEnvData::validate(int state_dim) const {
     throw ConfigError("ModelEnvData: dataset_states must have " + std::to_string(state_dim) +
                       " rows, got " + shape(dataset_states.rows(), dataset_states.cols()));
   if (!start_states.allFinite() || !dataset_states.allFinite() || !state_min.allFinite() ||
-      !state_max.allFinite())
+      !state_max.allFinite() || !std::isfinite(disagreement_max) || disagreement_max < 0.0)
     throw ConfigError("ModelEnvData: non-finite start state or bound");
   for (int k = 0; k < state_dim; ++k)
     if (state_min[k] > state_max[k])
@@ -72,6 +185,12 @@ ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions) {
   out.dataset_states = d->states;
   out.state_min = d->states.rowwise().minCoeff().cwiseMin(d->next_states.rowwise().minCoeff());
   out.state_max = d->states.rowwise().maxCoeff().cwiseMax(d->next_states.rowwise().maxCoeff());
+  return out;
+}
+
+ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions, const SelfModel& model) {
+  ModelEnvData out = model_env_data(data, transitions);
+  out.disagreement_max = measure_disagreement(model, data, transitions).max;
   return out;
 }
 
@@ -108,8 +227,28 @@ ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr
     lo_ = Eigen::VectorXd::Constant(s, -std::numeric_limits<double>::infinity());
     hi_ = Eigen::VectorXd::Constant(s, std::numeric_limits<double>::infinity());
   }
+  if (options_.needs_members() && model_->ensemble_size() < 2 &&
+      !(options_.uncertainty == Uncertainty::kMaxSigma && options_.halt_threshold == 0.0))
+    throw ConfigError("model_env.halt_threshold / uncertainty_penalty: ensemble disagreement "
+                      "needs at least 2 members, the model has " +
+                      std::to_string(model_->ensemble_size()));
+  halt_limit_ = std::numeric_limits<double>::infinity();
+  if (options_.halt_threshold > 0.0) {
+    if (!(data_.disagreement_max > 0.0))
+      throw ConfigError("model_env.halt_threshold: the HALT threshold is relative to the model's "
+                        "largest disagreement on its data, which is not calibrated "
+                        "(ModelEnvData::disagreement_max = 0; set it from measure_disagreement)");
+    halt_limit_ = options_.halt_threshold * data_.disagreement_max;
+  }
   model_->prepare(ws_, n);
   obs_.setZero(s, n);
+  if (options_.needs_members()) {
+    Eigen::MatrixXd probe = Eigen::MatrixXd::Zero(s, n);
+    model_->predict_members(probe, Eigen::MatrixXd::Zero(a, n), members_, ws_);  // sizes members_
+    composed_.setZero(s, n);
+    disagreement_.setZero(n);
+    uncertainty_.setZero(n);
+  }
   act_.setZero(a, n);
   if (options_.disagreement_penalty > 0.0) {
     mean_.setZero(s, n);
@@ -164,7 +303,10 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
   if (!was_reset_) throw ConfigError("ModelVecEnv::step: call reset() first");
   out.resize(s, n);
   act_ = actions.cwiseMax(-1.0).cwiseMin(1.0);
-  switch (options_.member_mode) {
+  const bool guarded = options_.needs_members();
+  if (guarded) {
+    predict_guarded(out.obs);
+  } else switch (options_.member_mode) {
     case MemberMode::kRandom:
       model_->predict(obs_, act_, out.obs, ws_, PredictMode::kRandomMember, 0, &member_rng_);
       break;
@@ -177,11 +319,14 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
   }
   const bool penalize = options_.disagreement_penalty > 0.0;
   if (penalize) model_->predict_with_spread(obs_, act_, mean_, spread_, ws_);
+  const bool halting = options_.halt_threshold > 0.0;
+  const double lambda = options_.uncertainty_penalty;
   const int max_steps = max_steps_;
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     auto next = out.obs.col(i);
-    const bool failed = !next.allFinite() || (penalize && !spread_.col(i).allFinite());
+    const bool failed = !next.allFinite() || (penalize && !spread_.col(i).allFinite()) ||
+                        (guarded && !(std::isfinite(disagreement_[i]) && std::isfinite(uncertainty_[i])));
     double reward = 0.0;
     bool terminated = false;
     if (!failed) {
@@ -192,10 +337,26 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
       in.next_state = next.data();
       in.action_dim = action_dim();
       in.real = nullptr;
-      const TaskOutput t = task_->evaluate(in, memory_[ui]);
-      reward = t.reward;
-      terminated = t.terminated;
-      if (penalize) reward -= options_.disagreement_penalty * spread_.col(i).mean();
+      if (guarded) {
+        guard_.disagreement_sum += disagreement_[i];
+        ++guard_.measured;
+      }
+      if (halting && disagreement_[i] > halt_limit_) {
+        // MOReL's absorbing HALT state: the episode ends here, no value is bootstrapped.
+        reward = options_.halt_reward;
+        terminated = true;
+        ++guard_.halts;
+      } else {
+        const TaskOutput t = task_->evaluate(in, memory_[ui]);
+        reward = t.reward;
+        terminated = t.terminated;
+        if (penalize) reward -= options_.disagreement_penalty * spread_.col(i).mean();
+        if (lambda > 0.0) {
+          const double pen = lambda * uncertainty_[i];
+          reward -= pen;
+          guard_.penalty_sum += pen;
+        }
+      }
     } else {
       // The prediction is meaningless: end the episode and report the last finite state.
       next = obs_.col(i);
@@ -205,6 +366,32 @@ void ModelVecEnv::step(const Eigen::Ref<const Eigen::MatrixXd>& actions, VecStep
   }
   obs_ = out.obs;
   total_steps_ += n;
+  guard_.steps += n;
+}
+
+void ModelVecEnv::predict_guarded(Eigen::Ref<Eigen::MatrixXd> next) {
+  const int n = num_envs();
+  model_->predict_members(obs_, act_, members_, ws_);
+  const auto k_count = static_cast<std::uint64_t>(model_->ensemble_size());
+  for (int j = 0; j < n; ++j) {
+    switch (options_.member_mode) {
+      case MemberMode::kRandom:
+        composed_.col(j) = members_.mean[member_rng_.uniform_int(k_count)].col(j);
+        break;
+      case MemberMode::kMean: {
+        composed_.col(j) = members_.mean[0].col(j);
+        for (std::size_t k = 1; k < k_count; ++k) composed_.col(j) += members_.mean[k].col(j);
+        composed_.col(j) *= 1.0f / static_cast<float>(k_count);
+        break;
+      }
+      case MemberMode::kFixed:
+        composed_.col(j) = members_.mean[static_cast<std::size_t>(options_.member)].col(j);
+        break;
+    }
+  }
+  model_->compose_next(obs_, composed_, next);
+  max_pairwise_disagreement(members_, disagreement_);
+  uncertainty_of(members_, options_.uncertainty, disagreement_, uncertainty_);
 }
 
 }  // namespace selfmodel

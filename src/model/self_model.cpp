@@ -193,6 +193,46 @@ void SelfModel::predict_with_spread(const Eigen::Ref<const Eigen::MatrixXd>& sta
     }
 }
 
+void SelfModel::predict_members(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                                const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                                MemberPredictions& out, PredictWorkspace& ws) const {
+  check_shapes(states, actions, states.rows(), states.cols());
+  normalize_inputs(states, actions, ws);
+  const Index b = states.cols();
+  const auto k_count = static_cast<std::size_t>(ensemble_size());
+  if (out.mean.size() != k_count) {
+    out.mean.assign(k_count, Eigen::MatrixXf());
+    out.stddev.assign(k_count, Eigen::MatrixXf());
+  }
+  const auto x = ws.x_.leftCols(b);
+  for (std::size_t k = 0; k < k_count; ++k) {
+    if (out.mean[k].rows() != state_dim_ || out.mean[k].cols() < b) {
+      out.mean[k].resize(state_dim_, b);
+      out.stddev[k].setZero(state_dim_, b);
+    }
+    out.mean[k].leftCols(b) = members_[k].forward(x, ws.mlp_);
+  }
+  out.cols = b;
+}
+
+void SelfModel::compose_next(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                             const Eigen::Ref<const Eigen::MatrixXf>& dy_normalised,
+                             Eigen::Ref<Eigen::MatrixXd> next) const {
+  if (states.rows() != state_dim_ || dy_normalised.rows() != state_dim_ ||
+      next.rows() != state_dim_ || dy_normalised.cols() != states.cols() ||
+      next.cols() != states.cols())
+    throw ConfigError("SelfModel::compose_next: expected states, dy and next of " +
+                      std::to_string(state_dim_) + " rows and equal columns, found " +
+                      std::to_string(states.rows()) + "x" + std::to_string(states.cols()) + ", " +
+                      std::to_string(dy_normalised.rows()) + "x" +
+                      std::to_string(dy_normalised.cols()) + ", " + std::to_string(next.rows()) +
+                      "x" + std::to_string(next.cols()));
+  for (Index j = 0; j < states.cols(); ++j)
+    for (int i = 0; i < state_dim_; ++i)
+      next(i, j) = states(i, j) + dy_mean_[i] +
+                   dy_std_[i] * static_cast<double>(dy_normalised(i, j));
+}
+
 Eigen::MatrixXd SelfModel::predict(const Eigen::Ref<const Eigen::MatrixXd>& states,
                                    const Eigen::Ref<const Eigen::MatrixXd>& actions,
                                    PredictMode mode, int member, Rng* rng) const {

@@ -53,6 +53,22 @@ inline const EnumNames<StartMode>& enum_names(StartMode) {
   return names;
 }
 
+/// The uncertainty u(s, a) of an imagined step that the reward penalty uses, in normalised Δs
+/// units (each state value's change divided by its training-set standard deviation).
+enum class Uncertainty {
+  kMaxPairwise,  ///< max over member pairs of ‖μ_i − μ_j‖₂ (MOReL's disagreement; default)
+  kMeanSpread,   ///< ‖std over members of μ_k‖₂ (the spread of the member means)
+  kMaxSigma,     ///< max over members of ‖σ_k‖₂ (MOPO; needs probabilistic members)
+};
+
+/// YAML names of Uncertainty values ("max_pairwise", "mean_spread", "max_sigma").
+inline const EnumNames<Uncertainty>& enum_names(Uncertainty) {
+  static const EnumNames<Uncertainty> names{{Uncertainty::kMaxPairwise, "max_pairwise"},
+                                            {Uncertainty::kMeanSpread, "mean_spread"},
+                                            {Uncertainty::kMaxSigma, "max_sigma"}};
+  return names;
+}
+
 /// Options of ModelVecEnv (config section `model_env`).
 struct ModelEnvOptions {
   int num_envs = 1;                             ///< imagined environments stepped together
@@ -69,6 +85,17 @@ struct ModelEnvOptions {
   /// k > 0: every imagined episode is truncated after min(k, task.max_episode_steps()) steps
   /// (MBPO's branch length; PPO bootstraps the value at the cut). 0 = the task's length.
   int rollout_length = 0;
+  /// MOReL-style HALT: a step whose disagreement d (largest pairwise distance between member
+  /// means, normalised Δs) exceeds halt_threshold × ModelEnvData::disagreement_max (the largest
+  /// d over the model's own data) ends the episode as a termination (absorbing HALT, no value
+  /// bootstrap) with reward halt_reward instead of the task's. 0 = off.
+  double halt_threshold = 0.0;
+  double halt_reward = 0.0;  ///< reward of the HALT step (MOReL's κ; ≤ 0 in practice)
+  /// MOPO-style penalty: reward −= uncertainty_penalty · u(s, a) (u: `uncertainty`). 0 = off.
+  double uncertainty_penalty = 0.0;
+  Uncertainty uncertainty = Uncertainty::kMaxPairwise;  ///< u of the penalty
+  /// True if a guard needs every member's prediction (HALT or the uncertainty penalty).
+  bool needs_members() const { return halt_threshold > 0.0 || uncertainty_penalty > 0.0; }
   /// Throws ConfigError naming the bad field.
   void validate() const;
   template <class V>
@@ -87,6 +114,14 @@ struct ModelEnvOptions {
     v("rollout_length", rollout_length,
       "truncate imagined episodes after k steps (0 = the task's episode length)",
       Range::non_negative());
+    v("halt_threshold", halt_threshold,
+      "MOReL HALT: end an episode where disagreement > this x the data's largest (0 = off)",
+      Range::non_negative());
+    v("halt_reward", halt_reward, "reward of the HALT step (MOReL's kappa)");
+    v("uncertainty_penalty", uncertainty_penalty,
+      "MOPO penalty: reward -= this x u(s, a), normalised units (0 = off)", Range::non_negative());
+    v("uncertainty", uncertainty,
+      "u of the penalty: max_pairwise (MOReL), mean_spread, max_sigma (MOPO, probabilistic)");
   }
 };
 
@@ -97,8 +132,41 @@ struct ModelEnvData {
   Eigen::MatrixXd dataset_states;
   Eigen::VectorXd state_min;     ///< (S) per-value minimum of the training data
   Eigen::VectorXd state_max;     ///< (S) per-value maximum of the training data
+  /// The largest disagreement (MOReL's: max pairwise distance of member means, normalised Δs)
+  /// of the model over its own data: the scale of ModelEnvOptions::halt_threshold. 0 = not
+  /// calibrated (calibrate_halt fills it).
+  double disagreement_max = 0.0;
   /// Throws ConfigError if the shapes disagree, M = 0, a value is non-finite or min > max.
   void validate(int state_dim) const;
+};
+
+/// Distribution of the model's disagreement over a set of transitions.
+struct DisagreementStats {
+  double max = 0.0, mean = 0.0, p50 = 0.0, p90 = 0.0, p99 = 0.0;
+  std::int64_t count = 0;  ///< transitions measured
+};
+
+/// MOReL's disagreement of every column (states S × B, actions A × B): the largest pairwise
+/// distance ‖μ_i − μ_j‖₂ between member means in normalised Δs units (0 for K = 1), into d (B).
+void max_pairwise_disagreement(const MemberPredictions& members, Eigen::Ref<Eigen::VectorXd> d);
+
+/// The model's disagreement over the first `transitions` transitions of `data` (0 = all): the
+/// calibration of the HALT threshold. ConfigError on a layout mismatch or an empty dataset.
+DisagreementStats measure_disagreement(const SelfModel& model, const Dataset& data,
+                                       std::int64_t transitions = 0);
+
+/// Cumulative counters of the imagined env's guards since construction.
+struct GuardStats {
+  std::int64_t steps = 0;            ///< imagined steps taken (all envs)
+  std::int64_t halts = 0;            ///< steps that entered HALT
+  double penalty_sum = 0.0;          ///< Σ of uncertainty_penalty · u over the steps
+  double disagreement_sum = 0.0;     ///< Σ of the MOReL disagreement d (when measured)
+  std::int64_t measured = 0;         ///< steps on which d was measured
+  /// The difference of two snapshots (this − earlier): the counters of an interval.
+  GuardStats since(const GuardStats& earlier) const;
+  double halt_rate() const { return steps > 0 ? static_cast<double>(halts) / steps : 0.0; }
+  double mean_penalty() const { return steps > 0 ? penalty_sum / steps : 0.0; }
+  double mean_disagreement() const { return measured > 0 ? disagreement_sum / measured : 0.0; }
 };
 
 /// The episode start states (states.col(episode_begin[e]) for every episode), every state
@@ -106,6 +174,10 @@ struct ModelEnvData {
 /// [min, max] over states and next_states of the first `transitions` transitions of `data`
 /// (0 = all; pass the model's |D| so that no unseen real data enter). ConfigError if empty.
 ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions = 0);
+
+/// As model_env_data(data, transitions), and calibrates the HALT threshold's scale:
+/// disagreement_max = measure_disagreement(model, data, transitions).max.
+ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions, const SelfModel& model);
 
 /// N imagined environments of one self-model and task.
 class ModelVecEnv : public VecEnv {
@@ -147,9 +219,15 @@ class ModelVecEnv : public VecEnv {
   int max_episode_steps() const { return max_steps_; }
   /// Total imagined steps since construction (over all environments).
   std::int64_t total_steps() const { return total_steps_; }
+  /// The guards' counters since construction (HALTs, penalty, disagreement).
+  const GuardStats& guard_stats() const { return guard_; }
+  /// The HALT threshold in disagreement units (halt_threshold × data.disagreement_max; +∞ off).
+  double halt_limit() const { return halt_limit_; }
 
  private:
   void reset_one(int i, Eigen::Ref<Eigen::VectorXd> out);
+  // Next states from every member's prediction (the guards' path), with d and u per env.
+  void predict_guarded(Eigen::Ref<Eigen::MatrixXd> next);
 
   std::shared_ptr<const SelfModel> model_;
   std::shared_ptr<const Task> task_;
@@ -161,6 +239,11 @@ class ModelVecEnv : public VecEnv {
   Eigen::MatrixXd act_;     // clipped actions (A × N)
   Eigen::MatrixXd mean_;    // ensemble mean (S × N), penalty only
   Eigen::MatrixXd spread_;  // ensemble std (S × N), penalty only
+  MemberPredictions members_;  // every member's prediction (guards only)
+  Eigen::MatrixXf composed_;   // normalised Δs of the member each env uses (guards only)
+  Eigen::VectorXd disagreement_, uncertainty_;  // per env (guards only)
+  GuardStats guard_;
+  double halt_limit_ = 0.0;
   std::vector<TaskMemory> memory_;
   std::vector<Rng> rngs_;
   Rng member_rng_{0};

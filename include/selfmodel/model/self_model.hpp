@@ -103,6 +103,19 @@ class PredictWorkspace {
   std::vector<int> group_begin_;     // K+1 offsets into cols_
 };
 
+/// Every member's prediction of one batch, in normalised Δs units (each value divided by the
+/// training set's Δs standard deviation, so the channels are comparable): what the guards of the
+/// imagined env measure disagreement on. Filled by SelfModel::predict_members; the matrices are
+/// resized only when the batch grows.
+struct MemberPredictions {
+  /// K matrices of S × B: member k's predicted mean of the normalised Δs.
+  std::vector<Eigen::MatrixXf> mean;
+  /// K matrices of S × B: member k's predicted standard deviation of the normalised Δs
+  /// (all zeros for deterministic members).
+  std::vector<Eigen::MatrixXf> stddev;
+  Eigen::Index cols = 0;  ///< B, the columns of the last batch
+};
+
 /// Result of fitting: what happened per member and why it stopped.
 struct FitSummary {
   std::int64_t transitions = 0;           ///< |D| used (train + hold-out)
@@ -178,6 +191,19 @@ class SelfModel {
                            const Eigen::Ref<const Eigen::MatrixXd>& actions,
                            Eigen::Ref<Eigen::MatrixXd> next_states,
                            Eigen::Ref<Eigen::MatrixXd> spread, PredictWorkspace& ws) const;
+
+  /// Every member's prediction of the batch (states S × B, actions A × B) in normalised Δs
+  /// units, into `out` (see MemberPredictions). One forward pass per member over all B columns.
+  /// Allocation-free once `ws` and `out` have seen B columns. ConfigError on shape errors.
+  void predict_members(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                       const Eigen::Ref<const Eigen::MatrixXd>& actions, MemberPredictions& out,
+                       PredictWorkspace& ws) const;
+
+  /// next(:, j) = states(:, j) + denormalised Δs, for a normalised Δs column per state column
+  /// (dy_normalised S × B, e.g. a column of MemberPredictions::mean). `next` may alias `states`.
+  void compose_next(const Eigen::Ref<const Eigen::MatrixXd>& states,
+                    const Eigen::Ref<const Eigen::MatrixXf>& dy_normalised,
+                    Eigen::Ref<Eigen::MatrixXd> next) const;
 
   /// Convenience: predict with a temporary workspace (allocates).
   Eigen::MatrixXd predict(const Eigen::Ref<const Eigen::MatrixXd>& states,
