@@ -9,9 +9,11 @@
 #include <memory>
 
 #include "app_common.hpp"
+#include "selfmodel/core/io.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/experiment/dyna.hpp"
+#include "selfmodel/experiment/dyna_iterative.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
@@ -122,6 +124,9 @@ int main(int argc, char** argv) {
                           "and clip box), and optionally --model M");
       cfg.dyna.validate();
       if (cfg.env.model_file.empty()) cfg.model.validate();
+      if (cfg.dyna.iterative.rounds > 0 && !cfg.env.model_file.empty())
+        throw ConfigError("dyna.iterative.rounds > 0 fits its own self-models round by round: "
+                          "give --data (random motion) and model.transitions (|D|), not --model");
     } else {
       cfg.ppo.validate();
     }
@@ -145,36 +150,6 @@ int main(int argc, char** argv) {
     PpoResult res;
     if (imagined) {
       const Dataset data = load_dataset(cfg.env.data);
-      std::int64_t transitions = cfg.model.transitions;
-      std::shared_ptr<const SelfModel> self_model;
-      if (!cfg.env.model_file.empty()) {
-        self_model = std::make_shared<const SelfModel>(load_self_model(cfg.env.model_file, &layout));
-        // The start states and clip box come from the model's own |D| when it recorded one.
-        const nlohmann::json& info = self_model->info();
-        if (info.contains("fit") && info["fit"].contains("transitions"))
-          transitions = info["fit"]["transitions"].get<std::int64_t>();
-      } else {
-        if (data.layout_signature != layout.signature())
-          throw ConfigError("dataset '" + cfg.env.data + "' has state layout '" +
-                            data.layout_signature + "', the robot and env.state give '" +
-                            layout.signature() + "'");
-        log_info("fitting a self-model on " + cfg.env.data + " (" +
-                 std::to_string(data.num_transitions()) + " transitions)");
-        FitSummary fit;
-        SelfModel m = fit_self_model(data, cfg.model, cfg.seed, a.progress(), &fit);
-        m.info()["fit"] = fit.to_json();
-        save_self_model(run.file("model.smself"), m);
-        self_model = std::make_shared<const SelfModel>(std::move(m));
-        transitions = fit.transitions;
-      }
-      self_model->check_layout(data.layout_signature, "dataset '" + cfg.env.data + "'");
-      const ModelEnvData env_data = model_env_data(data, transitions);
-      log_info("training PPO inside the self-model of '" + model->name() + "' / " + task_obj->name() +
-               " for " + std::to_string(cfg.dyna.ppo.total_steps) + " imagined steps (" +
-               std::to_string(cfg.dyna.model_env.num_envs) + " envs" +
-               (cfg.dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(cfg.dyna.rollout_length) + " steps" : std::string()) +
-               "; start states and clip box from " + std::to_string(transitions == 0 ? data.num_transitions() : transitions) +
-               " transitions)");
       const std::string dyna_csv_path = run.file("dyna.csv").string();
       std::ofstream dcsv(dyna_csv_path);
       if (!dcsv) throw IoError("cannot write '" + dyna_csv_path + "'");
@@ -187,7 +162,68 @@ int main(int argc, char** argv) {
         log_info("update " + std::to_string(p.update) + ": imagined return " +
                  std::to_string(p.imagined.ci.estimate) + ", real return " + std::to_string(p.real.ci.estimate));
       };
-      DynaResult dr = train_dyna(model, cfg.env.bullet, task_obj, self_model, env_data, cfg.dyna, cfg.seed, cb);
+      DynaResult dr;
+      std::int64_t real_used = 0;
+      if (cfg.dyna.iterative.rounds > 0) {
+        const std::int64_t budget = cfg.model.transitions > 0 ? cfg.model.transitions : data.num_transitions();
+        log_info("iterative self-modelling on '" + model->name() + "' / " + task_obj->name() + ": " +
+                 std::to_string(budget) + " real transitions, " +
+                 std::to_string(cfg.dyna.iterative.rounds) + " policy rounds");
+        IterativeResult ir = train_dyna_iterative(model, cfg.env.bullet, task_obj, data, budget,
+                                                  cfg.model, cfg.dyna, cfg.seed, cb);
+        save_self_model(run.file("model.smself"), *ir.model);
+        save_dataset(run.file("real_data.npz"), ir.real_data, {{"config", to_yaml(cfg)}});
+        write_atomic(run.file("rounds.csv"), iterative_rounds_csv(ir));
+        summary["rounds"] = iterative_rounds_json(ir);
+        real_used = ir.real_transitions();
+        dr = std::move(ir.final);
+        summary["model"] = std::string("model.smself");
+      } else {
+        std::int64_t transitions = cfg.model.transitions;
+        std::shared_ptr<const SelfModel> self_model;
+        if (!cfg.env.model_file.empty()) {
+          self_model = std::make_shared<const SelfModel>(load_self_model(cfg.env.model_file, &layout));
+          // The start states and clip box come from the model's own |D| when it recorded one.
+          const nlohmann::json& info = self_model->info();
+          if (info.contains("fit") && info["fit"].contains("transitions"))
+            transitions = info["fit"]["transitions"].get<std::int64_t>();
+        } else {
+          if (data.layout_signature != layout.signature())
+            throw ConfigError("dataset '" + cfg.env.data + "' has state layout '" +
+                              data.layout_signature + "', the robot and env.state give '" +
+                              layout.signature() + "'");
+          log_info("fitting a self-model on " + cfg.env.data + " (" +
+                   std::to_string(data.num_transitions()) + " transitions)");
+          FitSummary fit;
+          SelfModel m = fit_self_model(data, cfg.model, cfg.seed, a.progress(), &fit);
+          m.info()["fit"] = fit.to_json();
+          save_self_model(run.file("model.smself"), m);
+          self_model = std::make_shared<const SelfModel>(std::move(m));
+          transitions = fit.transitions;
+        }
+        self_model->check_layout(data.layout_signature, "dataset '" + cfg.env.data + "'");
+        // The HALT threshold is relative to the model's disagreement on its own |D|.
+        ModelEnvData env_data = model_env_data(data, transitions);
+        if (cfg.dyna.model_env.halt_threshold > 0.0) {
+          const DisagreementStats st = measure_disagreement(*self_model, data, transitions);
+          env_data.disagreement_max = st.max;
+          summary["disagreement_on_data"] = {{"max", st.max}, {"mean", st.mean}, {"p50", st.p50},
+                                             {"p90", st.p90}, {"p99", st.p99}, {"count", st.count}};
+          log_info("HALT above " + std::to_string(cfg.dyna.model_env.halt_threshold) + " x " +
+                   std::to_string(st.max) + " (largest disagreement on the data; p50 " +
+                   std::to_string(st.p50) + ", p90 " + std::to_string(st.p90) + ", p99 " +
+                   std::to_string(st.p99) + ")");
+        }
+        log_info("training PPO inside the self-model of '" + model->name() + "' / " + task_obj->name() +
+                 " for " + std::to_string(cfg.dyna.ppo.total_steps) + " imagined steps (" +
+                 std::to_string(cfg.dyna.model_env.num_envs) + " envs" +
+                 (cfg.dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(cfg.dyna.rollout_length) + " steps" : std::string()) +
+                 "; start states and clip box from " + std::to_string(transitions == 0 ? data.num_transitions() : transitions) +
+                 " transitions)");
+        dr = train_dyna(model, cfg.env.bullet, task_obj, self_model, env_data, cfg.dyna, cfg.seed, cb);
+        real_used = transitions == 0 ? data.num_transitions() : transitions;
+        summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
+      }
       dcsv.close();
       write_dyna_plot(run.file("dyna.svg"), dr.curve, model->name() + " / " + task_obj->name());
       // The same policy in the imagined and in the real env: their gap is the model-exploitation
@@ -195,8 +231,8 @@ int main(int argc, char** argv) {
       summary["imagined_eval"] = dr.imagined_eval.to_json();
       summary["real_eval"] = dr.real_eval.to_json();
       summary["imagined_minus_real"] = dr.imagined_eval.ci.estimate - dr.real_eval.ci.estimate;
-      summary["model_transitions"] = transitions == 0 ? data.num_transitions() : transitions;
-      summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
+      summary["model_transitions"] = real_used;
+      summary["real_transitions"] = real_used;
       std::cout << "imagined return " << dr.imagined_eval.ci.estimate << ", real return "
                 << dr.real_eval.ci.estimate << " (" << cfg.dyna.eval_episodes << " episodes each)\n";
       res = std::move(dr.ppo);

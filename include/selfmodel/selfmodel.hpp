@@ -37,6 +37,7 @@
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
+#include "selfmodel/experiment/dyna_iterative.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/experiment/sweep.hpp"

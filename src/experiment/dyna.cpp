@@ -34,6 +34,7 @@ void DynaOptions::validate() const {
     throw ConfigError("dyna.rollout_length = " + std::to_string(rollout_length) +
                       " contradicts dyna.model_env.rollout_length = " +
                       std::to_string(model_env.rollout_length) + " (set one of them)");
+  iterative.validate();
   if (ppo.total_steps % model_env.num_envs != 0)
     throw ConfigError("dyna.ppo.total_steps: expected a multiple of dyna.model_env.num_envs = " +
                       std::to_string(model_env.num_envs) + ", found " +
@@ -52,7 +53,7 @@ ModelEnvOptions DynaOptions::training_env() const {
 DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& real_env,
                       std::shared_ptr<const Task> task, std::shared_ptr<const SelfModel> model,
                       const ModelEnvData& data, const DynaOptions& options, std::uint64_t seed,
-                      const DynaCallbacks& callbacks) {
+                      const DynaCallbacks& callbacks, const GaussianPolicy* initial) {
   options.validate();
   real_env.validate();
   if (!robot) throw ConfigError("train_dyna: robot is null");
@@ -75,6 +76,7 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
   const std::uint64_t eval_seed = Rng(seed).derive("dyna").derive("eval").next_u64();
 
   DynaResult result;
+  GuardStats last_guards;
   auto evaluate = [&](int update, std::int64_t steps, const GaussianPolicy& trained) {
     GaussianPolicy p = trained;  // act() uses scratch; the copy keeps the trainer's untouched
     p.normalizer().set_frozen(true);
@@ -83,6 +85,8 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
     pt.imagined_steps = steps;
     pt.imagined = evaluate_policy(imagined_env, p, options.eval_episodes, eval_seed);
     pt.real = evaluate_policy(real, p, options.eval_episodes, eval_seed);
+    pt.guards = train_env.guard_stats().since(last_guards);
+    last_guards = train_env.guard_stats();
     result.curve.push_back(pt);
     if (callbacks.on_eval) callbacks.on_eval(result.curve.back());
   };
@@ -98,7 +102,7 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
     cb.on_policy = [&](const PpoUpdateStats& s, const GaussianPolicy& p) {
       if (s.update % options.eval_every == 0) evaluate(s.update, s.env_steps, p);
     };
-  result.ppo = train_ppo(train_env, options.ppo, seed, cb);
+  result.ppo = train_ppo(train_env, options.ppo, seed, cb, initial);
   const PpoSummary& sum = result.ppo.summary;
   if (result.curve.empty() || result.curve.back().update != sum.updates)
     evaluate(sum.updates, sum.env_steps, result.ppo.policy);
@@ -109,7 +113,7 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
 
 std::string dyna_csv_header() {
   return "update,imagined_steps,imagined_return,imagined_lo,imagined_hi,real_return,real_lo,"
-         "real_hi,gap\n";
+         "real_hi,gap,halt_rate,mean_penalty,mean_disagreement\n";
 }
 
 std::string dyna_csv_row(const DynaEvalPoint& p) {
@@ -125,7 +129,10 @@ std::string dyna_csv_row(const DynaEvalPoint& p) {
   num(p.real.ci.estimate); o << ',';
   num(p.real.ci.lo); o << ',';
   num(p.real.ci.hi); o << ',';
-  num(p.gap());
+  num(p.gap()); o << ',';
+  num(p.guards.halt_rate()); o << ',';
+  num(p.guards.mean_penalty()); o << ',';
+  num(p.guards.mean_disagreement());
   o << '\n';
   return o.str();
 }

@@ -67,6 +67,29 @@ Dataset Dataset::first_transitions(std::int64_t n) const {
   return d;
 }
 
+Dataset concatenate_datasets(const Dataset& a, const Dataset& b) {
+  if (a.num_transitions() == 0) return b;
+  if (b.num_transitions() == 0) return a;
+  if (a.robot != b.robot || a.layout_signature != b.layout_signature ||
+      a.state_names != b.state_names || a.action_names != b.action_names ||
+      a.control_dt != b.control_dt)
+    throw ConfigError("concatenate_datasets: datasets of robot '" + a.robot + "' (layout '" +
+                      a.layout_signature + "') and '" + b.robot + "' (layout '" +
+                      b.layout_signature + "') differ in robot, layout, names or control_dt");
+  Dataset d = a;
+  const Eigen::Index na = a.num_transitions(), nb = b.num_transitions();
+  d.states.conservativeResize(Eigen::NoChange, na + nb);
+  d.actions.conservativeResize(Eigen::NoChange, na + nb);
+  d.next_states.conservativeResize(Eigen::NoChange, na + nb);
+  d.states.rightCols(nb) = b.states;
+  d.actions.rightCols(nb) = b.actions;
+  d.next_states.rightCols(nb) = b.next_states;
+  d.terminated.insert(d.terminated.end(), b.terminated.begin(), b.terminated.end());
+  d.episode_begin.pop_back();
+  for (std::int64_t e : b.episode_begin) d.episode_begin.push_back(na + e);
+  return d;
+}
+
 Dataset Dataset::select_episodes(const std::vector<int>& episodes) const {
   const int num = num_episodes();
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(std::max(num, 0)), 0);

@@ -269,10 +269,10 @@ TEST(Dyna, CallbacksCsvAndPlot) {
   EXPECT_EQ(evals, 2);
   EXPECT_EQ(dyna_csv_header(),
             "update,imagined_steps,imagined_return,imagined_lo,imagined_hi,real_return,real_lo,"
-            "real_hi,gap\n");
+            "real_hi,gap,halt_rate,mean_penalty,mean_disagreement\n");
   const std::string row = dyna_csv_row(r.curve.back());
   EXPECT_EQ(row.rfind("4,256,", 0), 0u) << row;
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 8);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 11);
   EXPECT_NEAR(r.curve.back().gap(), r.imagined_eval.ci.estimate - r.real_eval.ci.estimate, 1e-12);
   const fs::path svg = fs::temp_directory_path() / ("selfmodel_dyna_test_" + std::to_string(::getpid()) + ".svg");
   write_dyna_plot(svg, r.curve, "hopper / walk");

@@ -24,6 +24,23 @@
 
 namespace selfmodel {
 
+/// Options of the iterative mode (config section `dyna.iterative`; rounds = 0 is plain Dyna).
+struct IterativeOptions {
+  int rounds = 0;                ///< R policy-data rounds after the random motion (0 = off)
+  double random_fraction = 0.5;  ///< share of |D| spent as random motion before round 1
+  bool sample_actions = true;    ///< real episodes use sampled (noisy) actions, else the mean
+  /// Throws ConfigError naming the bad field (dyna.iterative.*).
+  void validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("rounds", rounds, "rounds of real episodes of the current policy (0 = plain Dyna)",
+      Range::non_negative());
+    v("random_fraction", random_fraction, "share of |D| spent as random motion first",
+      Range::open(0.0, 1.0));
+    v("sample_actions", sample_actions, "real episodes use sampled actions (else the mean)");
+  }
+};
+
 /// Options of train_dyna (config section `dyna`).
 struct DynaOptions {
   /// PPO in the self-model; the imagined-step budget is ppo.total_steps (all envs). Defaults:
@@ -37,6 +54,8 @@ struct DynaOptions {
   /// k steps (sets model_env.start = dataset_states and model_env.rollout_length = k); 0 = full
   /// task episodes from the dataset's episode starts.
   int rollout_length = 0;
+  /// Iterative self-modelling under the same real budget (train_dyna_iterative; rounds 0 = off).
+  IterativeOptions iterative;
 
   DynaOptions() {
     ppo.num_steps = 128;
@@ -56,6 +75,7 @@ struct DynaOptions {
     v("rollout_length", rollout_length,
       "MBPO-style: k > 0 = k-step rollouts branched from any dataset state (0: full episodes)",
       Range::non_negative());
+    v.section("iterative", iterative, "iterative self-modelling under the same real budget");
   }
 };
 
@@ -65,6 +85,9 @@ struct DynaEvalPoint {
   std::int64_t imagined_steps = 0;   ///< imagined env steps collected so far
   PolicyEvaluation imagined;         ///< full task episodes from dataset episode starts
   PolicyEvaluation real;             ///< the real (Bullet) env, same task
+  /// The training env's guard counters since the previous evaluation point (HALT rate, mean
+  /// penalty, mean disagreement over the imagined training steps of that interval).
+  GuardStats guards;
   /// imagined − real mean return (the model-exploitation gap).
   double gap() const { return imagined.ci.estimate - real.ci.estimate; }
 };
@@ -92,15 +115,19 @@ struct DynaCallbacks {
 /// time) on a copy of the policy, so evaluating never changes the training trajectory: the
 /// final policy's bytes do not depend on eval_every. `task` must be built for the model's
 /// layout, which must be the real env's (robot, real_env.state). ConfigError on bad options, a
-/// layout mismatch or a task that needs RealInfo.
+/// layout mismatch or a task that needs RealInfo. With options.model_env.halt_threshold > 0,
+/// data.disagreement_max must be calibrated (model_env_data(data, |D|, model)). If `initial` is
+/// non-null PPO continues from a copy of it (train_ppo's `initial`).
 DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& real_env,
                       std::shared_ptr<const Task> task, std::shared_ptr<const SelfModel> model,
                       const ModelEnvData& data, const DynaOptions& options, std::uint64_t seed,
-                      const DynaCallbacks& callbacks = {});
+                      const DynaCallbacks& callbacks = {}, const GaussianPolicy* initial = nullptr);
 
 /// CSV header of the evaluation curve (matching dyna_csv_row), with a trailing newline:
 /// update, imagined_steps, imagined_return, imagined_lo, imagined_hi, real_return, real_lo,
-/// real_hi, gap (95 % CIs over the evaluation episodes).
+/// real_hi, gap (95 % CIs over the evaluation episodes), then the training env's guards over
+/// the interval since the previous row: halt_rate (HALTs per imagined step), mean_penalty
+/// (uncertainty penalty per step), mean_disagreement (MOReL's d per step; 0 when unmeasured).
 std::string dyna_csv_header();
 /// One CSV line of an evaluation point, with a trailing newline.
 std::string dyna_csv_row(const DynaEvalPoint& point);

@@ -50,6 +50,11 @@ struct Dataset {
   Dataset select_episodes(const std::vector<int>& episodes) const;
 };
 
+/// `a` followed by `b` (episodes of b after those of a; metadata of a). ConfigError unless both
+/// have the same robot, layout signature, names and control_dt. An empty `a` (no transitions)
+/// gives b.
+Dataset concatenate_datasets(const Dataset& a, const Dataset& b);
+
 /// A split of a dataset into training and hold-out parts, by whole episodes.
 struct DatasetSplit {
   Dataset train;                      ///< the training episodes, in collection order

@@ -1,0 +1,225 @@
+#include "selfmodel/experiment/dyna_iterative.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/env/state_layout.hpp"
+
+namespace selfmodel {
+
+void IterativeOptions::validate() const {
+  if (rounds < 0)
+    throw ConfigError("dyna.iterative.rounds: expected an integer >= 0 (0 = plain Dyna), found " +
+                      std::to_string(rounds));
+  if (!(random_fraction > 0.0 && random_fraction < 1.0))
+    throw ConfigError("dyna.iterative.random_fraction: expected a number in (0, 1), found " +
+                      std::to_string(random_fraction));
+}
+
+std::int64_t RealBudget::total() const {
+  std::int64_t t = random;
+  for (std::int64_t r : rounds) t += r;
+  return t;
+}
+
+RealBudget split_real_budget(std::int64_t budget, const IterativeOptions& options) {
+  options.validate();
+  const std::int64_t r = options.rounds;
+  if (budget < r + 1)
+    throw ConfigError("dyna.iterative: a real budget of " + std::to_string(budget) +
+                      " transitions cannot be split into random motion and " + std::to_string(r) +
+                      " rounds (needs at least " + std::to_string(r + 1) + ")");
+  RealBudget b;
+  b.random = std::llround(options.random_fraction * static_cast<double>(budget));
+  b.random = std::clamp<std::int64_t>(b.random, 1, budget - r);
+  if (r == 0) {
+    b.random = budget;
+    return b;
+  }
+  const std::int64_t rest = budget - b.random;
+  for (std::int64_t k = 0; k < r; ++k) b.rounds.push_back(rest / r + (k < rest % r ? 1 : 0));
+  return b;
+}
+
+Dataset collect_policy_transitions(std::shared_ptr<const RobotModel> robot,
+                                   const BulletEnvOptions& env, std::shared_ptr<const Task> task,
+                                   const GaussianPolicy& policy, std::int64_t steps,
+                                   bool sample_actions, std::uint64_t seed,
+                                   std::vector<double>* episode_returns) {
+  if (steps < 1)
+    throw ConfigError("collect_policy_transitions: expected steps >= 1, found " + std::to_string(steps));
+  BulletEnvOptions one = env;
+  one.num_envs = 1;
+  BulletVecEnv real(robot, one, std::move(task));
+  const StateLayout& layout = real.layout();
+  GaussianPolicy p = policy;
+  p.normalizer().set_frozen(true);
+  const int s = real.obs_dim(), a = real.action_dim();
+  Dataset d;
+  d.robot = robot->name();
+  d.layout_signature = layout.signature();
+  d.state_names = layout.value_names();
+  d.action_names = robot->motor_names();
+  d.control_dt = real.control_dt();
+  d.seed = seed;
+  d.states.resize(s, steps);
+  d.actions.resize(a, steps);
+  d.next_states.resize(s, steps);
+  d.terminated.assign(static_cast<std::size_t>(steps), 0);
+  d.episode_begin = {0};
+  Rng noise = Rng(seed).derive("policy_data");
+  Eigen::MatrixXd obs(s, 1), act(a, 1);
+  VecStep out;
+  real.reset(seed, obs);
+  for (std::int64_t t = 0; t < steps; ++t) {
+    p.act(obs, !sample_actions, noise, act);
+    act = act.cwiseMax(-1.0).cwiseMin(1.0);
+    real.step(act, out);
+    d.states.col(t) = obs.col(0);
+    d.actions.col(t) = act.col(0);
+    const bool done = out.done(0);
+    d.next_states.col(t) = done ? out.final_obs.col(0) : out.obs.col(0);
+    if (out.terminated[0]) d.terminated[static_cast<std::size_t>(t)] = 1;
+    if (done && t + 1 < steps) d.episode_begin.push_back(t + 1);
+    if (done && episode_returns) episode_returns->push_back(out.episode_return[0]);
+    obs = out.obs;
+  }
+  d.episode_begin.push_back(steps);
+  d.validate("policy data");
+  return d;
+}
+
+IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
+                                     const BulletEnvOptions& real_env,
+                                     std::shared_ptr<const Task> task, const Dataset& random_data,
+                                     std::int64_t budget, const SelfModelOptions& model_options,
+                                     const DynaOptions& options, std::uint64_t seed,
+                                     const DynaCallbacks& callbacks) {
+  options.validate();
+  if (!robot || !task) throw ConfigError("train_dyna_iterative: robot or task is null");
+  const RealBudget split = split_real_budget(budget, options.iterative);
+  if (random_data.num_transitions() < split.random)
+    throw ConfigError("dyna.iterative: the random-motion data hold " +
+                      std::to_string(random_data.num_transitions()) + " transitions, " +
+                      std::to_string(split.random) + " are needed");
+  const int phases = static_cast<int>(split.rounds.size()) + 1;
+  const std::int64_t n_env = options.model_env.num_envs;
+  const std::int64_t per_phase = (options.ppo.total_steps / phases / n_env) * n_env;
+  if (per_phase < n_env)
+    throw ConfigError("dyna.ppo.total_steps: " + std::to_string(options.ppo.total_steps) +
+                      " imagined steps are too few for " + std::to_string(phases) +
+                      " phases of at least one step per imagined env");
+  SelfModelOptions fit_options = model_options;
+  fit_options.transitions = 0;
+
+  IterativeResult result;
+  result.rounds.reserve(static_cast<std::size_t>(phases));  // `current` points into it
+  result.real_data = random_data.first_transitions(split.random);
+  const Rng root = Rng(seed).derive("iterative");
+  const GaussianPolicy* current = nullptr;
+  std::int64_t steps_done = 0;
+  int updates_done = 0;
+  for (int r = 0; r < phases; ++r) {
+    const Rng rr = root.derive(static_cast<std::uint64_t>(r));
+    IterativeRound round;
+    round.round = r;
+    if (r > 0) {
+      const std::int64_t n = split.rounds[static_cast<std::size_t>(r - 1)];
+      std::vector<double> returns;
+      const Dataset fresh = collect_policy_transitions(robot, real_env, task, *current, n,
+                                                       options.iterative.sample_actions,
+                                                       rr.derive("collect").next_u64(), &returns);
+      round.added = fresh.num_transitions();
+      round.episodes = static_cast<int>(returns.size());
+      double sum = 0.0;
+      for (double x : returns) sum += x;
+      round.collected_return =
+          returns.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / returns.size();
+      result.real_data = concatenate_datasets(result.real_data, fresh);
+    } else {
+      round.added = split.random;
+    }
+    round.real_transitions = result.real_data.num_transitions();
+    SelfModel m = fit_self_model(result.real_data, fit_options, rr.derive("fit").next_u64(), {},
+                                 &round.fit);
+    m.info()["fit"] = round.fit.to_json();
+    m.info()["iterative_round"] = r;
+    result.model = std::make_shared<const SelfModel>(std::move(m));
+    const ModelEnvData data = options.model_env.halt_threshold > 0.0
+                                  ? model_env_data(result.real_data, 0, *result.model)
+                                  : model_env_data(result.real_data, 0);
+    DynaOptions phase = options;
+    phase.ppo.total_steps = r + 1 < phases ? per_phase : options.ppo.total_steps - per_phase * (phases - 1);
+    DynaCallbacks cb = callbacks;
+    // Evaluation points and updates count on across phases.
+    if (callbacks.on_eval)
+      cb.on_eval = [&, steps_done, updates_done](const DynaEvalPoint& p) {
+        DynaEvalPoint q = p;
+        q.update += updates_done;
+        q.imagined_steps += steps_done;
+        callbacks.on_eval(q);
+      };
+    round.dyna = train_dyna(robot, real_env, task, result.model, data, phase,
+                            rr.derive("ppo").next_u64(), cb, current);
+    for (DynaEvalPoint& p : round.dyna.curve) {
+      p.update += updates_done;
+      p.imagined_steps += steps_done;
+    }
+    steps_done += round.dyna.ppo.summary.env_steps;
+    updates_done += round.dyna.ppo.summary.updates;
+    result.rounds.push_back(std::move(round));
+    current = &result.rounds.back().dyna.ppo.policy;
+    if (result.rounds.back().dyna.ppo.summary.stop_reason == PpoStopReason::kNonFiniteLoss) break;
+  }
+  result.final = result.rounds.back().dyna;
+  if (result.real_transitions() != split.total() && result.rounds.size() == static_cast<std::size_t>(phases))
+    throw Error("train_dyna_iterative: used " + std::to_string(result.real_transitions()) +
+                " real transitions, the budget is " + std::to_string(split.total()));
+  return result;
+}
+
+nlohmann::json iterative_rounds_json(const IterativeResult& result) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const IterativeRound& r : result.rounds) {
+    GuardStats g;
+    for (const DynaEvalPoint& p : r.dyna.curve) {
+      g.steps += p.guards.steps;
+      g.halts += p.guards.halts;
+    }
+    out.push_back({{"round", r.round},
+                   {"added", r.added},
+                   {"real_transitions", r.real_transitions},
+                   {"episodes", r.episodes},
+                   {"collected_return", std::isfinite(r.collected_return) ? nlohmann::json(r.collected_return) : nlohmann::json()},
+                   {"fit_holdout_loss", r.fit.ensemble_holdout_loss},
+                   {"imagined_steps", r.dyna.ppo.summary.env_steps},
+                   {"imagined_return", r.dyna.imagined_eval.ci.estimate},
+                   {"real_return", r.dyna.real_eval.ci.estimate},
+                   {"halt_rate", g.halt_rate()}});
+  }
+  return out;
+}
+
+std::string iterative_rounds_csv(const IterativeResult& result) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "round,added,real_transitions,episodes,collected_return,fit_holdout_loss,imagined_steps,"
+       "imagined_return,real_return,halt_rate\n";
+  for (const nlohmann::json& r : iterative_rounds_json(result)) {
+    o << r["round"].get<int>() << ',' << r["added"].get<std::int64_t>() << ','
+      << r["real_transitions"].get<std::int64_t>() << ',' << r["episodes"].get<int>() << ',';
+    if (r["collected_return"].is_null()) o << "nan"; else o << r["collected_return"].get<double>();
+    o << ',' << r["fit_holdout_loss"].get<double>() << ',' << r["imagined_steps"].get<std::int64_t>()
+      << ',' << r["imagined_return"].get<double>() << ',' << r["real_return"].get<double>() << ','
+      << r["halt_rate"].get<double>() << '\n';
+  }
+  return o.str();
+}
+
+}  // namespace selfmodel
