@@ -5,6 +5,7 @@
 
 #include "app_common.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
+#include "selfmodel/experiment/transfer_diagnostics.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,13 @@ int main(int argc, char** argv) {
   app.cli().add_option("--episodes", episodes, "episodes to run")->check(CLI::PositiveNumber);
   app.cli().add_option("--threads", threads, "env worker threads")->check(CLI::PositiveNumber);
   app.cli().add_flag("--stochastic", stochastic, "sample actions instead of using the mean");
+  std::string model_path, data_path;
+  app.cli()
+      .add_option("--model", model_path,
+                  "also diagnose transfer with this self-model: its errors along the policy's real "
+                  "trajectories and the same policy imagined from the same starts (needs --data, --out)")
+      ->check(CLI::ExistingFile);
+  app.cli().add_option("--data", data_path, "with --model: the model's dataset (clip box)")->check(CLI::ExistingFile);
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
     if (policy_path.empty() && baseline_name.empty())
@@ -80,8 +88,32 @@ int main(int argc, char** argv) {
     if (!baseline_name.empty()) j["baseline"] = baseline_name; else j["policy"] = policy_path;
     j["seed"] = seed;
     j["deterministic"] = !stochastic;
+    if (!model_path.empty() && (policy_path.empty() || data_path.empty() || a.flags().out.empty()))
+      throw ConfigError("--model (transfer diagnostics) needs --policy, --data and --out");
     if (!a.flags().out.empty()) {
       const RunDir run = a.create_run_dir();
+      if (!model_path.empty()) {
+        auto sm = std::make_shared<const SelfModel>(load_self_model(model_path, &layout));
+        const nlohmann::json& info = sm->info();
+        const std::int64_t transitions = info.contains("fit") && info["fit"].contains("transitions")
+                                             ? info["fit"]["transitions"].get<std::int64_t>()
+                                             : 0;
+        ModelEnvOptions mo;
+        if (config.has("dyna.model_env")) load_options(config, "dyna.model_env", mo);
+        mo.member_mode = MemberMode::kMean;
+        const Dataset data = load_dataset(data_path);
+        ModelEnvData md = mo.halt_threshold > 0.0 ? model_env_data(data, transitions, *sm)
+                                                  : model_env_data(data, transitions);
+        auto task_obj = make_task(*model, layout, physics.control_dt, task_opts);
+        const TransferDiagnosis dg = diagnose_transfer(model, env, task_obj, sm, md, mo, policy,
+                                                       episodes, seed);
+        write_transfer_diagnosis(run.path(), dg, model->name() + " / " + task_opts.name);
+        j["diagnosis"] = {{"real_return", dg.real_return},
+                          {"imagined_return", dg.imagined_return},
+                          {"one_step_error_first", dg.mean_one_step.empty() ? 0.0 : dg.mean_one_step.front()},
+                          {"one_step_error_last", dg.mean_one_step.empty() ? 0.0 : dg.mean_one_step.back()},
+                          {"open_loop_error_last", dg.mean_open_loop.empty() ? 0.0 : dg.mean_open_loop.back()}};
+      }
       run.write_run_info(seed, a.command_line());
       write_trajectories_csv(run.file("trajectories.csv"), res.trajectories);
       write_trajectory_plots(run.path(), res.trajectories, model->name() + " / " + task_opts.name);

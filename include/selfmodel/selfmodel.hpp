@@ -38,6 +38,7 @@
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/experiment/dyna_iterative.hpp"
+#include "selfmodel/experiment/transfer_diagnostics.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/experiment/sweep.hpp"
