@@ -9,6 +9,9 @@
 //    Counters: imagined steps/s, "s_per_1M" (seconds per 1M imagined steps), and the shares of
 //    wall time in ModelVecEnv::step ("env"), rollout inference ("infer") and the update.
 //  * BM_ModelVecEnvStep/N: ModelVecEnv::step alone for N envs (predict, clip, task, resets).
+//  * The second argument G: 0 = no guards (every member predicted only for the columns it
+//    serves), 1 = the transfer guards (MOReL HALT at 1 x the data's largest disagreement and
+//    the max-pairwise uncertainty penalty: every member predicts every column).
 #include <benchmark/benchmark.h>
 
 #include "selfmodel/core/rng.hpp"
@@ -41,12 +44,20 @@ const AntModel& ant() {
   return a;
 }
 
+void guard(ModelEnvOptions& o, bool on) {
+  if (!on) return;
+  o.halt_threshold = 1.0;
+  o.halt_reward = 0.0;
+  o.uncertainty_penalty = 0.01;
+}
+
 void BM_DynaPpo(benchmark::State& state) {
   const AntModel& a = ant();
   DynaOptions d;
   d.model_env.num_envs = static_cast<int>(state.range(0));
   d.ppo.num_steps = 2048 / d.model_env.num_envs;  // batch 2048 either way
-  ModelVecEnv env(a.model, a.task, a.data, d.model_env);
+  guard(d.model_env, state.range(1) != 0);
+  ModelVecEnv env(a.model, a.task, model_env_data(a.data, 0, *a.model), d.model_env);
   PpoOptions o = d.ppo;
   o.total_steps = static_cast<std::int64_t>(d.model_env.num_envs) * o.num_steps * 10;
   double env_s = 0, inf_s = 0, upd_s = 0, wall = 0;
@@ -66,13 +77,14 @@ void BM_DynaPpo(benchmark::State& state) {
   state.counters["infer"] = inf_s / wall;
   state.counters["update"] = upd_s / wall;
 }
-BENCHMARK(BM_DynaPpo)->Arg(16)->Arg(64)->Unit(benchmark::kSecond)->MinTime(2.0);
+BENCHMARK(BM_DynaPpo)->Args({16, 0})->Args({16, 1})->Args({64, 0})->Args({64, 1})->Unit(benchmark::kSecond)->MinTime(2.0);
 
 void BM_ModelVecEnvStep(benchmark::State& state) {
   const AntModel& a = ant();
   ModelEnvOptions o;
   o.num_envs = static_cast<int>(state.range(0));
-  ModelVecEnv env(a.model, a.task, a.data, o);
+  guard(o, state.range(1) != 0);
+  ModelVecEnv env(a.model, a.task, model_env_data(a.data, 0, *a.model), o);
   Eigen::MatrixXd obs(env.obs_dim(), o.num_envs), act(env.action_dim(), o.num_envs);
   Rng rng(1);
   for (Eigen::Index k = 0; k < act.size(); ++k) act.data()[k] = rng.uniform(-1.0, 1.0);
@@ -85,7 +97,7 @@ void BM_ModelVecEnvStep(benchmark::State& state) {
   state.counters["steps/s"] =
       benchmark::Counter(static_cast<double>(o.num_envs), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_ModelVecEnvStep)->Arg(1)->Arg(16)->Arg(64);
+BENCHMARK(BM_ModelVecEnvStep)->Args({1, 0})->Args({1, 1})->Args({16, 0})->Args({16, 1})->Args({64, 0})->Args({64, 1});
 
 }  // namespace
 
