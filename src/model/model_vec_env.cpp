@@ -232,6 +232,10 @@ ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr
     throw ConfigError("model_env.halt_threshold / uncertainty_penalty: ensemble disagreement "
                       "needs at least 2 members, the model has " +
                       std::to_string(model_->ensemble_size()));
+  if (options_.uncertainty == Uncertainty::kMaxSigma && options_.uncertainty_penalty > 0.0 &&
+      !model_->probabilistic())
+    throw ConfigError("model_env.uncertainty: max_sigma needs a probabilistic self-model "
+                      "(model.member: gaussian); this model's members are deterministic");
   halt_limit_ = std::numeric_limits<double>::infinity();
   if (options_.halt_threshold > 0.0) {
     if (!(data_.disagreement_max > 0.0))

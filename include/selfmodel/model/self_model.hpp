@@ -26,6 +26,29 @@ namespace selfmodel {
 class Rng;
 class StateLayout;
 
+/// What an ensemble member predicts.
+enum class MemberType {
+  /// The normalised Δs itself, trained with MSE (the paper's model; default).
+  kDeterministic,
+  /// A Gaussian over the normalised Δs: a mean and a soft-bounded log-variance per value
+  /// (2S outputs), trained with the Gaussian NLL (PETS / MBPO / mbrl-lib).
+  kGaussian,
+};
+
+/// YAML names of MemberType values ("deterministic", "gaussian").
+inline const EnumNames<MemberType>& enum_names(MemberType) {
+  static const EnumNames<MemberType> names{{MemberType::kDeterministic, "deterministic"},
+                                           {MemberType::kGaussian, "gaussian"}};
+  return names;
+}
+
+/// Gaussian members: initial upper and lower log-variance bounds (per value, learned) and the
+/// weight of the penalty kGaussianBoundPenalty · (Σ max_logvar − Σ min_logvar) added to the
+/// training loss (the values of PETS and mbrl-lib).
+constexpr double kGaussianMaxLogvarInit = 0.5;
+constexpr double kGaussianMinLogvarInit = -10.0;
+constexpr double kGaussianBoundPenalty = 0.01;
+
 /// Options of fit_self_model (config section `model`). Defaults and their measurement:
 /// docs/self-model.md.
 struct SelfModelOptions {
@@ -49,7 +72,13 @@ struct SelfModelOptions {
   double grad_clip = 0.0;           ///< global gradient-norm clip (0 = off)
   double input_eps = 1e-6;          ///< variance floor of the (s, a) normaliser
   double target_eps = 1e-8;        ///< variance floor of the Δs normaliser
-  /// Throws ConfigError naming the first bad field (ranges, an unknown activation).
+  /// Member type: deterministic (MSE; the paper's) or gaussian (mean and log-variance, NLL).
+  MemberType member = MemberType::kDeterministic;
+  /// E: after fitting keep only the E members with the lowest hold-out loss (MSE for
+  /// deterministic, NLL for gaussian members), in member-index order. 0 = keep all K.
+  int elites = 0;
+  /// Throws ConfigError naming the first bad field (ranges, an unknown activation,
+  /// elites > ensemble).
   void validate() const;
   template <class V>
   void visit(V& v) {
@@ -73,6 +102,10 @@ struct SelfModelOptions {
     v("grad_clip", grad_clip, "global gradient-norm clip (0 = off)", Range::non_negative());
     v("input_eps", input_eps, "variance floor of the input normaliser", Range::positive());
     v("target_eps", target_eps, "variance floor of the target normaliser", Range::positive());
+    v("member", member,
+      "member type: deterministic (MSE, the paper's) or gaussian (mean + log-variance, NLL)");
+    v("elites", elites, "keep the E members of lowest hold-out loss (0 = all K)",
+      Range::closed(0, 64));
   }
 };
 
@@ -125,9 +158,18 @@ struct FitSummary {
   std::vector<int> holdout_episodes;      ///< episode indices held out
   std::vector<int> epochs;                ///< epochs run, per member
   std::vector<int> best_epoch;            ///< epoch (1-based) of the kept weights, per member
-  std::vector<double> best_holdout_loss;  ///< hold-out MSE (normalised Δs) of the kept weights
+  /// Hold-out loss of each member's kept weights (all K members, elites or not): MSE of the
+  /// normalised Δs for deterministic members, mean Gaussian NLL per value (nats, including
+  /// ½ log 2π) for gaussian members; see `loss`.
+  std::vector<double> best_holdout_loss;
+  /// Hold-out MSE of the normalised Δs (mean head) of each member's kept weights (all K).
+  std::vector<double> best_holdout_mse;
+  std::string loss = "mse";               ///< what best_holdout_loss measures: "mse" or "nll"
+  /// Indices (0-based, ascending) of the members kept in the model: the elites, or all K.
+  std::vector<int> elites;
   std::vector<std::string> stop_reason;   ///< "patience" or "max_epochs", per member
-  double ensemble_holdout_loss = 0.0;     ///< hold-out MSE of the ensemble mean (normalised Δs)
+  /// Hold-out MSE (normalised Δs) of the mean of the kept members' (mean) predictions.
+  double ensemble_holdout_loss = 0.0;
   double seconds = 0.0;                   ///< wall time of the fit
   /// Process CPU time of the fit (std::clock; the fit is single-threaded, so on a loaded
   /// machine this is close to the wall time an idle core would give).
@@ -146,12 +188,22 @@ class SelfModel {
   int state_dim() const { return state_dim_; }
   /// Action dimension A.
   int action_dim() const { return action_dim_; }
-  /// Number of ensemble members K.
+  /// Number of ensemble members K (after elite selection: E).
   int ensemble_size() const { return static_cast<int>(members_.size()); }
-  /// The architecture shared by the members ((S+A) → hidden… → S).
+  /// What the members predict (deterministic Δs or a Gaussian over it).
+  MemberType member_type() const { return member_type_; }
+  /// True for gaussian members (each predicts a standard deviation as well as a mean).
+  bool probabilistic() const { return member_type_ == MemberType::kGaussian; }
+  /// The architecture shared by the members: (S+A) → hidden… → S for deterministic members,
+  /// → 2S for gaussian ones (rows 0…S−1 the mean, rows S…2S−1 the raw log-variance of the
+  /// normalised Δs, before soft_bounded_logvar with max_logvar/min_logvar).
   const MlpSpec& spec() const { return members_.front().spec(); }
   /// Member k (0 ≤ k < K).
   const Mlp<float>& member(int k) const { return members_.at(static_cast<std::size_t>(k)); }
+  /// Gaussian member k's learned upper / lower log-variance bounds (S values, normalised Δs
+  /// units). ConfigError for a deterministic model or a bad k.
+  const Eigen::VectorXf& max_logvar(int k) const;
+  const Eigen::VectorXf& min_logvar(int k) const;
   /// Normaliser of the input [s; a] (S+A channels).
   const RunningMeanStd& input_normalizer() const { return input_norm_; }
   /// Normaliser of the target s' − s (S channels).
@@ -193,7 +245,9 @@ class SelfModel {
                            Eigen::Ref<Eigen::MatrixXd> spread, PredictWorkspace& ws) const;
 
   /// Every member's prediction of the batch (states S × B, actions A × B) in normalised Δs
-  /// units, into `out` (see MemberPredictions). One forward pass per member over all B columns.
+  /// units, into `out` (see MemberPredictions): the mean and, for gaussian members, the
+  /// standard deviation exp(logvar / 2) (zeros for deterministic members). One forward pass
+  /// per member over all B columns.
   /// Allocation-free once `ws` and `out` have seen B columns. ConfigError on shape errors.
   void predict_members(const Eigen::Ref<const Eigen::MatrixXd>& states,
                        const Eigen::Ref<const Eigen::MatrixXd>& actions, MemberPredictions& out,
@@ -219,10 +273,12 @@ class SelfModel {
 
   /// The model as a self-contained byte string: magic "SMSELF\r\n" (8 bytes), version u32,
   /// payload length u64, payload, CRC-32 u32. Payload: JSON meta (layout, names, info), the two
-  /// normalisers, K and each member as an embedded serialize_mlp() string.
+  /// normalisers, K and each member as an embedded serialize_mlp() string; version 2 (written
+  /// for gaussian members only, so deterministic models keep their version-1 bytes) appends the
+  /// member type u8 and, per member, max_logvar and min_logvar as f32 × S each.
   std::string serialize() const;
-  /// Parses serialize() output; FormatError naming `source` on bad magic, version, CRC,
-  /// truncation, inconsistent shapes or non-finite parameters.
+  /// Parses serialize() output (versions 1 and 2); FormatError naming `source` on bad magic,
+  /// version, CRC, truncation, inconsistent shapes or non-finite parameters.
   static SelfModel deserialize(std::string_view bytes, const std::string& source = "<memory>");
 
  private:
@@ -236,7 +292,9 @@ class SelfModel {
                     Eigen::Index out_cols) const;
 
   int state_dim_ = 0, action_dim_ = 0;
+  MemberType member_type_ = MemberType::kDeterministic;
   std::vector<Mlp<float>> members_;
+  std::vector<Eigen::VectorXf> max_logvar_, min_logvar_;  // per gaussian member (S each)
   RunningMeanStd input_norm_, target_norm_;
   Eigen::VectorXd in_mean_, in_inv_std_, dy_mean_, dy_std_;  // cached from the normalisers
   std::string layout_signature_, robot_;
@@ -262,9 +320,13 @@ SelfModel fit_self_model(const Dataset& data, const SelfModelOptions& options, s
 /// Fits on an explicit split. Normalisers from split.train; member k initialises, bootstraps
 /// and shuffles from Rng(seed).derive("model").derive("member").derive(k); Adam with weight
 /// decay on minibatches of the member's bootstrap resample; after every epoch each member's
-/// hold-out loss (MSE of normalised Δs) is measured and its best weights kept; a member stops
-/// after `patience` epochs without improvement. Progress: stage "fit", one event per epoch with
-/// metrics "train" and "holdout" (mean over active members). options.transitions is ignored.
+/// hold-out loss (MSE of normalised Δs, or the Gaussian NLL for gaussian members) is measured
+/// and its best weights kept; a member stops after `patience` epochs without improvement.
+/// Gaussian members' log-variance bounds start at kGaussianMaxLogvarInit/kGaussianMinLogvarInit
+/// and are learned with their own Adam (same lr, no weight decay). With options.elites = E > 0
+/// only the E members of lowest hold-out loss are kept (ties: lower index first), in index
+/// order. Progress: stage "fit", one event per epoch with metrics "train" and "holdout" (mean
+/// over active members). options.transitions is ignored.
 SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& options,
                          std::uint64_t seed, const ProgressCallback& progress = {},
                          FitSummary* summary = nullptr);

@@ -1,0 +1,325 @@
+// fit_self_model: training of deterministic (MSE) and gaussian (NLL) ensemble members, early
+// stopping on the hold-out episodes, elite selection.
+#include "selfmodel/model/self_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/nn/adam.hpp"
+#include "selfmodel/nn/loss.hpp"
+
+namespace selfmodel {
+
+using Eigen::Index;
+namespace {
+
+Eigen::MatrixXd stack_inputs(const Dataset& d) {
+  Eigen::MatrixXd x(d.state_dim() + d.action_dim(), d.num_transitions());
+  x.topRows(d.state_dim()) = d.states;
+  x.bottomRows(d.action_dim()) = d.actions;
+  return x;
+}
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Hold-out losses of one member on (X, Y), evaluated in chunks (no allocation beyond ws).
+struct HoldoutLoss {
+  double mse = 0.0;  ///< MSE of the (mean) prediction, normalised Δs
+  double nll = 0.0;  ///< mean Gaussian NLL per value (gaussian members; 0 otherwise)
+};
+
+/// `bounds` = [max_logvar; min_logvar] (2S) for a gaussian member, nullptr for a deterministic
+/// one.
+HoldoutLoss eval_loss(const Mlp<float>& net, const Eigen::VectorXf* bounds,
+                      const Eigen::MatrixXf& X, const Eigen::MatrixXf& Y,
+                      MlpWorkspace<float>& ws) {
+  const Index n = X.cols(), chunk = ws.max_batch(), s = Y.rows();
+  HoldoutLoss sum;
+  for (Index at = 0; at < n; at += chunk) {
+    const Index c = std::min(chunk, n - at);
+    const auto out = net.forward(X.middleCols(at, c), ws);
+    if (bounds == nullptr) {
+      sum.mse += mse_value(out, Y.middleCols(at, c)) * static_cast<double>(c);
+    } else {
+      sum.mse += mse_value(out.topRows(s), Y.middleCols(at, c)) * static_cast<double>(c);
+      sum.nll += gaussian_nll_value(out.topRows(s), out.bottomRows(s), Y.middleCols(at, c),
+                                    bounds->head(s), bounds->tail(s)) *
+                 static_cast<double>(c);
+    }
+  }
+  return {sum.mse / static_cast<double>(n), sum.nll / static_cast<double>(n)};
+}
+
+/// Indices (ascending) of the `e` members of lowest loss (ties: lower index first); all if
+/// e = 0.
+std::vector<int> choose_elites(const std::vector<double>& loss, int e) {
+  std::vector<int> order(loss.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (e <= 0 || e >= static_cast<int>(loss.size())) return order;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return loss[static_cast<std::size_t>(a)] < loss[static_cast<std::size_t>(b)];
+  });
+  order.resize(static_cast<std::size_t>(e));
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
+struct MemberState {
+  Mlp<float> net, best;
+  Adam<float> adam;
+  Eigen::VectorXf bounds, best_bounds;  // gaussian: [max_logvar; min_logvar] (2S)
+  Adam<float> bounds_adam;
+  Rng rng{0};
+  std::vector<Index> idx;
+  double best_loss = std::numeric_limits<double>::infinity();
+  int best_epoch = 0, epochs = 0, since_best = 0;
+  bool active = true;
+  std::string stop_reason = "max_epochs";
+};
+
+}  // namespace
+
+DatasetSplit split_for_fit(const Dataset& data, const SelfModelOptions& options,
+                           std::uint64_t seed) {
+  options.validate();
+  data.validate("training data");
+  if (options.transitions > data.num_transitions())
+    throw ConfigError("model.transitions = " + std::to_string(options.transitions) +
+                      " but the dataset holds only " + std::to_string(data.num_transitions()) +
+                      " transitions");
+  const Dataset used =
+      options.transitions > 0 ? data.first_transitions(options.transitions) : data;
+  Rng split_rng = Rng(seed).derive("model").derive("split");
+  return split_by_episode(used, options.holdout_fraction, split_rng);
+}
+
+SelfModel fit_self_model(const Dataset& data, const SelfModelOptions& options, std::uint64_t seed,
+                         const ProgressCallback& progress, FitSummary* summary) {
+  return fit_self_model(split_for_fit(data, options, seed), options, seed, progress, summary);
+}
+
+SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& options,
+                         std::uint64_t seed, const ProgressCallback& progress,
+                         FitSummary* summary) {
+  const double t0 = now_seconds();
+  const std::clock_t c0 = std::clock();
+  options.validate();
+  const Dataset& tr = split.train;
+  const Dataset& ho = split.holdout;
+  tr.validate("training split");
+  ho.validate("hold-out split");
+  if (ho.state_dim() != tr.state_dim() || ho.action_dim() != tr.action_dim() ||
+      ho.layout_signature != tr.layout_signature)
+    throw ConfigError("fit_self_model: training and hold-out splits differ in shape or layout");
+  const int s = tr.state_dim(), a = tr.action_dim();
+  const Index n = tr.num_transitions();
+
+  SelfModel model;
+  model.state_dim_ = s;
+  model.action_dim_ = a;
+  model.layout_signature_ = tr.layout_signature;
+  model.robot_ = tr.robot;
+  model.state_names_ = tr.state_names;
+  model.action_names_ = tr.action_names;
+  model.control_dt_ = tr.control_dt;
+
+  // Normalisers from the training split only (the hold-out stays unseen).
+  const Eigen::MatrixXd xin = stack_inputs(tr);
+  const Eigen::MatrixXd dy = tr.next_states - tr.states;
+  model.input_norm_ = RunningMeanStd(s + a, options.input_eps);
+  model.input_norm_.update(xin);
+  model.input_norm_.set_frozen(true);
+  model.target_norm_ = RunningMeanStd(s, options.target_eps);
+  model.target_norm_.update(dy);
+  model.target_norm_.set_frozen(true);
+  model.refresh_cache();
+
+  auto normalised = [](const RunningMeanStd& norm, const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd y(m.rows(), m.cols());
+    norm.normalize(m, y);
+    return Eigen::MatrixXf(y.cast<float>());
+  };
+  const Eigen::MatrixXf X = normalised(model.input_norm_, xin);
+  const Eigen::MatrixXf Y = normalised(model.target_norm_, dy);
+  const Eigen::MatrixXf Xh = normalised(model.input_norm_, stack_inputs(ho));
+  const Eigen::MatrixXf Yh = normalised(model.target_norm_, Eigen::MatrixXd(ho.next_states - ho.states));
+
+  std::vector<int> sizes;
+  sizes.push_back(s + a);
+  sizes.insert(sizes.end(), options.hidden.begin(), options.hidden.end());
+  sizes.push_back(s);
+  const bool gaussian = options.member == MemberType::kGaussian;
+  if (gaussian) sizes.back() = 2 * s;  // mean and raw log-variance heads
+  const MlpSpec spec(sizes, parse_activation(options.activation), Activation::kIdentity);
+  const int k_count = options.ensemble;
+  const Index batch = std::min<Index>(options.batch_size, n);
+  const int max_epochs = static_cast<int>(
+      std::min<Index>(options.max_epochs, (options.max_samples + n - 1) / n));
+  AdamOptions adam_opts;
+  adam_opts.lr = options.lr;
+  adam_opts.weight_decay = options.weight_decay;
+  std::vector<MemberState> members(static_cast<std::size_t>(k_count));
+  const Rng member_root = Rng(seed).derive("model").derive("member");
+  for (int k = 0; k < k_count; ++k) {
+    MemberState& m = members[static_cast<std::size_t>(k)];
+    m.rng = member_root.derive(static_cast<std::uint64_t>(k));
+    m.net = Mlp<float>(spec, m.rng);
+    m.best = m.net;
+    m.adam = Adam<float>(m.net.num_params(), adam_opts);
+    if (gaussian) {
+      m.bounds.resize(2 * s);
+      m.bounds.head(s).setConstant(static_cast<float>(kGaussianMaxLogvarInit));
+      m.bounds.tail(s).setConstant(static_cast<float>(kGaussianMinLogvarInit));
+      m.best_bounds = m.bounds;
+      AdamOptions bound_opts = adam_opts;
+      bound_opts.weight_decay = 0.0;  // the bounds have their own penalty
+      m.bounds_adam = Adam<float>(2 * s, bound_opts);
+    }
+    m.idx.resize(static_cast<std::size_t>(n));
+    if (options.bootstrap && k_count > 1) {
+      for (auto& i : m.idx) i = static_cast<Index>(m.rng.uniform_int(static_cast<std::uint64_t>(n)));
+    } else {
+      std::iota(m.idx.begin(), m.idx.end(), Index{0});
+    }
+  }
+
+  MlpWorkspace<float> ws(spec, std::max<Index>(batch, 1024));
+  Eigen::MatrixXf xb(s + a, batch), yb(s, batch), dyb(spec.output_dim(), batch);
+  Eigen::VectorXf grad(spec.num_params()), bounds_grad(gaussian ? 2 * s : 0);
+  for (int epoch = 1; epoch <= max_epochs; ++epoch) {
+    double train_sum = 0.0, hold_sum = 0.0;
+    int active = 0;
+    for (MemberState& m : members) {
+      if (!m.active) continue;
+      ++active;
+      // Fisher-Yates shuffle of this member's (bootstrap) indices with its own stream.
+      for (Index i = n - 1; i > 0; --i)
+        std::swap(m.idx[static_cast<std::size_t>(i)],
+                  m.idx[static_cast<std::size_t>(m.rng.uniform_int(static_cast<std::uint64_t>(i + 1)))]);
+      double loss_sum = 0.0;
+      for (Index at = 0; at < n; at += batch) {
+        const Index c = std::min(batch, n - at);
+        for (Index j = 0; j < c; ++j) {
+          const Index src = m.idx[static_cast<std::size_t>(at + j)];
+          xb.col(j) = X.col(src);
+          yb.col(j) = Y.col(src);
+        }
+        const auto out = m.net.forward(xb.leftCols(c), ws);
+        if (gaussian) {
+          auto d_out = dyb.leftCols(c);
+          loss_sum += gaussian_nll_loss(out.topRows(s), out.bottomRows(s), yb.leftCols(c),
+                                        m.bounds.head(s), m.bounds.tail(s),
+                                        kGaussianBoundPenalty, d_out.topRows(s),
+                                        d_out.bottomRows(s), bounds_grad.head(s),
+                                        bounds_grad.tail(s)) *
+                      static_cast<double>(c);
+        } else {
+          loss_sum += mse_loss(out, yb.leftCols(c), dyb.leftCols(c)) * static_cast<double>(c);
+        }
+        grad.setZero();
+        m.net.backward(ws, dyb.leftCols(c), grad);
+        if (options.grad_clip > 0.0) {
+          if (gaussian)
+            clip_grad_norm(options.grad_clip, grad, bounds_grad);
+          else
+            clip_grad_norm(options.grad_clip, grad);
+        }
+        m.adam.step(m.net.params(), grad);
+        if (gaussian) m.bounds_adam.step(m.bounds, bounds_grad);
+      }
+      m.epochs = epoch;
+      train_sum += loss_sum / static_cast<double>(n);
+      const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
+      const double h = gaussian ? hl.nll : hl.mse;
+      if (!std::isfinite(h)) {
+        m.active = false;
+        m.stop_reason = "non_finite";
+        continue;
+      }
+      if (h < m.best_loss) {
+        m.best_loss = h;
+        m.best_epoch = epoch;
+        m.best.params() = m.net.params();
+        if (gaussian) m.best_bounds = m.bounds;
+        m.since_best = 0;
+      } else if (++m.since_best >= options.patience) {
+        m.active = false;
+        m.stop_reason = "patience";
+      }
+      hold_sum += m.best_loss;
+    }
+    if (active == 0) break;
+    report_progress(progress, {"fit", epoch, max_epochs, "epochs",
+                               {{"train", train_sum / active}, {"holdout", hold_sum / active}}});
+    bool any = false;
+    for (const MemberState& m : members) any = any || m.active;
+    if (!any) break;
+  }
+  std::vector<double> best_losses;
+  for (MemberState& m : members) {
+    if (m.best_epoch == 0)
+      throw Error("fit_self_model: member training produced only non-finite hold-out losses");
+    best_losses.push_back(m.best_loss);
+  }
+  const std::vector<int> kept = choose_elites(best_losses, options.elites);
+  model.member_type_ = options.member;
+  for (int k : kept) {
+    const MemberState& m = members[static_cast<std::size_t>(k)];
+    model.members_.push_back(m.best);
+    if (gaussian) {
+      model.max_logvar_.push_back(m.best_bounds.head(s));
+      model.min_logvar_.push_back(m.best_bounds.tail(s));
+    }
+  }
+
+  // The ensemble's hold-out loss (mean of the kept members in normalised units).
+  Eigen::MatrixXf acc = Eigen::MatrixXf::Zero(s, Xh.cols());
+  {
+    const Index chunk = ws.max_batch();
+    for (const Mlp<float>& net : model.members_)
+      for (Index at = 0; at < Xh.cols(); at += chunk) {
+        const Index c = std::min(chunk, Xh.cols() - at);
+        acc.middleCols(at, c) += net.forward(Xh.middleCols(at, c), ws).topRows(s);
+      }
+    acc /= static_cast<float>(model.members_.size());
+  }
+  if (summary) {
+    FitSummary& sm = *summary;
+    sm = FitSummary{};
+    sm.train_transitions = n;
+    sm.holdout_transitions = ho.num_transitions();
+    sm.transitions = n + ho.num_transitions();
+    sm.train_episodes = split.train_episodes;
+    sm.holdout_episodes = split.holdout_episodes;
+    for (const MemberState& m : members) {
+      sm.epochs.push_back(m.epochs);
+      sm.best_epoch.push_back(m.best_epoch);
+      sm.best_holdout_loss.push_back(m.best_loss);
+      sm.best_holdout_mse.push_back(
+          gaussian ? eval_loss(m.best, &m.best_bounds, Xh, Yh, ws).mse : m.best_loss);
+      sm.stop_reason.push_back(m.stop_reason);
+    }
+    sm.loss = gaussian ? "nll" : "mse";
+    sm.elites = kept;
+    sm.ensemble_holdout_loss = mse_value(acc, Yh);
+    sm.seconds = now_seconds() - t0;
+    sm.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  }
+  nlohmann::json opts = to_json(options);
+  // Keys added with gaussian members are written only when not at their defaults, so that a
+  // deterministic fit's file keeps the bytes it had before they existed.
+  if (options.member == MemberType::kDeterministic) opts.erase("member");
+  if (options.elites == 0) opts.erase("elites");
+  model.info_ = {{"seed", seed}, {"options", opts}};
+  return model;
+}
+
+}  // namespace selfmodel
