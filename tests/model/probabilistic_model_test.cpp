@@ -201,7 +201,7 @@ TEST(GaussianSelfModel, FitIsDeterministicAndFilesRoundTrip) {
 TEST(GaussianSelfModel, VersionOneFileOfTheOldCodeStillLoads) {
   // Written by selfmodel-train-model at commit e05a62c (before gaussian members):
   // hopper, 400 transitions, model.hidden=[8], model.ensemble=2, model.max_epochs=3, seed 100.
-  const std::string path = std::string(SELFMODEL_TEST_DATA_DIR) + "/self_model_v1_hopper_tiny.model";
+  const std::string path = std::string(SELFMODEL_TEST_DATA_DIR) + "/self_model_v1_hopper_tiny.smself";
   const std::string bytes = read_file(path);
   ASSERT_EQ(file_version(bytes), 1u);
   const SelfModel m = load_self_model(path);
