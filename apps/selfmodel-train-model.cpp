@@ -54,6 +54,14 @@ void print_table(std::ostream& out, const std::string& title, const selfmodel::M
   row("no_change", m.no_change);
   out << "  (one-step: MSE in units of Var(s'-s); H: MSE of the state after H open-loop steps in "
          "units of Var(s))\n";
+  const selfmodel::UncertaintyMetrics& u = m.uncertainty;
+  out << "  uncertainty (one step, normalised s'-s): coverage 1 sigma " << fmtnum(u.coverage_1sigma)
+      << ", 2 sigma " << fmtnum(u.coverage_2sigma) << " (calibrated: 0.683, 0.954)";
+  if (u.probabilistic)
+    out << "; NLL moment-matched " << fmtnum(u.nll_moment_matched) << ", mixture "
+        << fmtnum(u.nll_mixture);
+  out << "\n  disagreement vs one-step error: Spearman " << fmtnum(u.disagreement_error_spearman)
+      << ", ROC AUC " << fmtnum(u.disagreement_error_auc) << " (error above its median)\n";
 }
 
 }  // namespace

@@ -2,11 +2,15 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <numeric>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/stats.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/nn/loss.hpp"
 
 namespace selfmodel {
 
@@ -51,7 +55,157 @@ Eigen::MatrixXd LinearDynamics::predict(const Eigen::Ref<const Eigen::MatrixXd>&
   return states + ((y.array().colwise() * dy_std_.array()).colwise() + dy_mean_.array()).matrix();
 }
 
+std::vector<double> midranks(const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  std::vector<double> r(n);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && x[order[j]] == x[order[i]]) ++j;
+    const double rank = 0.5 * static_cast<double>(i + 1 + j);  // mean of ranks i+1 … j
+    for (std::size_t k = i; k < j; ++k) r[order[k]] = rank;
+    i = j;
+  }
+  return r;
+}
+
+double spearman_correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size())
+    throw ConfigError("spearman_correlation: " + std::to_string(x.size()) + " and " +
+                      std::to_string(y.size()) + " values");
+  const std::size_t n = x.size();
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> rx = midranks(x), ry = midranks(y);
+  const double mean = 0.5 * static_cast<double>(n + 1);
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  if (sxx == 0.0 || syy == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return sxy / std::sqrt(sxx * syy);
+}
+
+double roc_auc(const std::vector<double>& score, const std::vector<std::uint8_t>& positive) {
+  if (score.size() != positive.size())
+    throw ConfigError("roc_auc: " + std::to_string(score.size()) + " scores and " +
+                      std::to_string(positive.size()) + " labels");
+  const std::vector<double> r = midranks(score);
+  double rank_sum = 0.0, n_pos = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (positive[i] != 0) {
+      rank_sum += r[i];
+      n_pos += 1.0;
+    }
+  const double n_neg = static_cast<double>(r.size()) - n_pos;
+  if (n_pos == 0.0 || n_neg == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return (rank_sum - n_pos * (n_pos + 1.0) / 2.0) / (n_pos * n_neg);
+}
+
+nlohmann::json UncertaintyMetrics::to_json() const {
+  return {{"units", "normalised s'-s (each value / its training std)"},
+          {"probabilistic", probabilistic},
+          {"member_nll", member_nll},
+          {"nll_mixture", nll_mixture},
+          {"nll_moment_matched", nll_moment_matched},
+          {"coverage_1sigma", coverage_1sigma},
+          {"coverage_2sigma", coverage_2sigma},
+          {"disagreement_error_spearman", disagreement_error_spearman},
+          {"disagreement_error_auc", disagreement_error_auc},
+          {"mean_disagreement", mean_disagreement},
+          {"mean_error", mean_error}};
+}
+
 namespace {
+
+/// UncertaintyMetrics of `model` on every transition of `d` (chunks of `chunk` columns).
+UncertaintyMetrics uncertainty_metrics(const SelfModel& model, const Dataset& d, Index chunk) {
+  const int s = model.state_dim();
+  const std::size_t k_count = static_cast<std::size_t>(model.ensemble_size());
+  const Index n = d.num_transitions();
+  const Eigen::VectorXd dy_mean = model.target_normalizer().mean();
+  const Eigen::VectorXd dy_std = model.target_normalizer().stddev();
+  UncertaintyMetrics u;
+  u.probabilistic = model.probabilistic();
+  PredictWorkspace ws;
+  model.prepare(ws, chunk);
+  MemberPredictions mp;
+  Eigen::VectorXd dis(chunk);
+  std::vector<double> disagreement(static_cast<std::size_t>(n)), error(static_cast<std::size_t>(n));
+  std::vector<double> member_nll(k_count, 0.0);
+  double nll_mix = 0.0, nll_mm = 0.0, in1 = 0.0, in2 = 0.0;
+  std::vector<double> log_terms(k_count);
+  for (Index at = 0; at < n; at += chunk) {
+    const Index c = std::min(chunk, n - at);
+    model.predict_members(d.states.middleCols(at, c), d.actions.middleCols(at, c), mp, ws);
+    max_pairwise_disagreement(mp, dis.head(c));
+    for (Index j = 0; j < c; ++j) {
+      const Index t = at + j;
+      double err2 = 0.0;
+      for (int i = 0; i < s; ++i) {
+        const double y = (d.next_states(i, t) - d.states(i, t) - dy_mean[i]) / dy_std[i];
+        double sum = 0.0, sq = 0.0, var_within = 0.0;
+        for (std::size_t k = 0; k < k_count; ++k) {
+          const double mu = mp.mean[k](i, j);
+          sum += mu;
+          sq += mu * mu;
+          const double sd = mp.stddev[k](i, j);
+          var_within += sd * sd;
+        }
+        const double kd = static_cast<double>(k_count);
+        const double mean = sum / kd;
+        const double var = var_within / kd + std::max(sq / kd - mean * mean, 0.0);
+        const double e = y - mean;
+        err2 += e * e;
+        const double sd_total = std::sqrt(var);
+        if (std::abs(e) <= sd_total) in1 += 1.0;
+        if (std::abs(e) <= 2.0 * sd_total) in2 += 1.0;
+        if (!u.probabilistic) continue;
+        nll_mm += 0.5 * (e * e / var + std::log(var)) + kHalfLog2Pi;
+        double top = -std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < k_count; ++k) {
+          const double sd = mp.stddev[k](i, j);
+          const double r = y - static_cast<double>(mp.mean[k](i, j));
+          const double lv = 2.0 * std::log(sd);
+          const double nll = 0.5 * (r * r / (sd * sd) + lv) + kHalfLog2Pi;
+          member_nll[k] += nll;
+          log_terms[k] = -nll;
+          top = std::max(top, -nll);
+        }
+        double acc = 0.0;
+        for (double l : log_terms) acc += std::exp(l - top);
+        nll_mix -= top + std::log(acc / kd);
+      }
+      error[static_cast<std::size_t>(t)] = std::sqrt(err2);
+      disagreement[static_cast<std::size_t>(t)] = dis[j];
+    }
+  }
+  const double values = static_cast<double>(n) * s;
+  u.coverage_1sigma = in1 / values;
+  u.coverage_2sigma = in2 / values;
+  if (u.probabilistic) {
+    for (double& v : member_nll) v /= values;
+    u.member_nll = member_nll;
+    u.nll_mixture = nll_mix / values;
+    u.nll_moment_matched = nll_mm / values;
+  }
+  double dsum = 0.0, esum = 0.0;
+  for (Index t = 0; t < n; ++t) {
+    dsum += disagreement[static_cast<std::size_t>(t)];
+    esum += error[static_cast<std::size_t>(t)];
+  }
+  u.mean_disagreement = dsum / static_cast<double>(n);
+  u.mean_error = esum / static_cast<double>(n);
+  u.disagreement_error_spearman = spearman_correlation(disagreement, error);
+  const double error_median = median(error);
+  std::vector<std::uint8_t> large(error.size());
+  for (std::size_t t = 0; t < error.size(); ++t) large[t] = error[t] > error_median ? 1 : 0;
+  u.disagreement_error_auc = roc_auc(disagreement, large);
+  return u;
+}
 
 using StepFn = std::function<void(const Eigen::MatrixXd& s, const Eigen::MatrixXd& a,
                                   Eigen::MatrixXd& next, Eigen::MatrixXd* spread)>;
@@ -142,7 +296,8 @@ nlohmann::json ModelMetrics::to_json() const {
           {"model", errors_json(model, state_names)},
           {"no_change", errors_json(no_change, state_names)},
           {"linear", errors_json(linear, state_names)},
-          {"disagreement", disagreement}};
+          {"disagreement", disagreement},
+          {"uncertainty", uncertainty.to_json()}};
 }
 
 ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, const Dataset& eval,
@@ -175,6 +330,7 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   one_step(eval, pred, dy_std, m.model);
   one_step(eval, eval.states, dy_std, m.no_change);
   one_step(eval, lin.predict(eval.states, eval.actions), dy_std, m.linear);
+  m.uncertainty = uncertainty_metrics(model, eval, chunk);
 
   // Open-loop rollouts.
   const int h_max = *std::max_element(options.horizons.begin(), options.horizons.end());

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -13,6 +14,7 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/state_layout.hpp"
+#include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/nn/loss.hpp"
 #include "selfmodel/model/self_model.hpp"
@@ -322,4 +324,49 @@ TEST(GaussianSelfModel, ModelEnvRefusesMaxSigmaWithoutProbabilisticMembers) {
   plain.step(act, out2);
   // u = max_k ‖σ_k‖₂ > 0, so the penalised reward is clearly lower.
   EXPECT_LT(out.reward[0], out2.reward[0] - 1e-3);
+}
+
+TEST(GaussianSelfModel, UncertaintyMetricsAreCalibratedOnKnownNoise) {
+  const SelfModel& m = gaussian_model();
+  const Dataset eval = noisy_dataset(0.05, 20, 77);  // fresh episodes, same system and noise
+  const DatasetSplit split = split_for_fit(noisy_dataset(0.05, 80, 3), gaussian_options(), 42);
+  const ModelMetrics mm = evaluate_self_model(m, split.train, eval);
+  const UncertaintyMetrics& u = mm.uncertainty;
+  EXPECT_TRUE(u.probabilistic);
+  ASSERT_EQ(u.member_nll.size(), 3u);
+  // Gaussian noise, a nearly exact mean and σ within 25 % of the truth (see above): coverage
+  // near the nominal 0.683 / 0.954.
+  EXPECT_GT(u.coverage_1sigma, 0.55);
+  EXPECT_LT(u.coverage_1sigma, 0.8);
+  EXPECT_GT(u.coverage_2sigma, 0.88);
+  EXPECT_LT(u.coverage_2sigma, 0.99);
+  // The NLL of the true noise distribution, ½ log(2π e σ_i²) averaged over the values.
+  const Eigen::VectorXd sd = 0.05 * m.target_normalizer().stddev().cwiseInverse();
+  const double ideal = kHalfLog2Pi + 0.5 + sd.array().log().mean();
+  EXPECT_NEAR(u.nll_moment_matched, ideal, 0.05);
+  EXPECT_GE(u.nll_moment_matched, u.nll_mixture - 0.05);
+  for (double v : u.member_nll) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_TRUE(std::isfinite(u.disagreement_error_spearman));
+  EXPECT_GT(u.disagreement_error_auc, 0.0);
+  const nlohmann::json j = mm.to_json();
+  EXPECT_TRUE(j["uncertainty"]["coverage_2sigma"].is_number());
+  // A single deterministic member has no disagreement: rank statistics undefined / chance, and
+  // no NLL.
+  SelfModelOptions one = gaussian_options();
+  one.member = MemberType::kDeterministic;
+  one.ensemble = 1;
+  one.max_epochs = 5;
+  const SelfModel d = fit_self_model(split, one, 1);
+  const UncertaintyMetrics ud = evaluate_self_model(d, split.train, eval).uncertainty;
+  EXPECT_FALSE(ud.probabilistic);
+  EXPECT_TRUE(ud.member_nll.empty());
+  EXPECT_TRUE(std::isnan(ud.nll_moment_matched));
+  EXPECT_TRUE(std::isnan(ud.disagreement_error_spearman));
+  EXPECT_DOUBLE_EQ(ud.disagreement_error_auc, 0.5);
+  EXPECT_EQ(ud.mean_disagreement, 0.0);
+  EXPECT_LT(ud.coverage_2sigma, 0.01);  // a zero-width interval covers (almost) nothing
+  EXPECT_TRUE(j["uncertainty"].contains("nll_mixture"));
+  // Undefined values are written as JSON null.
+  EXPECT_EQ(evaluate_self_model(d, split.train, eval).to_json()["uncertainty"]["nll_mixture"].dump(),
+            "null");
 }

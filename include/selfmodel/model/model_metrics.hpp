@@ -2,9 +2,12 @@
 /// @file
 /// How good a self-model is, measured on hold-out episodes: one-step error, open-loop error
 /// over H steps, and the same for two baselines any model must beat ("nothing changes" and a
-/// linear least-squares model), plus the ensemble disagreement (docs/self-model.md).
+/// linear least-squares model), plus the ensemble disagreement, the calibration of the
+/// predicted uncertainty and how well the disagreement detects the model's own errors
+/// (docs/self-model.md).
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,6 +61,53 @@ struct PredictorErrors {
   std::vector<std::vector<double>> open_loop_mse_per_channel;
 };
 
+/// How well the ensemble knows its own uncertainty, on the one-step predictions of every
+/// evaluation transition, in normalised Δs units (each value's change divided by its training
+/// standard deviation). NaN (null in JSON) where undefined.
+struct UncertaintyMetrics {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  bool probabilistic = false;  ///< the members are gaussian (the NLLs are defined)
+  /// Per member: mean Gaussian NLL per value (nats, including ½ log 2π) of the truth under the
+  /// member's N(μ_k, σ_k²). Empty for deterministic members.
+  std::vector<double> member_nll;
+  /// Mean NLL per value under the equal-weight mixture of the members' Gaussians (per value:
+  /// −log (1/K Σ_k N(y; μ_k, σ_k²))). Gaussian members only.
+  double nll_mixture = kNaN;
+  /// Mean NLL per value under the moment-matched Gaussian N(μ̄, σ²), σ² = mean_k σ_k² +
+  /// var_k μ_k (the σ the coverage uses). Gaussian members only.
+  double nll_moment_matched = kNaN;
+  /// Fraction of evaluation values y with |y − μ̄| ≤ σ (resp. 2σ), σ the ensemble's total
+  /// standard deviation (sqrt(mean member variance + variance of the member means); for
+  /// deterministic members only the spread of the member means). Calibrated: 0.683 / 0.954.
+  double coverage_1sigma = kNaN;
+  double coverage_2sigma = kNaN;
+  /// Spearman rank correlation between the disagreement of a transition (MOReL's largest
+  /// pairwise distance ‖μ_i − μ_j‖₂ of member means) and the true one-step error
+  /// ‖μ̄ − y‖₂ (over the S values). NaN if either is constant (e.g. K = 1).
+  double disagreement_error_spearman = kNaN;
+  /// ROC AUC of the disagreement as a detector of large errors (positive: error above its
+  /// median). 0.5 = no better than chance.
+  double disagreement_error_auc = kNaN;
+  double mean_disagreement = kNaN;  ///< mean over transitions of the disagreement
+  double mean_error = kNaN;         ///< mean over transitions of ‖μ̄ − y‖₂
+  /// Everything as JSON.
+  nlohmann::json to_json() const;
+};
+
+/// Midranks of x (1-based; tied values share the mean of their ranks), e.g. {3, 1, 3} →
+/// {2.5, 1, 2.5}.
+std::vector<double> midranks(const std::vector<double>& x);
+
+/// Spearman's rank correlation: the Pearson correlation of the midranks of x and y (ties
+/// handled). NaN if n < 2 or either has no spread. ConfigError if the sizes differ.
+double spearman_correlation(const std::vector<double>& x, const std::vector<double>& y);
+
+/// Area under the ROC curve of `score` for the labels `positive` (nonzero = positive): the
+/// probability that a random positive scores above a random negative, ties counting ½ (the
+/// Mann–Whitney U / (n₊ n₋), from midranks). NaN if either class is empty. ConfigError if the
+/// sizes differ.
+double roc_auc(const std::vector<double>& score, const std::vector<std::uint8_t>& positive);
+
 /// Metrics of a self-model on evaluation episodes (see evaluate_self_model).
 struct ModelMetrics {
   std::vector<int> horizons;                  ///< H values of the open-loop errors
@@ -71,6 +121,8 @@ struct ModelMetrics {
   /// Per horizon: mean over values and starts of the across-member variance of the predicted
   /// state along the model's open-loop rollouts, in (σ_s)² units like open_loop_mse (0 if K = 1).
   std::vector<double> disagreement;
+  /// Calibration of the predicted uncertainty and error detection by disagreement (one step).
+  UncertaintyMetrics uncertainty;
   /// Everything as JSON (per-channel errors keyed by state value name).
   nlohmann::json to_json() const;
 };
@@ -78,8 +130,8 @@ struct ModelMetrics {
 /// Evaluates `model` on the episodes of `eval` (e.g. the hold-out split, or another
 /// collection): one-step errors on every transition, open-loop rollouts (ensemble mean, real
 /// actions) from every start_stride-th step of each episode up to the largest H that fits in
-/// the episode, and the two baselines (the linear one fitted on `train`). ConfigError if the
-/// datasets' layout differs from the model's.
+/// the episode, the two baselines (the linear one fitted on `train`), and the uncertainty
+/// metrics (UncertaintyMetrics). ConfigError if the datasets' layout differs from the model's.
 ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, const Dataset& eval,
                                  const MetricsOptions& options = {});
 
