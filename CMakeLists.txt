@@ -77,10 +77,11 @@ target_compile_options(selfmodel PRIVATE ${SELFMODEL_WARNINGS})
 target_compile_definitions(selfmodel PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 # Public dependencies (may appear in installed headers): Eigen, Bullet (double precision),
 # urdfdom and nlohmann-json (summaries and metrics are returned as JSON objects).
-# Private ones (yaml-cpp, spdlog, fmt) stay behind the library's ABI.
+# Private ones (yaml-cpp, spdlog, fmt, assimp, tinyxml) stay behind the library's ABI.
 target_link_libraries(selfmodel
   PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)
+  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX assimp::assimp
+          $<BUILD_INTERFACE:PkgConfig::SELFMODEL_TINYXML_PC>)
 target_compile_definitions(selfmodel PRIVATE
   SELFMODEL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/selfmodel"
   SELFMODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

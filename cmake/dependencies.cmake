@@ -4,6 +4,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Bullet in double precision, as PyBullet; the float64 variant is only reachable through pkg-config.
 pkg_check_modules(SELFMODEL_BULLET_PC REQUIRED IMPORTED_TARGET GLOBAL bullet-float64)
 pkg_check_modules(SELFMODEL_URDFDOM_PC REQUIRED IMPORTED_TARGET GLOBAL urdfdom)
+# Collision meshes (OBJ, STL, DAE) and the URDF's PyBullet extensions (<contact>), read by the
+# library only (private): assimp and TinyXML (already a dependency of urdfdom).
+find_package(assimp 5 REQUIRED)
+pkg_check_modules(SELFMODEL_TINYXML_PC REQUIRED IMPORTED_TARGET GLOBAL tinyxml)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)

@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
+  libassimp-dev libtinyxml-dev
 )
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update

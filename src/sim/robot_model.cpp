@@ -19,6 +19,7 @@
 
 #include "selfmodel/core/error.hpp"
 #include "sim/robot_model_impl.hpp"
+#include "sim/bullet.hpp"
 
 namespace selfmodel {
 namespace fs = std::filesystem;
@@ -123,6 +124,29 @@ struct ParsedUrdf {
   int num_dofs = 0;
 };
 
+}  // namespace
+
+PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
+  // PyBullet (BulletURDFImporter::getMassAndInertia) diagonalises with btMatrix3x3::diagonalize
+  // (Jacobi rotations, threshold 1e-6, 30 sweeps) and rotates the inertial frame by the result.
+  // The principal frame is observable (the base pose and the torso orientation are those of the
+  // base's inertial frame), so the same routine is used here: Jacobi rotations keep the axes
+  // near the file's axes and never reflect them. A sorted eigen-decomposition picks other axes
+  // (eigenvector signs and order are arbitrary), which placed the base rotated by pi.
+  btMatrix3x3 tensor(inertia(0, 0), inertia(0, 1), inertia(0, 2), inertia(1, 0), inertia(1, 1), inertia(1, 2),
+                     inertia(2, 0), inertia(2, 1), inertia(2, 2));
+  btMatrix3x3 rot;
+  tensor.diagonalize(rot, btScalar(1.0e-6), 30);
+  PrincipalAxes out;
+  for (int i = 0; i < 3; ++i) {
+    out.moments[i] = tensor[i][i];
+    for (int j = 0; j < 3; ++j) out.rotation(i, j) = rot[i][j];
+  }
+  return out;
+}
+
+namespace {
+
 void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& info, LinkDesc& desc) {
   const std::string where = "link '" + link.name + "'";
   if (link.inertial) {
@@ -150,11 +174,9 @@ void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& i
       if (diagonal) {
         d = I.diagonal();
       } else {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-        d = es.eigenvalues();
-        Eigen::Matrix3d R = es.eigenvectors();
-        if (R.determinant() < 0) R.col(2) = -R.col(2);
-        q = q * Eigen::Quaterniond(R);
+        const PrincipalAxes pa = principal_axes(I);
+        d = pa.moments;
+        q = q * Eigen::Quaterniond(pa.rotation);
       }
       if (d.minCoeff() <= 0.0)
         fail(file, where + " <inertia>", "inertia must be positive definite (principal moments > 0)");

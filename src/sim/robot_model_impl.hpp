@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "selfmodel/sim/robot_model.hpp"
 
 namespace selfmodel {
@@ -33,6 +35,16 @@ struct LockedJoint {
   std::string joint;
   double angle = 0.0;
 };
+
+/// Principal axes of a symmetric inertia tensor: tensor = rotation * diag(moments) * rotation^T,
+/// rotation proper (det +1). PyBullet's convention (btMatrix3x3::diagonalize, Jacobi).
+struct PrincipalAxes {
+  Eigen::Vector3d moments = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
+/// Diagonalises `inertia` as PyBullet's URDF importer does (see PrincipalAxes).
+PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia);
 
 struct RobotModel::Impl {
   std::string name;
