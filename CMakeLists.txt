@@ -60,7 +60,8 @@ add_library(selfmodel ${SELFMODEL_SOURCES})
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 add_library(selfmodel::selfmodel ALIAS selfmodel)
 set_target_properties(selfmodel PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}

@@ -19,7 +19,7 @@
 
 #include "selfmodel/core/error.hpp"
 #include "sim/robot_model_impl.hpp"
-#include "sim/bullet.hpp"
+#include "sim/urdf_links.hpp"
 
 namespace selfmodel {
 namespace fs = std::filesystem;
@@ -56,9 +56,6 @@ namespace {
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;  // 16 MiB
 constexpr int kMaxLinks = 1024;
 
-[[noreturn]] void fail(const fs::path& file, const std::string& where, const std::string& rule) {
-  throw RobotError(file.string() + ": " + where + ": " + rule);
-}
 
 std::string read_text(const fs::path& file, const char* what) {
   std::error_code ec;
@@ -89,22 +86,6 @@ class CaptureHandler : public console_bridge::OutputHandler {
 };
 std::mutex g_console_mutex;
 
-bool finite3(double a, double b, double c) {
-  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c);
-}
-
-std::array<double, 4> quat_of(const urdf::Rotation& r) { return {r.x, r.y, r.z, r.w}; }
-
-Eigen::Quaterniond eq(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[3], q[0], q[1], q[2]); }
-
-void check_pose(const fs::path& file, const std::string& where, const urdf::Pose& p) {
-  if (!finite3(p.position.x, p.position.y, p.position.z))
-    fail(file, where, "origin xyz must be finite numbers");
-  if (!std::isfinite(p.rotation.x) || !std::isfinite(p.rotation.y) || !std::isfinite(p.rotation.z) ||
-      !std::isfinite(p.rotation.w))
-    fail(file, where, "origin rpy must be finite numbers");
-}
-
 // Joint names in the order they appear in the file (urdfdom keeps them in a std::map).
 std::vector<std::string> joint_file_order(const std::string& xml) {
   std::vector<std::string> names;
@@ -124,121 +105,10 @@ struct ParsedUrdf {
   int num_dofs = 0;
 };
 
-}  // namespace
 
-PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
-  // PyBullet (BulletURDFImporter::getMassAndInertia) diagonalises with btMatrix3x3::diagonalize
-  // (Jacobi rotations, threshold 1e-6, 30 sweeps) and rotates the inertial frame by the result.
-  // The principal frame is observable (the base pose and the torso orientation are those of the
-  // base's inertial frame), so the same routine is used here: Jacobi rotations keep the axes
-  // near the file's axes and never reflect them. A sorted eigen-decomposition picks other axes
-  // (eigenvector signs and order are arbitrary), which placed the base rotated by pi.
-  btMatrix3x3 tensor(inertia(0, 0), inertia(0, 1), inertia(0, 2), inertia(1, 0), inertia(1, 1), inertia(1, 2),
-                     inertia(2, 0), inertia(2, 1), inertia(2, 2));
-  btMatrix3x3 rot;
-  tensor.diagonalize(rot, btScalar(1.0e-6), 30);
-  PrincipalAxes out;
-  for (int i = 0; i < 3; ++i) {
-    out.moments[i] = tensor[i][i];
-    for (int j = 0; j < 3; ++j) out.rotation(i, j) = rot[i][j];
-  }
-  return out;
-}
-
-namespace {
-
-void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& info, LinkDesc& desc) {
-  const std::string where = "link '" + link.name + "'";
-  if (link.inertial) {
-    const auto& in = *link.inertial;
-    check_pose(file, where + " <inertial><origin>", in.origin);
-    if (!std::isfinite(in.mass)) fail(file, where + " <mass>", "mass must be a finite number");
-    if (in.mass < 0) fail(file, where + " <mass>", "mass must be >= 0 (found " + std::to_string(in.mass) + ")");
-    const double v[6] = {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
-    for (double x : v)
-      if (!std::isfinite(x)) fail(file, where + " <inertia>", "inertia entries must be finite numbers");
-    Eigen::Matrix3d I;
-    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    info.mass = in.mass;
-    desc.inertial_xyz = {in.origin.position.x, in.origin.position.y, in.origin.position.z};
-    Eigen::Quaterniond q = eq(quat_of(in.origin.rotation));
-    if (in.mass == 0.0) {
-      if (I.cwiseAbs().maxCoeff() != 0.0)
-        fail(file, where + " <inertia>",
-             "a massless link (mass 0) must have zero inertia (massless links are allowed only as "
-             "joint intermediates)");
-      info.inertia_diagonal = {0, 0, 0};
-    } else {
-      Eigen::Vector3d d;
-      const bool diagonal = in.ixy == 0.0 && in.ixz == 0.0 && in.iyz == 0.0;
-      if (diagonal) {
-        d = I.diagonal();
-      } else {
-        const PrincipalAxes pa = principal_axes(I);
-        d = pa.moments;
-        q = q * Eigen::Quaterniond(pa.rotation);
-      }
-      if (d.minCoeff() <= 0.0)
-        fail(file, where + " <inertia>", "inertia must be positive definite (principal moments > 0)");
-      const double tol = 1e-9 * d.sum();
-      if (d[0] + d[1] < d[2] - tol || d[0] + d[2] < d[1] - tol || d[1] + d[2] < d[0] - tol)
-        fail(file, where + " <inertia>",
-             "principal moments violate the triangle inequality (each must be <= the sum of the others)");
-      info.inertia_diagonal = {d[0], d[1], d[2]};
-    }
-    q.normalize();
-    desc.inertial_quat = {q.x(), q.y(), q.z(), q.w()};
-    info.com = desc.inertial_xyz;
-  }
-  for (const auto& col : link.collision_array) {
-    if (!col || !col->geometry) fail(file, where + " <collision>", "collision without geometry");
-    const std::string cw = where + " <collision" + (col->name.empty() ? "" : " name='" + col->name + "'") + ">";
-    check_pose(file, cw + " <origin>", col->origin);
-    ShapeDesc s;
-    s.xyz = {col->origin.position.x, col->origin.position.y, col->origin.position.z};
-    s.quat = quat_of(col->origin.rotation);
-    switch (col->geometry->type) {
-      case urdf::Geometry::SPHERE: {
-        const auto& g = static_cast<const urdf::Sphere&>(*col->geometry);
-        if (!std::isfinite(g.radius) || g.radius <= 0) fail(file, cw, "sphere radius must be a finite number > 0");
-        s.kind = ShapeDesc::Kind::kSphere;
-        s.radius = g.radius;
-        break;
-      }
-      case urdf::Geometry::BOX: {
-        const auto& g = static_cast<const urdf::Box&>(*col->geometry);
-        if (!finite3(g.dim.x, g.dim.y, g.dim.z) || g.dim.x <= 0 || g.dim.y <= 0 || g.dim.z <= 0)
-          fail(file, cw, "box size must be three finite numbers > 0");
-        s.kind = ShapeDesc::Kind::kBox;
-        s.half_extents = {0.5 * g.dim.x, 0.5 * g.dim.y, 0.5 * g.dim.z};
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& g = static_cast<const urdf::Cylinder&>(*col->geometry);
-        const bool capsule = col->name == "capsule" || col->name == "capsule_z";
-        if (!std::isfinite(g.radius) || g.radius <= 0) fail(file, cw, "cylinder radius must be a finite number > 0");
-        if (!std::isfinite(g.length) || g.length < 0 || (!capsule && g.length == 0))
-          fail(file, cw, "cylinder length must be a finite number > 0 (>= 0 for capsules)");
-        s.kind = col->name == "capsule"     ? ShapeDesc::Kind::kMultiSphere
-                 : col->name == "capsule_z" ? ShapeDesc::Kind::kCapsuleZ
-                                            : ShapeDesc::Kind::kCylinder;
-        s.radius = g.radius;
-        s.length = g.length;
-        break;
-      }
-      case urdf::Geometry::MESH:
-        fail(file, cw,
-             "mesh collision geometry is not supported (use sphere, box, cylinder, or a cylinder named "
-             "'capsule' / 'capsule_z')");
-      default:
-        fail(file, cw, "unknown collision geometry type");
-    }
-    desc.shapes.push_back(s);
-  }
-}
-
-ParsedUrdf parse_urdf(const fs::path& file) {
+ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
   const std::string xml = read_text(file, "URDF");
+  options.mesh.urdf_dir = file.parent_path();
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> errors;
   {
@@ -298,6 +168,7 @@ ParsedUrdf parse_urdf(const fs::path& file) {
                               std::to_string(roots.size()) + " roots" + (list.empty() ? " (cycle)" : ": " + list) + ")");
   }
 
+  const std::map<std::string, ContactInfo> contacts = read_contact_tags(file, xml);
   ParsedUrdf out;
   out.robot_name = model->getName();
   // Iterative pre-order DFS (children in file order): Bullet's link order.
@@ -317,7 +188,11 @@ ParsedUrdf parse_urdf(const fs::path& file) {
     info.name = it.link;
     info.parent = it.parent;
     LinkDesc desc;
-    read_link_physics(file, *link, info, desc);
+    read_link_physics(file, *link, options, info, desc);
+    if (auto c = contacts.find(it.link); c != contacts.end()) {
+      desc.contact = c->second;
+      if (desc.contact.lateral_friction) desc.friction = *desc.contact.lateral_friction;
+    }
     const int index = static_cast<int>(out.links.size());
     if (it.joint) {
       const auto& j = *it.joint;
@@ -464,6 +339,28 @@ int find_joint(const ParsedUrdf& u, const std::string& name) {
   return -1;
 }
 
+// The robot YAML's loadURDF conventions: inertia, cylinder, package_paths (docs/robots.md).
+void read_urdf_options(const fs::path& yaml_file, const YAML::Node& root, UrdfOptions& options) {
+  if (root["inertia"]) {
+    const std::string v = get_string(yaml_file, root["inertia"], "inertia");
+    if (v != "file" && v != "collision")
+      yfail(yaml_file, root["inertia"], "inertia must be 'file' or 'collision' (found '" + v + "')");
+    options.inertia_from_collision = v == "collision";
+  }
+  if (root["cylinder"]) {
+    const std::string v = get_string(yaml_file, root["cylinder"], "cylinder");
+    if (v != "exact" && v != "hull") yfail(yaml_file, root["cylinder"], "cylinder must be 'exact' or 'hull' (found '" + v + "')");
+    options.cylinder_hull = v == "hull";
+  }
+  std::vector<fs::path> dirs;
+  if (root["package_paths"])
+    for (const auto& d : get_string_list(yaml_file, root["package_paths"], "package_paths")) {
+      const fs::path p(d);
+      dirs.push_back(p.is_absolute() ? p : (yaml_file.parent_path() / p).lexically_normal());
+    }
+  options.mesh.package_paths = package_search_path(dirs);
+}
+
 // Turns a locked joint into a fixed one at its lock angle (child frame = origin * motion(q)).
 void lock_joint(ParsedUrdf& u, int j, double angle) {
   auto& ji = u.joints[j];
@@ -487,8 +384,10 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
   impl->yaml_path = yaml_file;
   YAML::Node root;
   ParsedUrdf u;
+  UrdfOptions options;
   if (yaml_file.empty()) {
-    u = parse_urdf(urdf_file);
+    options.mesh.package_paths = package_search_path({});
+    u = parse_urdf(urdf_file, options);
     impl->name = urdf_file.stem().string();
     for (const auto& j : u.joints)
       if (j.type != JointType::kFixed) impl->motors.push_back({j.name, -1, 1.0});
@@ -505,11 +404,12 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     if (!root.IsMap()) throw RobotError(yaml_file.string() + ": the robot YAML must be a mapping");
     check_keys(yaml_file, root, "robot YAML",
                {"name", "urdf", "torso", "motors", "locked", "feet", "base", "reset_noise", "alive", "collision",
-                "friction", "pybullet"});
+                "friction", "pybullet", "inertia", "cylinder", "package_paths"});
     if (!root["urdf"]) throw RobotError(yaml_file.string() + ": missing required key 'urdf'");
     const fs::path up = get_string(yaml_file, root["urdf"], "urdf");
     impl->urdf_path = up.is_absolute() ? up : (yaml_file.parent_path() / up).lexically_normal();
-    u = parse_urdf(impl->urdf_path);
+    read_urdf_options(yaml_file, root, options);
+    u = parse_urdf(impl->urdf_path, options);
     impl->name = root["name"] ? get_string(yaml_file, root["name"], "name") : yaml_file.stem().string();
     // locked joints first (they leave the motor set)
     if (root["locked"]) {
@@ -619,7 +519,8 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
       double def = 0.8;
       if (F["default"]) def = get_double(yaml_file, F["default"], "friction.default");
       if (def < 0) yfail(yaml_file, F["default"], "friction.default must be >= 0");
-      for (auto& d : u.desc) d.friction = def;
+      for (auto& d : u.desc)
+        if (!d.contact.lateral_friction) d.friction = def;  // a URDF <contact> value stays
       if (F["links"]) {
         if (!F["links"].IsMap()) yfail(yaml_file, F["links"], "friction.links must be a mapping link: friction");
         for (const auto& kv : F["links"]) {

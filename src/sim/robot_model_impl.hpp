@@ -1,24 +1,37 @@
 #pragma once
 // Private: the parsed robot behind RobotModel (shared by robot_model.cpp and world.cpp).
 #include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "selfmodel/sim/robot_model.hpp"
+#include "sim/mesh.hpp"
 
 namespace selfmodel {
 
 /// One collision shape of a link, posed in the link frame.
 struct ShapeDesc {
-  enum class Kind { kSphere, kBox, kCylinder, kMultiSphere, kCapsuleZ };
+  /// kCylinder: btCylinderShapeZ (`cylinder: exact`); kCylinderHull: PyBullet's 32-vertex
+  /// btConvexHullShape (`cylinder: hull`); kMesh: convex hulls of a mesh file.
+  enum class Kind { kSphere, kBox, kCylinder, kMultiSphere, kCapsuleZ, kCylinderHull, kMesh };
   Kind kind = Kind::kSphere;
   double radius = 0.0;
   double length = 0.0;                      ///< cylinder / capsule: distance between the end centres
   std::array<double, 3> half_extents{};     ///< box
   std::array<double, 3> xyz{};              ///< collision origin in the link frame
   std::array<double, 4> quat{0, 0, 0, 1};   ///< (x, y, z, w)
+  std::shared_ptr<const MeshHulls> mesh;    ///< kMesh
+};
+
+/// A link's URDF <contact> element (PyBullet's extension); unset values keep Bullet's defaults.
+struct ContactInfo {
+  std::optional<double> lateral_friction, rolling_friction, spinning_friction, restitution;
+  std::optional<double> stiffness, damping;  ///< applied only as a pair (PyBullet)
+  bool friction_anchor = false;
 };
 
 /// Builder data of one link (links()[i] <-> link_desc[i]).
@@ -29,6 +42,7 @@ struct LinkDesc {
   std::array<double, 4> inertial_quat{0, 0, 0, 1};
   std::vector<ShapeDesc> shapes;
   double friction = 0.8;
+  ContactInfo contact;
 };
 
 struct LockedJoint {

@@ -14,6 +14,7 @@
 #include "selfmodel/core/error.hpp"
 #include "sim/bullet.hpp"
 #include "sim/robot_model_impl.hpp"
+#include "sim/shapes.hpp"
 
 namespace selfmodel {
 
@@ -139,9 +140,6 @@ struct OverlapFilter : public btOverlapFilterCallback {
     return c0->checkCollideWithOverride(c1) && c1->checkCollideWithOverride(c0);
   }
 };
-
-btVector3 bv(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]); }
-btQuaternion bq(const std::array<double, 4>& q) { return btQuaternion(q[0], q[1], q[2], q[3]); }
 
 constexpr double kBlowUp = 1e8;  // any state magnitude beyond this is treated as a blow-up
 constexpr double kNoLimit = 1000;  // a joint range reaching +-1000 (m or rad) is no limit
@@ -579,42 +577,16 @@ void World::Impl::build() {
   for (int l = 0; l <= n; ++l) {
     const int body = body_of[l];
     if (any_shape ? desc[l].shapes.empty() : (l == 0 || bodies[static_cast<std::size_t>(body)].root != l)) continue;
-    const btTransform inv_inertial = inertial_frame(l).inverse();  // the collider sits at the link's own COM frame
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& s : desc[l].shapes) {
-      const btTransform origin(bq(s.quat), bv(s.xyz));
-      std::unique_ptr<btCollisionShape> shape;
-      btTransform child = inv_inertial * origin;
-      switch (s.kind) {
-        case ShapeDesc::Kind::kSphere: shape = std::make_unique<btSphereShape>(s.radius); break;
-        case ShapeDesc::Kind::kBox:
-          shape = std::make_unique<btBoxShape>(bv(s.half_extents));
-          shape->setMargin(0.001);
-          break;
-        case ShapeDesc::Kind::kCylinder:
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, 0.5 * s.length));
-          shape->setMargin(0.001);
-          break;
-        case ShapeDesc::Kind::kCapsuleZ: shape = std::make_unique<btCapsuleShapeZ>(s.radius, s.length); break;
-        case ShapeDesc::Kind::kMultiSphere: {
-          // PyBullet's fromto capsule: spheres placed directly in the inertial frame.
-          const btVector3 half = quatRotate(origin.getRotation(), btVector3(0, 0, 0.5 * s.length));
-          const btVector3 pos[2] = {inv_inertial * (origin.getOrigin() - half), inv_inertial * (origin.getOrigin() + half)};
-          const btScalar radii[2] = {s.radius, s.radius};
-          shape = std::make_unique<btMultiSphereShape>(pos, radii, 2);
-          child = btTransform::getIdentity();
-          break;
-        }
-      }
-      compound->addChildShape(child, shape.get());
-      shapes.push_back(std::move(shape));
-    }
+    auto compound = build_link_compound(desc[l], shapes);  // at the link's own COM frame
     auto col = std::make_unique<LinkCollider>(mb.get(), body - 1, l, &allowed_pairs, n + 1);
     col->setCollisionShape(compound.get());
     col->setFriction(desc[l].friction);
-    col->setRestitution(0);
-    col->setRollingFriction(0);
-    col->setSpinningFriction(0);
+    const ContactInfo& contact = desc[l].contact;  // the URDF's <contact>, as PyBullet's URDF2Bullet
+    col->setRestitution(contact.restitution.value_or(0));
+    col->setRollingFriction(contact.rolling_friction.value_or(0));
+    col->setSpinningFriction(contact.spinning_friction.value_or(0));
+    if (contact.stiffness && contact.damping) col->setContactStiffnessAndDamping(*contact.stiffness, *contact.damping);
+    if (contact.friction_anchor) col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     const bool is_static = l == 0 && model->fixed_base;
     const bool shapeless = desc[l].shapes.empty();  // only in a robot without any shape
     const int group = shapeless  ? 0
