@@ -1,7 +1,8 @@
 // BM_Step: control steps per second per robot, single thread, including reading the full
 // observation state (motor positions and velocities, torso position/orientation/Euler/velocity,
 // foot contacts, parts mean) after every step. PyBullet's env.step rates (spec) for comparison:
-// Hopper 5.3k, Walker2D 3.45k, HalfCheetah 3.28k, Ant 2.47k, Humanoid 1.65k steps/s.
+// Hopper 5.3k, Walker2D 3.45k, HalfCheetah 3.28k, Ant 2.47k, Humanoid 1.65k steps/s; Laikago
+// (the reference's robots/laikago README, its own loop with state reads) 4.96k-5.15k steps/s.
 // BM_VecEnv/threads/worlds: BulletVecEnv with 8 (or 16) worlds (walk task, observations, resets
 // included), stepped by 1 or 2 threads; steps_per_s counts env steps (worlds per iteration) per
 // wall-clock second.
@@ -51,6 +52,7 @@ BENCHMARK_CAPTURE(BM_Step, half_cheetah, "half_cheetah");
 BENCHMARK_CAPTURE(BM_Step, ant, "ant");
 BENCHMARK_CAPTURE(BM_Step, humanoid, "humanoid");
 BENCHMARK_CAPTURE(BM_Step, quadruped12, "quadruped12");
+BENCHMARK_CAPTURE(BM_Step, laikago, "laikago");
 
 static void BM_VecEnv(benchmark::State& state, const char* robot) {
   auto model = load_robot(robot);

@@ -213,6 +213,10 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
         case urdf::Joint::FLOATING: fail(file, where, "floating joints are not supported (a free root is implied)");
         default: fail(file, where, "unknown joint type");
       }
+      if (j.dynamics && (j.dynamics->damping != 0.0 || j.dynamics->friction != 0.0))
+        fail(file, where + " <dynamics>",
+             "joint damping and friction are not supported (found damping " + std::to_string(j.dynamics->damping) +
+                 ", friction " + std::to_string(j.dynamics->friction) + "); remove them or set them to 0");
       if (ji.type != JointType::kFixed) {
         if (!finite3(j.axis.x, j.axis.y, j.axis.z)) fail(file, where + " <axis>", "axis must be finite numbers");
         if (j.axis.x == 0 && j.axis.y == 0 && j.axis.z == 0) fail(file, where + " <axis>", "axis must be non-zero");
