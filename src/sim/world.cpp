@@ -579,7 +579,11 @@ void World::Impl::build() {
     if (any_shape ? desc[l].shapes.empty() : (l == 0 || bodies[static_cast<std::size_t>(body)].root != l)) continue;
     auto compound = build_link_compound(desc[l], shapes);  // at the link's own COM frame
     auto col = std::make_unique<LinkCollider>(mb.get(), body - 1, l, &allowed_pairs, n + 1);
-    col->setCollisionShape(compound.get());
+    // PyBullet's URDF2Bullet uses a compound's only child at the identity directly. Done here for
+    // a single mesh only (the shipped robots keep their one-child compounds, as measured).
+    const bool single_mesh = desc[l].shapes.size() == 1 && desc[l].shapes[0].kind == ShapeDesc::Kind::kMesh &&
+                             compound->getChildTransform(0) == btTransform::getIdentity();
+    col->setCollisionShape(single_mesh ? compound->getChildShape(0) : compound.get());
     col->setFriction(desc[l].friction);
     const ContactInfo& contact = desc[l].contact;  // the URDF's <contact>, as PyBullet's URDF2Bullet
     col->setRestitution(contact.restitution.value_or(0));
