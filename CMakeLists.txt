@@ -60,7 +60,8 @@ add_library(selfmodel ${SELFMODEL_SOURCES})
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 add_library(selfmodel::selfmodel ALIAS selfmodel)
 set_target_properties(selfmodel PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
@@ -77,10 +78,11 @@ target_compile_options(selfmodel PRIVATE ${SELFMODEL_WARNINGS})
 target_compile_definitions(selfmodel PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
 # Public dependencies (may appear in installed headers): Eigen, Bullet (double precision),
 # urdfdom and nlohmann-json (summaries and metrics are returned as JSON objects).
-# Private ones (yaml-cpp, spdlog, fmt) stay behind the library's ABI.
+# Private ones (yaml-cpp, spdlog, fmt, assimp, tinyxml) stay behind the library's ABI.
 target_link_libraries(selfmodel
   PUBLIC  Eigen3::Eigen selfmodel_bullet selfmodel_urdfdom nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)
+  PRIVATE yaml-cpp spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX assimp::assimp
+          $<BUILD_INTERFACE:PkgConfig::SELFMODEL_TINYXML_PC>)
 target_compile_definitions(selfmodel PRIVATE
   SELFMODEL_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/selfmodel"
   SELFMODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
