@@ -68,8 +68,8 @@ run_all() {
                 --seed "$seed" -q --force --out "$dir.train" > "$dir.log" 2>&1
               $NICE "$B/selfmodel-eval" --policy "$dir.train/policy.smpol" --episodes 10 --seed "$seed" \
                 -q > "$dir.json.tmp" && mv "$dir.json.tmp" "$dir.json";;
-            iter|chosen)
-              # These fit their own models (iterative rounds) or may change the model options.
+            iter)
+              # The iterative mode fits its own models, round by round, on the same |D|.
               # shellcheck disable=SC2046
               $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
                 --set model.transitions="$size" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
