@@ -170,3 +170,69 @@ TEST(TrainPolicyApp, ModelEnvFitsTrainsInTheModelAndEvaluatesInTheRealEnv) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("--data"), std::string::npos) << r.err;
 }
+
+TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
+  const fs::path d = scratch_dir("train_policy_transfer_app");
+  const fs::path data = d / "hopper.npz", run = d / "t", iter = d / "iter", diag = d / "diag";
+  for (const fs::path& p : {run, iter, diag}) fs::remove_all(p);
+  fs::remove(data);
+  auto r = run_app_binary("selfmodel-collect", "--robot hopper --steps 600 --seed 2 --quiet --out " + q(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string tiny =
+      " --set model.hidden=[32] --set model.ensemble=2 --set model.max_epochs=3 --set dyna.eval_episodes=2"
+      " --set dyna.model_env.num_envs=4 --set dyna.ppo.num_steps=128 --quiet";
+  // The README's transfer command, with the shipped config and tiny settings on top.
+  r = run_app_binary("selfmodel-train-policy",
+                     "--env model --config " + q(fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer.yaml") +
+                         " --robot hopper --task walk --data " + q(data) +
+                         " --set model.transitions=500 --steps 1024 --seed 0 --set dyna.model_env.halt_threshold=0.5"
+                         " --set dyna.model_env.halt_reward=-1" + tiny + " --out " + q(run));
+  ASSERT_EQ(r.code, 0) << r.err;
+  {
+    std::ifstream cfg(run / "config.yaml");
+    const std::string text((std::istreambuf_iterator<char>(cfg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("uncertainty_penalty: 0.01"), std::string::npos);
+    std::ifstream dc(run / "dyna.csv");
+    std::string header;
+    std::getline(dc, header);
+    EXPECT_NE(header.find("halt_rate,mean_penalty,mean_disagreement"), std::string::npos) << header;
+    std::ifstream in(run / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_EQ(s["real_transitions"], 500);
+    EXPECT_GT(s["disagreement_on_data"]["max"].get<double>(), 0.0);
+  }
+  // Iterative mode: exactly |D| real transitions, rounds.csv, the final model and the real data.
+  r = run_app_binary("selfmodel-train-policy",
+                     "--env model --robot hopper --task walk --data " + q(data) +
+                         " --set model.transitions=400 --set dyna.iterative.rounds=2 --steps 1536 --seed 0" + tiny +
+                         " --out " + q(iter));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"rounds.csv", "real_data.npz", "model.smself", "policy.smpol", "dyna.csv"})
+    EXPECT_TRUE(fs::exists(iter / f)) << f;
+  {
+    std::ifstream in(iter / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_EQ(s["real_transitions"], 400);
+    ASSERT_EQ(s["rounds"].size(), 3u);
+    EXPECT_EQ(s["rounds"][2]["real_transitions"], 400);
+    EXPECT_EQ(selfmodel::load_dataset(iter / "real_data.npz").num_transitions(), 400);
+  }
+  // --model with the iterative mode is refused (it fits its own models).
+  r = run_app_binary("selfmodel-train-policy", "--env model --robot hopper --data " + q(data) + " --model " +
+                                                   q(iter / "model.smself") +
+                                                   " --set dyna.iterative.rounds=2 --quiet --out " + q(d / "bad"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("dyna.iterative.rounds"), std::string::npos) << r.err;
+  // Diagnostics of the transfer run.
+  r = run_app_binary("selfmodel-eval", "--policy " + q(run / "policy.smpol") + " --model " +
+                                           q(run / "model.smself") + " --data " + q(data) +
+                                           " --episodes 2 --seed 0 -q --out " + q(diag));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"diagnostics.csv", "paired_trajectories.csv", "errors.svg", "returns.svg"})
+    EXPECT_TRUE(fs::exists(diag / f)) << f;
+  EXPECT_NE(r.out.find("\"diagnosis\""), std::string::npos) << r.out;
+  r = run_app_binary("selfmodel-eval", "--policy " + q(run / "policy.smpol") + " --model " +
+                                           q(run / "model.smself") + " --episodes 2 -q");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--model"), std::string::npos) << r.err;
+}
