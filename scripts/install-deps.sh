@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
   libopenmpi-dev openmpi-bin
 )
 export DEBIAN_FRONTEND=noninteractive

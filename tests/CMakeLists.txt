@@ -2,7 +2,6 @@
 # *_itest.cpp files are labelled `integration`; *_repro.cpp files `repro`.
 # Tests link selfmodel::selfmodel exactly as users do.
 set(SELFMODEL_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
-get_filename_component(SELFMODEL_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 
 function(selfmodel_add_test_file src label)
   get_filename_component(name ${src} NAME_WE)

@@ -197,10 +197,11 @@ std::string python_with_numpy() {
 
 TEST(Npy, NumpyCrossCheck) {
   const std::string python = python_with_numpy();
-  if (python.empty())
-    GTEST_SKIP() << "no python3 with numpy found (tried $SELFMODEL_PYTHON, python3, "
-                    "/usr/bin/python3; apt-get install python3-numpy); skipping the numpy.load "
-                    "cross-check";
+  // numpy is a test dependency (scripts/install-deps.sh installs python3-numpy): without it the
+  // evidence that numpy reads our files is missing, which is a failure, not a skip.
+  ASSERT_FALSE(python.empty()) << "expected a python3 that imports numpy (tried $SELFMODEL_PYTHON, python3, "
+                                  "/usr/bin/python3), found none: apt-get install python3-numpy "
+                                  "(scripts/install-deps.sh)";
   const fs::path dir = temp_dir();
   const fs::path ours = dir / "ours.npz", theirs = dir / "theirs.npz", theirs_npy = dir / "theirs.npy";
   write_npz(ours, sample_members());

@@ -1,4 +1,4 @@
-// Fidelity against PyBullet's own trajectories (shared/reference/pybullet_trajectories, README
+// Fidelity against PyBullet's own trajectories (tests/data/pybullet_trajectories, README
 // protocol): zero start, actions A (zeros) and B (0.5 sin(2 pi t / 30 + j)), 100 control steps.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ Csv read_csv(const fs::path& p) {
   return c;
 }
 
-fs::path traj_dir() { return fs::path(SELFMODEL_SHARED_DIR) / "reference" / "pybullet_trajectories"; }
+fs::path traj_dir() { return fs::path(SELFMODEL_TEST_DATA_DIR) / "pybullet_trajectories"; }
 
 struct Trajectory {
   std::vector<std::array<double, 3>> pos, vel;
@@ -156,7 +156,8 @@ class Fidelity : public ::testing::TestWithParam<Case> {};
 TEST_P(Fidelity, MatchesPyBullet) {
   const Case& cs = GetParam();
   const fs::path file = traj_dir() / (cs.file + "_" + cs.seq + ".csv");
-  if (!fs::exists(file)) GTEST_SKIP() << "reference trajectories not found at " << file << " (shared/ absent)";
+  // The reference files are part of the project (tests/data): a missing one is a failure, not a skip.
+  ASSERT_TRUE(fs::exists(file)) << "expected PyBullet's reference trajectory at " << file << ", found no file";
   const Csv c = read_csv(file);
   auto model = load_robot(cs.robot);
   const auto motors = model->motor_names();
