@@ -1,4 +1,5 @@
 #include "selfmodel/core/config.hpp"
+#include "selfmodel/core/input_limits.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -147,6 +148,9 @@ Node convert(const YAML::Node& y, const Origin& origin, const std::string& sourc
 }
 
 YAML::Node parse_yaml(std::string_view text, const std::string& source) {
+  // yaml-cpp recurses per nesting level (a stack overflow on deep nesting): bound it first.
+  const std::string too_deep = check_yaml_nesting(text);
+  if (!too_deep.empty()) throw ConfigError(source + ": " + too_deep);
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
@@ -530,7 +534,7 @@ Config Config::from_file_and_overrides(const std::filesystem::path& path,
   return c;
 }
 
-void Config::set(std::string_view assignment) {
+void Config::set(std::string_view assignment, std::string_view origin) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string_view::npos)
     throw ConfigError("--set expects key.path=value, found '" + std::string(assignment) +
@@ -546,8 +550,10 @@ void Config::set(std::string_view assignment) {
       throw ConfigError("--set '" + std::string(assignment) + "': key part '" + p +
                         "' is invalid (expected letters, digits, '_' or '-', separated by '.')");
   Origin o;
-  o.source = "--set";
+  o.source = origin.empty() ? std::string("--set") : std::string(origin);
   o.detail = std::string(assignment);
+  const std::string too_deep = check_yaml_nesting(value);
+  if (!too_deep.empty()) throw ConfigError("--set '" + std::string(key) + "=...': value " + too_deep);
   Node v;
   try {
     v = convert(YAML::Load(std::string(value)), o, "--set");

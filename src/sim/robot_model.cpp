@@ -18,6 +18,7 @@
 #include <unordered_map>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/input_limits.hpp"
 #include "sim/robot_model_impl.hpp"
 
 namespace selfmodel {
@@ -78,6 +79,14 @@ std::string read_text(const fs::path& file, const char* what) {
   return text;
 }
 
+// Hostile-input checks before urdfdom's (recursive) XML parser or yaml-cpp sees the text: valid
+// UTF-8 without control bytes, then bounded XML element nesting and count, or YAML nesting.
+void check_before_parse(const fs::path& file, const std::string& text, bool xml) {
+  std::string problem = check_utf8_text(text);
+  if (problem.empty()) problem = xml ? check_xml_structure(text) : check_yaml_nesting(text);
+  if (!problem.empty()) throw RobotError(file.string() + ": " + problem);
+}
+
 // ---- console_bridge capture (urdfdom reports problems there and may still return a model) ----
 class CaptureHandler : public console_bridge::OutputHandler {
  public:
@@ -122,6 +131,19 @@ struct ParsedUrdf {
   double total_mass = 0.0;
   int num_dofs = 0;
 };
+
+// Names go into every output file: each must be valid UTF-8 (XML character references such as
+// &#xD800; and file names can produce invalid bytes even in a valid file).
+void check_names_utf8(const fs::path& file, const std::string& robot_name, const ParsedUrdf& u) {
+  auto check = [&](const std::string& what, const std::string& name) {
+    const std::string problem = check_utf8_text(name);
+    if (!problem.empty()) throw RobotError(file.string() + ": " + what + " is not valid UTF-8 text (" + problem + ")");
+  };
+  check("the robot name", robot_name);
+  check("the URDF <robot> name", u.robot_name);
+  for (const auto& l : u.links) check("a link name", l.name);
+  for (const auto& j : u.joints) check("a joint name", j.name);
+}
 
 void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& info, LinkDesc& desc) {
   const std::string where = "link '" + link.name + "'";
@@ -217,6 +239,7 @@ void read_link_physics(const fs::path& file, const urdf::Link& link, LinkInfo& i
 
 ParsedUrdf parse_urdf(const fs::path& file) {
   const std::string xml = read_text(file, "URDF");
+  check_before_parse(file, xml, true);
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> errors;
   {
@@ -474,6 +497,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     impl->self_collision = false;
   } else {
     const std::string text = read_text(yaml_file, "robot YAML");
+    check_before_parse(yaml_file, text, false);
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
@@ -624,6 +648,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
   impl->torso_index = find_link(u, impl->torso);
   for (const auto& f : impl->feet) impl->foot_link_indices.push_back(find_link(u, f));
   impl->fixed_base = u.fixed_base;
+  check_names_utf8(yaml_file.empty() ? urdf_file : yaml_file, impl->name, u);
   impl->links = std::move(u.links);
   impl->joints = std::move(u.joints);
   impl->link_desc = std::move(u.desc);

@@ -285,8 +285,9 @@ class Config {
   /// Applies one override "a.b.c=value": value is parsed as a YAML scalar or flow sequence
   /// (`[1, 2]`); an empty value is null. Creates missing sections; replaces an existing value.
   /// Throws ConfigError if the text has no '=', a key part is empty, the value is not valid
-  /// YAML, or a parent key holds a non-mapping value.
-  void set(std::string_view assignment);
+  /// YAML, or a parent key holds a non-mapping value. `origin` names where the value came from
+  /// in later messages (e.g. "--steps 0" for a program's own flag); empty: "--set <assignment>".
+  void set(std::string_view assignment, std::string_view origin = {});
   /// Applies overrides in order.
   void set_all(const std::vector<std::string>& assignments);
 
