@@ -100,6 +100,17 @@ class App {
   const CommonFlags& flags() const { return flags_; }
   /// The program name.
   const std::string& name() const { return name_; }
+  /// Whether option `name` (e.g. "--steps") was given on the command line. A value the user typed
+  /// always overrides the config, even when it equals the variable's "unset" value (0, "", -1):
+  /// apps test this, never the value, so a typed `--steps 0` reaches the range check and is
+  /// refused instead of being replaced by a default.
+  bool given(const std::string& name) const { return cli_.count(name) > 0; }
+  /// If option `flag` was given, sets config key `key` to `value` (YAML text); messages about the
+  /// value then name the flag ("collect.steps = 0 is out of range (must be >= 1) at --steps 0").
+  void override_if_given(Config& config, const std::string& flag, const std::string& key,
+                         const std::string& value) const {
+    if (given(flag)) config.set(key + "=" + value, flag + " " + value);
+  }
   /// argv as strings (for run.json).
   const std::vector<std::string>& command_line() const { return command_line_; }
 

@@ -42,9 +42,9 @@ int main(int argc, char** argv) {
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
     Config config = a.load_config();
-    if (!robot.empty()) config.set("robot=" + robot);
-    if (steps != 0) config.set("collect.steps=" + std::to_string(steps));
-    if (threads != 0) config.set("collect.threads=" + std::to_string(threads));
+    a.override_if_given(config, "--robot", "robot", robot);
+    a.override_if_given(config, "--steps", "collect.steps", std::to_string(steps));
+    a.override_if_given(config, "--threads", "collect.threads", std::to_string(threads));
     CollectConfig cfg;
     load_options(config, "", cfg);
     if (std::filesystem::exists(out) && !force)

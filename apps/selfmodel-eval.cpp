@@ -40,14 +40,14 @@ int main(int argc, char** argv) {
     // (e.g. --set task.walk.episode_steps=200).
     Config config = Config::from_string(text("state_yaml") + text("physics_yaml") + text("task_yaml"), policy_path);
     config.set_all(a.flags().sets);
-    if (!task.empty()) config.set("task.name=" + task);
+    a.override_if_given(config, "--task", "task.name", task);
     StateOptions state;
     PhysicsOptions physics;
     TaskOptions task_opts;
     load_options(config, "state", state);
     load_options(config, "physics", physics);
     load_options(config, "task", task_opts);
-    if (robot.empty()) robot = text("robot");
+    if (!a.given("--robot")) robot = text("robot");
     if (robot.empty()) throw ConfigError("expected --robot (the policy file does not name its robot)");
     auto model = load_robot(robot);
     const StateLayout layout(*model, state);

@@ -86,22 +86,22 @@ int main(int argc, char** argv) {
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
     Config config = a.load_config();
-    if (!env_kind.empty()) config.set("env.kind=" + env_kind);
-    if (!robot.empty()) config.set("robot=" + robot);
-    if (!task.empty()) config.set("task.name=" + task);
-    if (!model_path.empty()) config.set("env.model_file=" + model_path);
-    if (!data_path.empty()) config.set("env.data=" + data_path);
+    a.override_if_given(config, "--env", "env.kind", env_kind);
+    a.override_if_given(config, "--robot", "robot", robot);
+    a.override_if_given(config, "--task", "task.name", task);
+    a.override_if_given(config, "--model", "env.model_file", model_path);
+    a.override_if_given(config, "--data", "env.data", data_path);
     // --steps and --num-envs go to the trainer that runs: PPO on the robot or PPO in the model.
     const bool model_kind = config.has("env.kind") && config.scalar("env.kind") == "model";
-    if (steps != 0)
-      config.set(std::string(model_kind ? "dyna.ppo" : "ppo") + ".total_steps=" + std::to_string(steps));
-    if (num_envs != 0)
-      config.set(std::string(model_kind ? "dyna.model_env" : "env") + ".num_envs=" + std::to_string(num_envs));
-    if (eval_every >= 0) config.set("dyna.eval_every=" + std::to_string(eval_every));
-    if (rollout_length >= 0) config.set("dyna.rollout_length=" + std::to_string(rollout_length));
-    if (threads != 0) config.set("env.threads=" + std::to_string(threads));
+    a.override_if_given(config, "--steps", model_kind ? "dyna.ppo.total_steps" : "ppo.total_steps", std::to_string(steps));
+    a.override_if_given(config, "--num-envs", model_kind ? "dyna.model_env.num_envs" : "env.num_envs",
+                        std::to_string(num_envs));
+    a.override_if_given(config, "--eval-every", "dyna.eval_every", std::to_string(eval_every));
+    a.override_if_given(config, "--rollout-length", "dyna.rollout_length", std::to_string(rollout_length));
+    a.override_if_given(config, "--threads", "env.threads", std::to_string(threads));
     TrainPolicyConfig cfg;
-    if (budget != 0) {
+    if (a.given("--budget")) {
+      if (budget < 1) throw ConfigError("--budget: expected an integer >= 1 (real env steps), found " + std::to_string(budget));
       // Budget mode: 4 envs unless given, and the budget presets underneath any --set.
       if (!config.has("env.num_envs")) config.set("env.num_envs=4");
       cfg.env.bullet.num_envs = std::stoi(config.scalar("env.num_envs"));
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
       throw ConfigError("env.kind: expected 'real' or 'model', found '" + cfg.env.kind + "'");
     cfg.env.bullet.validate();
     if (imagined) {
-      if (budget != 0) throw ConfigError("--budget is for --env real (a real-data budget)");
+      if (a.given("--budget")) throw ConfigError("--budget is for --env real (a real-data budget)");
       if (cfg.env.data.empty())
         throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
                           "and clip box), and optionally --model M");
