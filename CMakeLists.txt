@@ -15,10 +15,16 @@ option(SELFMODEL_WERROR "Treat compiler warnings as errors" OFF)
 option(SELFMODEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SELFMODEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SELFMODEL_BUILD_APPS "Build the command-line apps" ON)
-option(SELFMODEL_NATIVE "Compile for the build machine's CPU (-march=native); needed for AVX2/AVX-512 speed" ON)
+option(SELFMODEL_NATIVE "Compile for the build machine's CPU (-march=native) instead of SELFMODEL_ARCH; the binaries then run only on CPUs like it" OFF)
+# The portable default: x86-64-v3 (AVX2, FMA, BMI1/2, F16C, LZCNT, MOVBE: Intel Haswell 2013+,
+# AMD Zen 2015+). The library checks at load time that the CPU has it (src/core/cpu_check.cpp).
+set(SELFMODEL_ARCH "x86-64-v3" CACHE STRING "Instruction-set level passed as -march= when SELFMODEL_NATIVE is OFF (x86-64, x86-64-v2, x86-64-v3, x86-64-v4; empty: the compiler's default)")
 option(BUILD_SHARED_LIBS "Build libselfmodel as a shared library" ON)
 
 include(GNUInstallDirs)
+# Installed programs find the installed libselfmodel relative to themselves (bin/../lib), so a
+# prefix can be moved or copied without LD_LIBRARY_PATH.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(cmake/dependencies.cmake)
 
 # SELFMODEL_WARNINGS holds the warning and architecture flags of every target we build
@@ -28,12 +34,35 @@ if(SELFMODEL_WERROR)
   list(APPEND SELFMODEL_WARNINGS -Werror)
 endif()
 if(SELFMODEL_NATIVE)
-  list(APPEND SELFMODEL_WARNINGS -march=native)
+  set(SELFMODEL_MARCH native)
+else()
+  set(SELFMODEL_MARCH "${SELFMODEL_ARCH}")
+endif()
+if(NOT SELFMODEL_MARCH STREQUAL "")
+  list(APPEND SELFMODEL_WARNINGS -march=${SELFMODEL_MARCH})
+endif()
+message(STATUS "selfmodel: instruction set -march=${SELFMODEL_MARCH}")
+if(SELFMODEL_NATIVE OR SELFMODEL_MARCH MATCHES "^x86-64-v4$")
   # GCC 12's avx512fintrin.h raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
   # reductions (GCC bug 105593, fixed in GCC 13).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     list(APPEND SELFMODEL_WARNINGS -Wno-maybe-uninitialized)
   endif()
+endif()
+
+# Fuzzing build (scripts/fuzz.sh): clang's libFuzzer with AddressSanitizer and UBSan on every
+# target; the apps, tests and benchmarks are not built, only the fuzz/ harnesses.
+option(SELFMODEL_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; instruments everything with ASan and UBSan)" OFF)
+if(SELFMODEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SELFMODEL_FUZZ=ON needs clang (found ${CMAKE_CXX_COMPILER_ID}): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  list(APPEND SELFMODEL_WARNINGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+       -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(SELFMODEL_BUILD_APPS OFF)
+  set(SELFMODEL_BUILD_TESTS OFF)
+  set(SELFMODEL_BUILD_BENCH OFF)
 endif()
 
 # Git revision, baked in at configure time and saved with every run's results.
@@ -61,6 +90,12 @@ add_library(selfmodel ${SELFMODEL_SOURCES})
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The CPU check runs before anything else and must itself run on any x86-64 CPU.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/cpu_check.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64)
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/cpu_check.cpp PROPERTIES
+  COMPILE_DEFINITIONS SELFMODEL_COMPILED_ISA="${SELFMODEL_MARCH}")
 add_library(selfmodel::selfmodel ALIAS selfmodel)
 set_target_properties(selfmodel PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
@@ -95,6 +130,9 @@ if(SELFMODEL_BUILD_TESTS)
 endif()
 if(SELFMODEL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SELFMODEL_FUZZ OR SELFMODEL_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/install.cmake)

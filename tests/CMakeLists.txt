@@ -16,7 +16,6 @@ function(selfmodel_add_test_file src label)
   target_compile_definitions(${target} PRIVATE
     SELFMODEL_TEST_DATA_DIR="${SELFMODEL_TEST_DATA_DIR}"
     SELFMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SELFMODEL_SHARED_DIR="${SELFMODEL_SHARED_DIR}"
     SELFMODEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${label} ENVIRONMENT "SELFMODEL_BINARY_DIR=${CMAKE_BINARY_DIR}")
@@ -46,7 +45,7 @@ endforeach()
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
-                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DAPPS=${SELFMODEL_BUILD_APPS}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 900)

@@ -638,7 +638,11 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
         "return over seeds (the paper's \"performance as a percentage of the baseline\"). "
      << (cells.size() - missing.size()) << " of " << cells.size() << " cells finished.\n\n";
 
-  for (auto& [gk, rows] : groups) {
+  for (auto& group : groups) {
+    // Not a structured binding: lambdas below capture `rows` (C++17 forbids capturing a binding;
+    // clang rejects it, which the fuzzing build needs).
+    const auto& gk = group.first;
+    auto& rows = group.second;
     const std::string& task = gk.first;
     const int d = gk.second;
     std::sort(rows.begin(), rows.end(), [](const RobotRows& a, const RobotRows& b) {

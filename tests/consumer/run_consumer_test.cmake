@@ -1,5 +1,7 @@
 # Installs the build tree into a temporary prefix, then configures, builds and runs
-# tests/consumer against it. Invoked by ctest (see tests/CMakeLists.txt).
+# tests/consumer against it, and runs installed apps from the prefix (and from a copy of it
+# elsewhere) with no LD_LIBRARY_PATH: they must find libselfmodel through their $ORIGIN run path.
+# Invoked by ctest (see tests/CMakeLists.txt).
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 function(run)
@@ -14,3 +16,27 @@ run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${WORK_DIR}/prefix/lib:${WORK_DIR}/prefix/lib/x86_64-linux-gnu
     ${WORK_DIR}/build/consumer)
+
+# Installed programs run as installed: no LD_LIBRARY_PATH, and from a moved copy of the prefix.
+if(APPS)
+  function(run_app_from prefix)
+    set(app ${prefix}/bin/selfmodel-sweep)
+    if(NOT EXISTS ${app})
+      message(FATAL_ERROR "consumer test: expected an installed ${app}, found no file")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${app} --help
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "selfmodel-sweep")
+      message(FATAL_ERROR "consumer test: '${app} --help' failed (exit ${rc}): ${err}${out}")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${prefix}/bin/selfmodel-info
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT out MATCHES "selfmodel 0")
+      message(FATAL_ERROR "consumer test: '${prefix}/bin/selfmodel-info' failed (exit ${rc}): ${err}${out}")
+    endif()
+    message(STATUS "consumer test: ${app} --help runs from its prefix")
+  endfunction()
+  run_app_from(${WORK_DIR}/prefix)
+  file(COPY ${WORK_DIR}/prefix/ DESTINATION ${WORK_DIR}/moved_prefix)
+  run_app_from(${WORK_DIR}/moved_prefix)
+endif()

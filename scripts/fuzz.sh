@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (fuzz/, clang-14 with -fsanitize=fuzzer,address,undefined) in
+# their own build directory and runs each for a set time, seeded from tests/data, configs/,
+# robots/ and fuzz/seeds/. The corpus grows in runs/fuzz/corpus/<harness>/ across runs. Every
+# crashing, hanging, leaking or out-of-memory input is copied into fuzz/regression/<harness>/
+# (commit it: ctest replays that folder in the normal build, test fuzz_regression_<harness>),
+# and the script then exits 1. Per-harness logs with libFuzzer's final statistics (executions,
+# coverage) go to runs/fuzz/logs/. See docs/fuzzing.md.
+#   bash scripts/fuzz.sh [SECONDS_PER_HARNESS (default 1800)] [HARNESS...]
+#   harnesses: urdf robot_yaml config npz self_model policy actions_csv
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs=${1:-1800}
+shift || true
+if [ $# -gt 0 ]; then harnesses=("$@"); else harnesses=(urdf robot_yaml config npz self_model policy actions_csv); fi
+dir=${SELFMODEL_FUZZ_BUILD:-build-fuzz}
+work=${SELFMODEL_FUZZ_WORK:-runs/fuzz}
+cxx=${SELFMODEL_FUZZ_CXX:-clang++-14}
+command -v "$cxx" >/dev/null || { echo "fuzz.sh: expected $cxx (apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 2; }
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" -DSELFMODEL_FUZZ=ON >/dev/null
+targets=()
+for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
+cmake --build "$dir" --parallel "$(nproc)" --target "${targets[@]}"
+
+seed() {  # seed HARNESS FILES... : copies existing seed files into the harness's corpus
+  local h=$1; shift
+  for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$work/corpus/$h/" || true; done
+}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+found=0
+for h in "${harnesses[@]}"; do
+  mkdir -p "$work/corpus/$h" "$work/artifacts/$h" "$work/logs"
+  case $h in
+    urdf) seed "$h" tests/data/robots/*.urdf tests/data/robots_bad/*.urdf robots/*.urdf ;;
+    robot_yaml) seed "$h" tests/data/robots/*.yaml tests/data/robots_bad/*.yaml configs/robots/*.yaml ;;
+    config) seed "$h" configs/*.yaml tests/data/*.yaml ;;
+  esac
+  seed "$h" fuzz/seeds/"$h"/* fuzz/regression/"$h"/*
+  echo "fuzz.sh: $h for ${secs} s ($(ls "$work/corpus/$h" | wc -l) corpus files)"
+  set +e
+  "$dir/fuzz/fuzz_$h" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$work/artifacts/$h/" "$work/corpus/$h" > "$work/logs/$h.log" 2>&1
+  rc=$?
+  set -e
+  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|cov: " "$work/logs/$h.log" | tail -3 || true
+  for a in "$work/artifacts/$h"/*; do
+    [ -f "$a" ] || continue
+    mkdir -p "fuzz/regression/$h"
+    cp "$a" "fuzz/regression/$h/"
+    echo "fuzz.sh: FINDING in $h: $a (copied to fuzz/regression/$h/; see $work/logs/$h.log)"
+    found=1
+  done
+  if [ $rc -ne 0 ] && [ $found -eq 0 ]; then echo "fuzz.sh: $h exited $rc without an artifact (see $work/logs/$h.log)"; found=1; fi
+done
+exit $found
