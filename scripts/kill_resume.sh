@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Crash-safety check of the sweep: runs it once uninterrupted (the reference), then again into a
+# fresh directory, killing it with SIGKILL at random moments KILLS times and resuming each time
+# (after each kill `selfmodel-sweep status` reads every cell file back and must succeed: no torn
+# file is ever read), and finally lets it finish. results.csv and summary.json must then be
+# byte-identical to the reference. Prints the figures (kills, kills that hit a running sweep,
+# cells finished between kills) and exits 1 on any difference.
+#   bash scripts/kill_resume.sh [KILLS (20)] [CONFIG (embedded CI config)] [JOBS (2)] [WORK (runs/kill_resume)]
+# Random kill moments come from $RANDOM seeded by KILL_RESUME_SEED (default 1), uniform in
+# [KILL_MIN_S, KILL_MAX_S] seconds after each start (defaults 0.2 and 2 x reference time / KILLS,
+# so that the kills spread over the whole sweep instead of landing after it has finished).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kills=${1:-20}
+config=${2:-}
+jobs=${3:-2}
+work=${4:-runs/kill_resume}
+sweep=${SELFMODEL_SWEEP:-build/apps/selfmodel-sweep}
+lo=${KILL_MIN_S:-0.2}
+RANDOM=${KILL_RESUME_SEED:-1}
+cfg_args=()
+[ -n "$config" ] && cfg_args=(--config "$config")
+rm -rf "$work"
+mkdir -p "$work"
+t0=$(date +%s)
+"$sweep" run "${cfg_args[@]}" --out "$work/reference" --jobs "$jobs" -q > "$work/reference.log" 2>&1
+ref_s=$(( $(date +%s) - t0 ))
+hi=${KILL_MAX_S:-$(awk -v r="$ref_s" -v k="$kills" 'BEGIN { h = 2 * r / k; printf "%.2f", h < 1 ? 1 : h }')}
+echo "kill_resume: reference run ${ref_s} s; kills uniform in [${lo}, ${hi}] s after each start"
+finished() { { find "$work/killed/cells" -name result.json 2>/dev/null || true; } | wc -l; }
+hits=0
+for i in $(seq 1 "$kills"); do
+  delay=$(awk -v r=$RANDOM -v lo="$lo" -v hi="$hi" 'BEGIN { printf "%.2f", lo + (hi - lo) * r / 32767 }')
+  before=$(finished)
+  "$sweep" run "${cfg_args[@]}" --out "$work/killed" --jobs "$jobs" -q >> "$work/killed.log" 2>&1 &
+  pid=$!
+  sleep "$delay"
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -KILL "$pid"
+    hits=$((hits + 1))
+  fi
+  wait "$pid" 2>/dev/null || true
+  # Every file a resumed run reads back must be whole: status parses every cell's result.json.
+  if ! "$sweep" status "${cfg_args[@]}" --out "$work/killed" > "$work/status_$i.txt" 2>&1; then
+    echo "kill_resume: FAIL: status after kill $i could not read the run directory:"; cat "$work/status_$i.txt"; exit 1
+  fi
+  echo "kill_resume: kill $i after ${delay} s: $(( $(finished) - before )) cells finished since the last start, $(finished) in all"
+done
+"$sweep" run "${cfg_args[@]}" --out "$work/killed" --jobs "$jobs" -q >> "$work/killed.log" 2>&1
+rc=0
+for f in results.csv summary.json; do
+  if cmp -s "$work/reference/$f" "$work/killed/$f"; then
+    echo "kill_resume: $f byte-identical to the uninterrupted run"
+  else
+    echo "kill_resume: FAIL: $f differs from the uninterrupted run"; rc=1
+  fi
+done
+echo "kill_resume: $kills kills, $hits of them hit a running sweep; total $(( $(date +%s) - t0 )) s"
+exit $rc
