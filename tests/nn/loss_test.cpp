@@ -10,6 +10,7 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/nn/loss.hpp"
 #include "selfmodel/nn/mlp.hpp"
+#include "nn/grad_check.hpp"
 
 using namespace selfmodel;
 using Eigen::Index;
@@ -17,20 +18,11 @@ using Eigen::MatrixXd;
 using Eigen::MatrixXf;
 using Eigen::VectorXd;
 using Eigen::VectorXf;
+using selfmodel::test::numeric_grad;
+using selfmodel::test::random_matrix;
+using selfmodel::test::rel_err;
 
 namespace {
-
-MatrixXd random_matrix(Rng& rng, Index r, Index c, double scale = 1.0) {
-  MatrixXd m(r, c);
-  for (Index j = 0; j < c; ++j)
-    for (Index i = 0; i < r; ++i) m(i, j) = scale * rng.normal();
-  return m;
-}
-
-double rel_err(const VectorXd& a, const VectorXd& b) {
-  const double d = std::max({a.norm(), b.norm(), 1e-12});
-  return (a - b).norm() / d;
-}
 
 double softplus_ref(double x) { return std::log(1.0 + std::exp(x)); }
 
@@ -48,22 +40,6 @@ double nll_ref(const MatrixXd& M, const MatrixXd& R, const MatrixXd& T, const Ve
   return sum / static_cast<double>(M.size()) + penalty * (hi.sum() - lo.sum());
 }
 
-// Central differences of f over every entry of x (h = 1e-6).
-template <class F>
-VectorXd numeric_grad(Eigen::Ref<MatrixXd> x, F f) {
-  VectorXd g(x.size());
-  for (Index k = 0; k < x.size(); ++k) {
-    const double p = x.data()[k];
-    x.data()[k] = p + 1e-6;
-    const double lp = f();
-    x.data()[k] = p - 1e-6;
-    const double lm = f();
-    x.data()[k] = p;
-    g[k] = (lp - lm) / 2e-6;
-  }
-  return g;
-}
-
 }  // namespace
 
 TEST(SoftBoundedLogvar, StaysInsideTheBoundsAndIsNearlyTheIdentityBetweenThem) {
@@ -78,7 +54,9 @@ TEST(SoftBoundedLogvar, StaysInsideTheBoundsAndIsNearlyTheIdentityBetweenThem) {
   for (Index j = 0; j < raw.cols(); ++j) {
     EXPECT_GE(lv(0, j), lo[0]) << raw(0, j);
     EXPECT_LE(lv(0, j), hi[0] + leak + 1e-12) << raw(0, j);
-    if (j > 0) EXPECT_GT(lv(0, j), lv(0, j - 1));  // monotone
+    if (j > 0) {
+      EXPECT_GT(lv(0, j), lv(0, j - 1));  // monotone
+    }
   }
   // Hand value: raw −4 lies far from both bounds, v = 0.5 − softplus(4.5) ≈ −4.011.
   const double v = 0.5 - softplus_ref(4.5);
@@ -178,17 +156,7 @@ TEST(GaussianNll, GradientCheckThroughAnMlpWithMeanAndLogvarHeads) {
                     dY.bottomRows(s), dhi, dlo);
   VectorXd grad = VectorXd::Zero(net.num_params());
   net.backward(ws, dY, grad);
-  VectorXd num(net.num_params());
-  for (Index i = 0; i < num.size(); ++i) {
-    const double p = net.params()[i];
-    net.params()[i] = p + 1e-6;
-    const double lp = loss();
-    net.params()[i] = p - 1e-6;
-    const double lm = loss();
-    net.params()[i] = p;
-    num[i] = (lp - lm) / 2e-6;
-  }
-  EXPECT_LE(rel_err(grad, num), 1e-6);
+  EXPECT_LE(rel_err(grad, numeric_grad(net.params(), loss)), 1e-6);
 }
 
 TEST(GaussianNll, MinimisedByTheTrueMeanAndVariance) {

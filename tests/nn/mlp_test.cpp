@@ -12,21 +12,18 @@
 #include "selfmodel/nn/mlp.hpp"
 #include "selfmodel/nn/running_mean_std.hpp"
 #include "selfmodel/nn/serialize.hpp"
+#include "nn/grad_check.hpp"
 
 using namespace selfmodel;
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::MatrixXf;
 using Eigen::VectorXd;
+using selfmodel::test::random_matrix;
+using selfmodel::test::rel_err;
 
 namespace {
 
-MatrixXd random_matrix(Rng& rng, Index r, Index c, double scale = 1.0) {
-  MatrixXd m(r, c);
-  for (Index j = 0; j < c; ++j)
-    for (Index i = 0; i < r; ++i) m(i, j) = scale * rng.normal();
-  return m;
-}
 
 double act_ref(Activation a, double z) {
   switch (a) {
@@ -54,10 +51,6 @@ MatrixXd reference_forward(const Mlp<double>& net, const MatrixXd& X, double* mi
   return a;
 }
 
-double rel_err(const VectorXd& a, const VectorXd& b) {
-  const double d = std::max({a.norm(), b.norm(), 1e-12});
-  return (a - b).norm() / d;
-}
 
 double loss_of(const Mlp<double>& net, const MatrixXd& X, const MatrixXd& T) {
   MatrixXd Y = reference_forward(net, X);
