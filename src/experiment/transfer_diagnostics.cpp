@@ -202,28 +202,24 @@ void write_transfer_diagnosis(const std::filesystem::path& dir, const TransferDi
   po.y_label = "error";
   write_svg_line_plot(dir / "errors.svg", {one, open}, po);
 
+  // Return so far against the step, starting at (0, 0).
+  auto running_return = [](SvgSeries series, const std::vector<double>& rewards) {
+    double acc = 0.0;
+    series.x.push_back(0.0);
+    series.y.push_back(0.0);
+    for (std::size_t t = 0; t < rewards.size(); ++t) {
+      acc += rewards[t];
+      series.x.push_back(static_cast<double>(t + 1));
+      series.y.push_back(acc);
+    }
+    return series;
+  };
   std::vector<SvgSeries> ret;
   for (std::size_t k = 0; k < d.episodes.size(); ++k) {
-    SvgSeries r{k == 0 ? "real" : "", {}, {}, "#d62728", false};
-    SvgSeries im{k == 0 ? "imagined (same policy, same start)" : "", {}, {}, "#1f77b4", false};
-    double acc = 0.0;
-    r.x.push_back(0.0);
-    r.y.push_back(0.0);
-    for (std::size_t t = 0; t < d.episodes[k].real_rewards.size(); ++t) {
-      acc += d.episodes[k].real_rewards[t];
-      r.x.push_back(static_cast<double>(t + 1));
-      r.y.push_back(acc);
-    }
-    acc = 0.0;
-    im.x.push_back(0.0);
-    im.y.push_back(0.0);
-    for (std::size_t t = 0; t < d.episodes[k].imagined_rewards.size(); ++t) {
-      acc += d.episodes[k].imagined_rewards[t];
-      im.x.push_back(static_cast<double>(t + 1));
-      im.y.push_back(acc);
-    }
-    ret.push_back(r);
-    ret.push_back(im);
+    ret.push_back(running_return({k == 0 ? "real" : "", {}, {}, "#d62728", false},
+                                 d.episodes[k].real_rewards));
+    ret.push_back(running_return({k == 0 ? "imagined (same policy, same start)" : "", {}, {}, "#1f77b4", false},
+                                 d.episodes[k].imagined_rewards));
   }
   po.title = title + ": return so far, the same policy on the robot and in the self-model";
   po.y_label = "return so far";

@@ -17,6 +17,7 @@
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
+#include "support/beats_random.hpp"
 
 using namespace selfmodel;
 
@@ -35,17 +36,5 @@ TEST(DynaIntegration, HalfCheetahBranchedSelfModelPolicyBeatsRandomOnTheRealRobo
   o.rollout_length = 10;  // MBPO-style branches (sets model_env.start = dataset_states)
   o.eval_episodes = 40;  // power: with 10 the CI-overlap rule needs a ~0.6 m difference here
   const DynaResult r = train_dyna(robot, real, task, model, model_env_data(data), o, 0);
-  RealEvalOptions eo;
-  eo.episodes = o.eval_episodes;
-  const RealEvalResult rnd = evaluate_baseline_in_real_env(robot, real, walk, Baseline::kRandom, eo, 0);
-  const ConfidenceInterval& a = r.real_eval.ci;
-  const ConfidenceInterval& b = rnd.evaluation.ci;
-  RecordProperty("dyna_real", std::to_string(a.estimate));
-  RecordProperty("random_real", std::to_string(b.estimate));
-  RecordProperty("imagined", std::to_string(r.imagined_eval.ci.estimate));
-  RecordProperty("dyna_real_ci", std::to_string(a.lo) + " " + std::to_string(a.hi));
-  RecordProperty("random_real_ci", std::to_string(b.lo) + " " + std::to_string(b.hi));
-  EXPECT_GT(a.lo, b.hi) << "self-model policy " << a.estimate << " [" << a.lo << ", " << a.hi
-                        << "] vs random " << b.estimate << " [" << b.lo << ", " << b.hi
-                        << "]; imagined " << r.imagined_eval.ci.estimate;
+  test_support::expect_beats_random(r, robot, real, walk, o.eval_episodes);
 }

@@ -13,6 +13,7 @@
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
+#include "support/beats_random.hpp"
 
 using namespace selfmodel;
 
@@ -31,18 +32,5 @@ TEST(TransferIntegration, HopperChosenConfigurationBeatsRandomOnTheRealRobot) {
   TaskOptions walk;
   auto task = make_task(*robot, layout, model->control_dt(), walk);
   const DynaResult r = train_dyna(robot, real, task, model, model_env_data(data), o, 0);
-  RealEvalOptions eo;
-  eo.episodes = o.eval_episodes;
-  const RealEvalResult rnd = evaluate_baseline_in_real_env(robot, real, walk, Baseline::kRandom, eo, 0);
-  const ConfidenceInterval& a = r.real_eval.ci;
-  const ConfidenceInterval& b = rnd.evaluation.ci;
-  RecordProperty("transfer_real", std::to_string(a.estimate));
-  RecordProperty("random_real", std::to_string(b.estimate));
-  RecordProperty("imagined", std::to_string(r.imagined_eval.ci.estimate));
-  std::cout << "self-model policy " << a.estimate << " [" << a.lo << ", " << a.hi << "], random "
-            << b.estimate << " [" << b.lo << ", " << b.hi << "], imagined "
-            << r.imagined_eval.ci.estimate << "\n";
-  EXPECT_GT(a.lo, b.hi) << "self-model policy " << a.estimate << " [" << a.lo << ", " << a.hi
-                        << "] vs random " << b.estimate << " [" << b.lo << ", " << b.hi
-                        << "]; imagined " << r.imagined_eval.ci.estimate;
+  test_support::expect_beats_random(r, robot, real, walk, o.eval_episodes);
 }
