@@ -7,6 +7,7 @@
 # and the script then exits 1. Per-harness logs with libFuzzer's final statistics (executions,
 # coverage) go to runs/fuzz/logs/. See docs/fuzzing.md.
 #   bash scripts/fuzz.sh [SECONDS_PER_HARNESS (default 1800)] [HARNESS...]
+#   (SELFMODEL_FUZZ_NO_BUILD=1: skip configure and build, use the harnesses already in build-fuzz)
 #   harnesses: urdf robot_yaml config npz self_model policy actions_csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,10 +18,12 @@ dir=${SELFMODEL_FUZZ_BUILD:-build-fuzz}
 work=${SELFMODEL_FUZZ_WORK:-runs/fuzz}
 cxx=${SELFMODEL_FUZZ_CXX:-clang++-14}
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: expected $cxx (apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 2; }
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" -DSELFMODEL_FUZZ=ON >/dev/null
-targets=()
-for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
-cmake --build "$dir" --parallel "$(nproc)" --target "${targets[@]}"
+if [ -z "${SELFMODEL_FUZZ_NO_BUILD:-}" ]; then  # set it to reuse an existing build
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" -DSELFMODEL_FUZZ=ON >/dev/null
+  targets=()
+  for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
+  cmake --build "$dir" --parallel "$(nproc)" --target "${targets[@]}"
+fi
 
 seed() {  # seed HARNESS FILES... : copies existing seed files into the harness's corpus
   local h=$1; shift

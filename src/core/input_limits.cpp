@@ -1,6 +1,8 @@
 #include "selfmodel/core/input_limits.hpp"
 
 #include <cstdio>
+#include <map>
+#include <set>
 #include <vector>
 
 namespace selfmodel {
@@ -141,6 +143,68 @@ std::string check_yaml_nesting(std::string_view yaml, int max_depth) {
       }
     }
     i = eol + 1;
+  }
+  return "";
+}
+
+namespace {
+// The value of attribute `attr` of the first `<tag` element in `s` ("" if none).
+std::string attribute_of(std::string_view s, std::string_view tag, std::string_view attr) {
+  for (std::size_t p = s.find(tag); p != std::string_view::npos; p = s.find(tag, p + 1)) {
+    const std::size_t after = p + tag.size();
+    if (after < s.size() && s[after] != ' ' && s[after] != '\t' && s[after] != '\n' && s[after] != '\r' &&
+        s[after] != '/' && s[after] != '>')
+      continue;  // e.g. <parent_x
+    const std::size_t end = s.find('>', p);
+    const std::string_view el = s.substr(p, end == std::string_view::npos ? std::string_view::npos : end - p);
+    for (std::size_t a = el.find(attr); a != std::string_view::npos; a = el.find(attr, a + 1)) {
+      std::size_t k = a + attr.size();
+      while (k < el.size() && (el[k] == ' ' || el[k] == '\t')) ++k;
+      if (k >= el.size() || el[k] != '=') continue;
+      ++k;
+      while (k < el.size() && (el[k] == ' ' || el[k] == '\t')) ++k;
+      if (k >= el.size() || (el[k] != '"' && el[k] != '\'')) continue;
+      const std::size_t close = el.find(el[k], k + 1);
+      if (close == std::string_view::npos) return "";
+      return std::string(el.substr(k + 1, close - k - 1));
+    }
+    return "";
+  }
+  return "";
+}
+}  // namespace
+
+std::string check_urdf_link_cycles(std::string_view xml) {
+  std::multimap<std::string, std::string> parents;  // child link -> parent link
+  for (std::size_t p = xml.find("<joint"); p != std::string_view::npos; p = xml.find("<joint", p + 1)) {
+    const std::size_t end = xml.find("</joint>", p);
+    const std::string_view body = xml.substr(p, end == std::string_view::npos ? std::string_view::npos : end - p);
+    const std::string parent = attribute_of(body, "<parent", "link"), child = attribute_of(body, "<child", "link");
+    if (!parent.empty() && !child.empty()) parents.emplace(child, parent);
+    if (end == std::string_view::npos) break;
+  }
+  // Depth-first search for a cycle over child -> parent edges (iterative: no recursion).
+  std::map<std::string, int> state;  // 1 = on the current path, 2 = done
+  for (const auto& start : parents) {
+    if (state[start.first]) continue;
+    std::vector<std::pair<std::string, std::multimap<std::string, std::string>::const_iterator>> stack;
+    stack.emplace_back(start.first, parents.lower_bound(start.first));
+    state[start.first] = 1;
+    while (!stack.empty()) {
+      auto& [link, it] = stack.back();
+      if (it == parents.end() || it->first != link) {
+        state[link] = 2;
+        stack.pop_back();
+        continue;
+      }
+      const std::string next = (it++)->second;
+      const int st = state[next];
+      if (st == 1) return "the joints' parent and child links form a cycle through link '" + next + "'";
+      if (st == 0) {
+        state[next] = 1;
+        stack.emplace_back(next, parents.lower_bound(next));
+      }
+    }
   }
   return "";
 }

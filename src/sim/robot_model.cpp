@@ -84,6 +84,7 @@ std::string read_text(const fs::path& file, const char* what) {
 void check_before_parse(const fs::path& file, const std::string& text, bool xml) {
   std::string problem = check_utf8_text(text);
   if (problem.empty()) problem = xml ? check_xml_structure(text) : check_yaml_nesting(text);
+  if (problem.empty() && xml) problem = check_urdf_link_cycles(text);
   if (!problem.empty()) throw RobotError(file.string() + ": " + problem);
 }
 

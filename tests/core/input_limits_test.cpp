@@ -51,6 +51,7 @@ TEST(XmlStructure, AcceptsShippedRobotsAndCountsOnlyElements) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(check_xml_structure(text), "") << urdf;
     EXPECT_EQ(check_utf8_text(text), "") << urdf;
+    EXPECT_EQ(check_urdf_link_cycles(text), "") << urdf;
   }
   // Comments, CDATA, PIs, DOCTYPE and '>' inside attribute values do not open elements.
   const std::string tricky = "<?xml version=\"1.0\"?><!DOCTYPE r [<!ENTITY e \"<a>\">]><r a=\"<b>\" c='>'>" +
@@ -82,6 +83,18 @@ TEST(XmlStructure, AHugeDeepUrdfIsRefusedFastInsteadOfCrashingTheParser) {
   // Many flat elements (above the count limit) are refused too.
   std::ofstream(file) << "<robot name=\"flat\"><link name=\"b\">" + repeat("<x/>", 200001) + "</link></robot>";
   EXPECT_NE(error_of([&] { load_robot(file.string()); }).find("more than 200000 XML elements"), std::string::npos);
+}
+
+TEST(UrdfCycles, ACycleAmongJointLinksIsFoundBeforeUrdfdom) {
+  auto joint = [](const char* p, const char* c) {
+    return std::string("<joint name=\"j\" type=\"fixed\"><parent link=\"") + p + "\"/><child  link = '" + c + "'/></joint>";
+  };
+  EXPECT_EQ(check_urdf_link_cycles(joint("a", "b") + joint("b", "c") + joint("a", "d")), "");
+  const std::string m = check_urdf_link_cycles(joint("a", "b") + joint("b", "c") + joint("c", "a"));
+  EXPECT_NE(m.find("form a cycle through link"), std::string::npos) << m;
+  EXPECT_NE(check_urdf_link_cycles(joint("x", "x")), "");
+  // <parent_frame> is not <parent>; an unterminated joint is left to the parser.
+  EXPECT_EQ(check_urdf_link_cycles("<joint><parent_frame link=\"b\"/><parent link=\"a\"/><child link=\"b\"/></joint><joint"), "");
 }
 
 TEST(YamlNesting, CountsFlowAndBlockLevels) {

@@ -31,6 +31,14 @@ std::string check_xml_structure(std::string_view xml, int max_depth = kMaxXmlDep
 /// conservative linear scan (it may over-count, never under-count, nesting levels).
 std::string check_yaml_nesting(std::string_view yaml, int max_depth = kMaxYamlDepth);
 
+/// "" unless the `<joint>` elements of URDF text `xml` link their `<parent link=...>` and
+/// `<child link=...>` into a cycle; else e.g. "the joints' parent and child links form a cycle
+/// through link 'a'". urdfdom leaks the links of a cyclic tree (shared_ptr cycles, found by
+/// fuzzing), so load_robot rejects a cycle before urdfdom parses the file. A linear text scan
+/// (comments are not skipped: a commented-out joint can only cause a false cycle report, never
+/// hide one that urdfdom sees).
+std::string check_urdf_link_cycles(std::string_view xml);
+
 /// "" if `text` is valid UTF-8 (no overlong forms, surrogates or code points above U+10FFFF)
 /// with no NUL or other C0 control byte except tab, line feed and carriage return; else e.g.
 /// "invalid UTF-8 byte 0xff at line 2, column 14".
