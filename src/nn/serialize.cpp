@@ -9,7 +9,6 @@ namespace selfmodel {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'M', 'M', 'L', 'P', '\r', '\n', '\x1a'};
-constexpr std::size_t kHeaderSize = 8 + 4 + 8;
 
 template <typename S>
 constexpr std::uint8_t dtype_code() {
