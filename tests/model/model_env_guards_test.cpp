@@ -153,7 +153,9 @@ TEST(ModelEnvGuards, HaltFiresExactlyAboveTheThreshold) {
       EXPECT_EQ(out.terminated[ui], above ? 1 : ref.terminated[ui]) << i;
       EXPECT_EQ(out.numerical_failure[ui], 0);
       EXPECT_EQ(out.reward[i], above ? -0.75 : ref.reward[i]) << i;
-      if (above) EXPECT_EQ(out.final_obs.col(i), ref.obs.col(i)) << "HALT keeps the predicted state";
+      if (above) {
+        EXPECT_EQ(out.final_obs.col(i), ref.obs.col(i)) << "HALT keeps the predicted state";
+      }
     }
     EXPECT_EQ(halted, n / 2);
     EXPECT_EQ(env.guard_stats().halts, n / 2);
