@@ -35,6 +35,10 @@ model:
   input_eps: 1e-06
   # variance floor of the target normaliser (range: > 0)
   target_eps: 1e-08
+  # member type: deterministic (MSE, the paper's) or gaussian (mean + log-variance, NLL) (one of: deterministic, gaussian)
+  member: deterministic
+  # keep the E members of lowest hold-out loss (0 = all K) (range: [0, 64])
+  elites: 0
 
 # hold-out quality metrics
 metrics:
