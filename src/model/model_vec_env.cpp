@@ -227,8 +227,12 @@ ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr
     lo_ = Eigen::VectorXd::Constant(s, -std::numeric_limits<double>::infinity());
     hi_ = Eigen::VectorXd::Constant(s, std::numeric_limits<double>::infinity());
   }
-  if (options_.needs_members() && model_->ensemble_size() < 2 &&
-      !(options_.uncertainty == Uncertainty::kMaxSigma && options_.halt_threshold == 0.0))
+  // HALT and the member-spread penalties measure disagreement between members; max_sigma alone
+  // works with one probabilistic member.
+  const bool needs_pairs =
+      options_.halt_threshold > 0.0 ||
+      (options_.uncertainty_penalty > 0.0 && options_.uncertainty != Uncertainty::kMaxSigma);
+  if (needs_pairs && model_->ensemble_size() < 2)
     throw ConfigError("model_env.halt_threshold / uncertainty_penalty: ensemble disagreement "
                       "needs at least 2 members, the model has " +
                       std::to_string(model_->ensemble_size()));
@@ -395,7 +399,8 @@ void ModelVecEnv::predict_guarded(Eigen::Ref<Eigen::MatrixXd> next) {
   }
   model_->compose_next(obs_, composed_, next);
   max_pairwise_disagreement(members_, disagreement_);
-  uncertainty_of(members_, options_.uncertainty, disagreement_, uncertainty_);
+  if (options_.uncertainty_penalty > 0.0)  // u is only the penalty's (HALT uses d)
+    uncertainty_of(members_, options_.uncertainty, disagreement_, uncertainty_);
 }
 
 }  // namespace selfmodel
