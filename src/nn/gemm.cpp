@@ -21,9 +21,13 @@ constexpr int kNr = kVecBytes == 64 ? 8 : 4;
 constexpr int kKc = 256;  // depth of one pass: an A panel (48×256 floats) streams from L2
 constexpr int kMc = 192;  // rows of A packed at once (multiple of the tile height)
 
+// aligned(sizeof(S)) makes a dereference an unaligned vector load/store; may_alias lets it
+// read float/double arrays. (A memcpy into a vector went through the stack with GCC 12 when
+// unaligned 256-bit loads are split, as its generic and Zen tunings do: two 16-byte stores
+// and a 32-byte reload, a store-forwarding stall per load, ~15x slower GEMMs.)
 template <typename S>
 struct Vec {
-  typedef S type __attribute__((vector_size(kVecBytes), aligned(sizeof(S))));
+  typedef S type __attribute__((vector_size(kVecBytes), aligned(sizeof(S)), may_alias));
 };
 template <typename S>
 constexpr int kLanes = kVecBytes / static_cast<int>(sizeof(S));
@@ -32,13 +36,11 @@ constexpr int kMr = kMaxVec * kLanes<S>;
 
 template <typename S>
 inline typename Vec<S>::type vload(const S* p) {
-  typename Vec<S>::type v;
-  std::memcpy(&v, p, sizeof v);  // unaligned load
-  return v;
+  return *reinterpret_cast<const typename Vec<S>::type*>(p);
 }
 template <typename S>
 inline void vstore(S* p, typename Vec<S>::type v) {
-  std::memcpy(p, &v, sizeof v);
+  *reinterpret_cast<typename Vec<S>::type*>(p) = v;
 }
 
 // C tile (NV*lanes × kNr, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × kNr).
