@@ -4,8 +4,12 @@
 # $SIZES it runs the arms in $ARMS (walk task, mean-action evaluation, 10 real episodes):
 #   plain     the paper's Dyna: PPO in the self-model, full 100-step imagined episodes
 #   penalty   + MOPO-style penalty lambda * u, u = max pairwise disagreement ($PENALTY)
+#   penNNN    the same with lambda = 0.NNN (pen003: 0.003, pen01: 0.01, pen03: 0.03)
 #   halt      + MOReL HALT above $HALT x the data's largest disagreement, reward $HALT_REWARD
 #   iter      iterative: $ROUNDS rounds of real policy episodes under the same |D|
+#   iterpenNNN  iterative and the penalty 0.NNN (max pairwise)
+#   gauss     plain Dyna in a probabilistic model (gaussian members, K = 7, E = 5 elites)
+#   gausspenNNN the same with the penalty 0.NNN on u = max_k ||sigma_k|| (MOPO's u)
 #   chosen    configs/transfer.yaml as it is (the configuration chosen on development seeds)
 #   modelfree PPO on the same |D| real transitions (--budget |D|)
 #   random    uniform random actions
@@ -41,7 +45,11 @@ arm_flags() {
     plain) echo "";;
     penalty) echo "--set dyna.model_env.uncertainty_penalty=$PENALTY";;
     halt) echo "--set dyna.model_env.halt_threshold=$HALT --set dyna.model_env.halt_reward=$HALT_REWARD";;
+    pen[0-9]*) echo "--set dyna.model_env.uncertainty_penalty=0.${1#pen}";;
     iter) echo "--set dyna.iterative.rounds=$ROUNDS";;
+    iterpen[0-9]*) echo "--set dyna.iterative.rounds=$ROUNDS --set dyna.model_env.uncertainty_penalty=0.${1#iterpen}";;
+    gauss) echo "";;
+    gausspen[0-9]*) echo "--set dyna.model_env.uncertainty_penalty=0.${1#gausspen} --set dyna.model_env.uncertainty=max_sigma";;
     chosen) echo "--config configs/transfer.yaml";;
     *) echo "unknown arm $1" >&2; exit 2;;
   esac
@@ -68,12 +76,21 @@ run_all() {
                 --seed "$seed" -q --force --out "$dir.train" > "$dir.log" 2>&1
               $NICE "$B/selfmodel-eval" --policy "$dir.train/policy.smpol" --episodes 10 --seed "$seed" \
                 -q > "$dir.json.tmp" && mv "$dir.json.tmp" "$dir.json";;
-            iter)
+            iter|iterpen*)
               # The iterative mode fits its own models, round by round, on the same |D|.
               # shellcheck disable=SC2046
               $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
                 --set model.transitions="$size" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
                 $(arm_flags "$arm") -q --force --out "$dir" > "$dir.log" 2>&1;;
+            gauss*)
+              local gmodel=$OUT/$tag.gauss.smself
+              [[ -f $gmodel ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$gmodel" --seed "$seed" \
+                --set model.transitions="$size" --set model.member=gaussian --set model.ensemble=7 \
+                --set model.elites=5 -q --force > "$OUT/$tag.gaussmodel.log"
+              # shellcheck disable=SC2046
+              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --model "$gmodel" \
+                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm") \
+                -q --force --out "$dir" > "$dir.log" 2>&1;;
             *)
               [[ -f $model ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$model" --seed "$seed" \
                 --set model.transitions="$size" -q --force > "$OUT/$tag.model.log"
