@@ -1,36 +1,44 @@
 # The transfer configuration (issue 12): how PPO trains inside the self-model so that the policy
 # works on the real robot. Use:
 #   selfmodel-train-policy --env model --config configs/transfer.yaml --robot R --task walk \
-#       --data D --steps N --seed S --out DIR
-# (--data: random-motion data; the model is fitted on its first model.transitions = |D|, or pass
-# --model M fitted on the same |D|.) Everything not set here is at its default.
+#       --data D --set model.transitions=|D| --steps N --seed S --out DIR
+# (--data: random-motion data with at least |D| transitions; the iterative mode spends exactly
+# |D| = model.transitions real transitions: the first half of D as random motion, the rest as
+# real episodes of the current policy, and fits its models itself.) Everything not set here is
+# at its default.
 #
-# Chosen on development seed 100 only, hopper, |D| = 10k, 300k imagined steps, BEFORE any test
-# seed (0-9) was run; the development protocol of issue 12 (seeds 100-104, hopper and
-# half_cheetah) is NOT complete: one seed of hopper, plus one half_cheetah run in progress when
-# this file was written. Every development run is in docs/dyna.md ("Development runs").
-# Real return of the final policy (10 episodes, mean-action), random actions -0.38:
-#   plain Dyna 0.73 | penalty 0.003: 0.92 | 0.01: 1.27 | 0.03: 0.95 |
-#   HALT c = 0.25, kappa = 0: -0.04 | HALT c = 0.5, kappa = -1: 0.81
+# Chosen by development round 2 (docs/dyna.md, "Development round 2"): seeds 100-104, hopper and
+# half_cheetah, |D| = 10k, 300032 imagined steps, decision rule written before the runs (highest
+# mean over the two robots of the mean normalised score (R - R_rand) / (R_ref - R_rand)). This
+# file replaces the one-seed choice of session 4 (penalty 0.01), which had been run on test
+# seed 0 of hopper only; that test run played no part in this choice. Mean normalised score
+# (hopper | half_cheetah | average), 5 seeds each:
+#   iter (2 rounds)          0.254 | 0.149 | 0.202   <- chosen
+#   iter + penalty 0.01      0.257 | 0.086 | 0.172
+#   model-free PPO, same |D| 0.129 | 0.123 | 0.126
+#   penalty 0.003            0.143 | 0.097 | 0.120
+#   plain Dyna               0.131 | 0.100 | 0.115
+#   gaussian + max-sigma 0.01 0.162 | 0.067 | 0.115
+#   penalty 0.01             0.167 | 0.055 | 0.111
+#   HALT c 0.5, kappa -1     0.141 | 0.081 | 0.111
+#   gaussian members         0.101 | 0.051 | 0.076
+#   penalty 0.03             0.100 | 0.026 | 0.063
 # Reasons:
-#  * uncertainty_penalty 0.01 with u = max_pairwise (MOReL's disagreement d, normalised units):
-#    the best of the three penalties on the development run, in the middle of the bracket
-#    (0.003 too weak: imagined return stays at 4.2 m, 0.03 too strong: imagined return < 0).
-#  * no HALT: with kappa = 0 halting is a reward wherever the return to go is negative (the
-#    hopper's backward falls) and the policy learned to seek disagreement; with kappa = -1 and
-#    c = 0.5 it fired on 0.04 % of steps and changed little (0.81 against plain 0.73). The data's
-#    largest disagreement is an outlier (11.7 against a mean of about 2.4 on policy states).
-#  * deterministic members (the paper's, K = 5): probabilistic members were not yet compared in
-#    a transfer run.
+#  * iterative self-modelling, 2 rounds, half of |D| as random motion, sampled (noisy) actions
+#    in the policy's real episodes (the defaults of dyna.iterative): the best arm on both robots'
+#    average and the only one clearly above model-free PPO on half of its budget in real data;
+#    the refits on the policy's own states shrink the model error where the policy goes.
+#  * no uncertainty penalty or HALT: every penalty lost real return on half_cheetah (0.10 plain
+#    against 0.03-0.10 penalised) while helping hopper; added to the iterative mode (iterpen01)
+#    it helped hopper by 0.003 and cost half_cheetah 0.06. HALT changed little (c = 0.5 fires
+#    rarely; smaller c with kappa = 0 rewarded halting in session 4).
+#  * deterministic members (the paper's, K = 5): gaussian members (K = 7, E = 5) transferred
+#    worse with and without the max-sigma penalty.
 #  * the paper's 2m+5 state, full 100-step episodes from the episode starts, random member per
-#    step (the defaults).
-#  * iterative mode off: its development run could not finish on the loaded machine.
-#  * 300032 imagined steps (a multiple of the 16 imagined envs): the budget of every
-#    development run; earlier runs (docs/dyna.md, Results) lost real return with more imagined
-#    training. --steps overrides it.
+#    step (the defaults); 300032 imagined steps (a multiple of the 16 imagined envs), the budget
+#    of every development run: not tuned. --steps overrides it.
 dyna:
   ppo:
     total_steps: 300032
-  model_env:
-    uncertainty_penalty: 0.01
-    uncertainty: "max_pairwise"
+  iterative:
+    rounds: 2

@@ -7,7 +7,8 @@
 # stay null (the sweep then reports the normalised gain as unavailable). Resumable: a finished
 # run (summary.json) is reused. About 1M Bullet steps per robot and seed: a minute or two each.
 #   bash scripts/reference_returns.sh [OUT_DIR] [robot ...] > configs/reference_returns.yaml
-# Env: REF_SEEDS, REFERENCE_STEPS (default 1000000), BUILD (default build; apps in $BUILD/apps).
+# Env: REF_SEEDS, REFERENCE_STEPS (default 1000000), BUILD (default build; apps in $BUILD/apps),
+# NICE (default "nice -n 10").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-/work/runs/reference}
@@ -17,16 +18,17 @@ robots=("$@")
 steps=${REFERENCE_STEPS:-1000000}
 seeds=${REF_SEEDS:-"0 1 2"}
 B=${BUILD:-build}/apps
+NICE=${NICE-"nice -n 10"}  # NICE= (empty): the caller's priority
 mkdir -p "$out"
 declare -A vals
 for robot in "${robots[@]}"; do
   for seed in $seeds; do
     run="$out/$robot.s$seed"
     if [ ! -f "$run/summary.json" ]; then
-      nice -n 10 "$B/selfmodel-train-policy" --robot "$robot" --task walk \
+      $NICE "$B/selfmodel-train-policy" --robot "$robot" --task walk \
         --set task.walk.episode_steps=100 --steps "$steps" --seed "$seed" --quiet --force --out "$run" >&2
     fi
-    r=$(nice -n 10 "$B/selfmodel-eval" --policy "$run/policy.smpol" --episodes 10 --seed "$seed" --quiet |
+    r=$($NICE "$B/selfmodel-eval" --policy "$run/policy.smpol" --episodes 10 --seed "$seed" --quiet |
       python3 -c 'import json,sys; print(repr(json.load(sys.stdin)["mean_return"]))')
     vals[$robot]="${vals[$robot]:-} $r"
   done

@@ -19,10 +19,13 @@
 #
 #   scripts/transfer_bench.sh run       # every missing run (resumable; outputs are reused)
 #   scripts/transfer_bench.sh summary   # $OUT/summary.md and summary.json
+#   scripts/transfer_bench.sh figures   # Figures 4 and 5 with the chosen configuration
 #
 # Development (choosing settings): SEEDS="100 101 102 103 104" ROBOTS="hopper half_cheetah".
 # Test (reported figures): SEEDS="0 1 2 3 4", once, with the settings fixed in
-# configs/transfer.yaml. Needs ./build and python3.
+# configs/transfer.yaml. COLLECT_STEPS=100000 makes every run's dataset the same 100k collection
+# whatever $SIZES (so that runs of several |D| can go in separate processes). Needs ./build
+# (or BUILD=an install prefix with apps -> bin) and python3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${OUT:-/work/runs/transfer}
@@ -32,12 +35,12 @@ ROBOTS=${ROBOTS:-"hopper"}
 SIZES=${SIZES:-"10000"}
 ARMS=${ARMS:-"plain penalty chosen modelfree random"}
 STEPS=${STEPS:-300032}
-EVAL_EVERY=${EVAL_EVERY:-10}
+EVAL_EVERY=${EVAL_EVERY:-10}  # imagined and real evaluation every K updates (dyna.csv)
 PENALTY=${PENALTY:-0.01}
 HALT=${HALT:-0.5}
 HALT_REWARD=${HALT_REWARD:--1}
 ROUNDS=${ROUNDS:-2}
-NICE=${NICE:-"nice -n 5"}
+NICE=${NICE-"nice -n 5"}  # NICE= (empty) runs at the caller's priority
 mkdir -p "$OUT"
 
 arm_flags() {
@@ -50,7 +53,7 @@ arm_flags() {
     iterpen[0-9]*) echo "--set dyna.iterative.rounds=$ROUNDS --set dyna.model_env.uncertainty_penalty=0.${1#iterpen}";;
     gauss) echo "";;
     gausspen[0-9]*) echo "--set dyna.model_env.uncertainty_penalty=0.${1#gausspen} --set dyna.model_env.uncertainty=max_sigma";;
-    chosen) echo "--config configs/transfer.yaml";;
+    chosen) echo "--config configs/transfer.yaml --set model.transitions=$2";;
     *) echo "unknown arm $1" >&2; exit 2;;
   esac
 }
@@ -58,7 +61,7 @@ arm_flags() {
 run_all() {
   for robot in $ROBOTS; do
     for seed in $SEEDS; do
-      local max=0
+      local max=${COLLECT_STEPS:-0}  # the dataset: COLLECT_STEPS, or the largest |D|
       for s in $SIZES; do (( s > max )) && max=$s; done
       local data=$OUT/$robot.s$seed.npz
       [[ -f $data ]] || $NICE "$B/selfmodel-collect" --robot "$robot" --steps "$max" --seed "$seed" -q --out "$data"
@@ -81,7 +84,7 @@ run_all() {
               # shellcheck disable=SC2046
               $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
                 --set model.transitions="$size" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
-                $(arm_flags "$arm") -q --force --out "$dir" > "$dir.log" 2>&1;;
+                $(arm_flags "$arm" "$size") -q --force --out "$dir" > "$dir.log" 2>&1;;
             gauss*)
               local gmodel=$OUT/$tag.gauss.smself
               [[ -f $gmodel ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$gmodel" --seed "$seed" \
@@ -89,14 +92,29 @@ run_all() {
                 --set model.elites=5 -q --force > "$OUT/$tag.gaussmodel.log"
               # shellcheck disable=SC2046
               $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --model "$gmodel" \
-                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm") \
+                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm" "$size") \
                 -q --force --out "$dir" > "$dir.log" 2>&1;;
+            chosen)
+              # configs/transfer.yaml as a user runs it. With a `model` section or the iterative
+              # mode, the run fits its own model on the first |D| transitions (model.smself in
+              # the run); otherwise it trains in the default model that the other arms share
+              # (the same fit: selfmodel-train-model with the same seed and |D|).
+              local given=()
+              if ! grep -qE '^model:|^  iterative:' configs/transfer.yaml; then
+                [[ -f $model ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$model" --seed "$seed" \
+                  --set model.transitions="$size" -q --force > "$OUT/$tag.model.log"
+                given=(--model "$model")
+              fi
+              # shellcheck disable=SC2046
+              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
+                "${given[@]}" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
+                $(arm_flags "$arm" "$size") -q --force --out "$dir" > "$dir.log" 2>&1;;
             *)
               [[ -f $model ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$model" --seed "$seed" \
                 --set model.transitions="$size" -q --force > "$OUT/$tag.model.log"
               # shellcheck disable=SC2046
               $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --model "$model" \
-                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm") \
+                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm" "$size") \
                 -q --force --out "$dir" > "$dir.log" 2>&1;;
           esac
         done
@@ -105,8 +123,48 @@ run_all() {
   done
 }
 
+# Figures 4 and 5 with the chosen configuration, for each robot in $FIG_ROBOTS at |D| = $FIG_SIZE
+# and seed $FIG_SEED (after `run` has made that robot's `chosen` walk policy): a jump policy
+# trained in the same self-model with no new real data (the walk run's model.smself; the
+# iterative rounds off), then 5 real episodes each of the walk policy, the jump policy (jump
+# task without its early end, so every trace is 100 steps) and no policy (all actions 0).
+# Writes docs/figures/transfer_<robot>_fig4_path.svg, _fig5_height.svg and the training curves.
+figures() {
+  local size=${FIG_SIZE:-100000} seed=${FIG_SEED:-0}
+  mkdir -p docs/figures
+  for robot in ${FIG_ROBOTS:-ant quadruped12}; do
+    local tag=$robot.s$seed.d$size walk=$OUT/$robot.s$seed.d$size.chosen
+    [[ -f $walk/summary.json ]] || { echo "figures: $walk/summary.json missing (run first)" >&2; exit 2; }
+    local jump_model=$walk/model.smself  # the walk run's own model, else the shared one
+    [[ -f $jump_model ]] || jump_model=$OUT/$tag.smself
+    [[ -f $OUT/$tag.jump/summary.json ]] || $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" \
+      --task jump --config configs/transfer.yaml --model "$jump_model" --data "$OUT/$robot.s$seed.npz" \
+      --set dyna.iterative.rounds=0 --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" -q --force \
+      --out "$OUT/$tag.jump" > "$OUT/$tag.jump.log" 2>&1
+    $NICE "$B/selfmodel-eval" --policy "$walk/policy.smpol" --episodes 5 --seed "$seed" -q --force \
+      --out "$OUT/$tag.fig.walk" > "$OUT/$tag.fig.walk.json"
+    $NICE "$B/selfmodel-eval" --policy "$OUT/$tag.jump/policy.smpol" --episodes 5 --seed "$seed" -q --force \
+      --set task.jump.target_height=1000 --out "$OUT/$tag.fig.jump" > "$OUT/$tag.fig.jump.json"
+    $NICE "$B/selfmodel-eval" --baseline zero --robot "$robot" --task walk --episodes 5 --seed "$seed" -q \
+      --force --out "$OUT/$tag.fig.none" > "$OUT/$tag.fig.none.json"
+    for k in walk jump none; do  # episode 0 of each: one height trace per controller
+      python3 -c 'import sys; rows = open(sys.argv[1]).read().splitlines(); print(rows[0]); print("\n".join(r for r in rows[1:] if r.split(",")[0] == "0"))' \
+        "$OUT/$tag.fig.$k/trajectories.csv" > "$OUT/$tag.fig.$k.ep0.csv"
+    done
+    "$B/selfmodel-plot-curves" --csv "$OUT/$tag.fig.jump.ep0.csv" --csv "$OUT/$tag.fig.walk.ep0.csv" \
+      --csv "$OUT/$tag.fig.none.ep0.csv" --label "jump policy" --label "walk policy" --label "no policy" \
+      -x t -y z --x-label "time (s)" --y-label "torso height z (m)" \
+      --title "$robot, configs/transfer.yaml (|D| = $size, seed $seed): torso height" \
+      --out "docs/figures/transfer_${robot}_fig5_height.svg"
+    cp "$OUT/$tag.fig.walk/path.svg" "docs/figures/transfer_${robot}_fig4_path.svg"
+    cp "$walk/dyna.svg" "docs/figures/transfer_${robot}_walk_curve.svg"
+    cp "$OUT/$tag.jump/dyna.svg" "docs/figures/transfer_${robot}_jump_curve.svg"
+  done
+}
+
 case ${1:-run} in
   run) run_all;;
+  figures) figures;;
   summary) python3 scripts/transfer_summary.py "$OUT" configs/reference_returns.yaml;;
-  *) echo "usage: $0 run|summary" >&2; exit 2;;
+  *) echo "usage: $0 run|summary|figures" >&2; exit 2;;
 esac

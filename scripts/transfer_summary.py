@@ -102,6 +102,17 @@ def main():
     head = ("| robot | \\|D\\| | arm | seeds | real return (m / 100 steps) | normalised score | "
             "− random (paired) | − model-free (paired) | imagined / real |\n|---|---|---|---|---|---|---|---|---|")
     text = head + "\n" + "\n".join(rows) + "\n"
+    # Per |D| and arm: the mean over robots of each robot's mean normalised score (the
+    # development round's decision rule, docs/dyna.md), with the robots it averages.
+    by = {}
+    for j in js:
+        if not math.isnan(j["normalised"]):
+            by.setdefault((j["size"], j["arm"]), []).append((j["robot"], j["normalised"]))
+    if by:
+        text += ("\n| \\|D\\| | arm | mean normalised score over robots | robots |\n|---|---|---|---|\n")
+        for (size, arm) in sorted(by, key=lambda k: (k[0], -sum(v for _, v in by[k]) / len(by[k]))):
+            v = by[(size, arm)]
+            text += f"| {size} | {arm} | {sum(x for _, x in v) / len(v):.3f} | {', '.join(r for r, _ in v)} |\n"
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write(text)
     with open(os.path.join(out, "summary.json"), "w") as f:
