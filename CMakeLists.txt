@@ -89,7 +89,9 @@ add_library(selfmodel ${SELFMODEL_SOURCES})
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
+# The world's build stages (src/sim/world_*.cpp) are compiled so too.
+file(GLOB SELFMODEL_WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world*.cpp)
+set_source_files_properties(${SELFMODEL_WORLD_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The CPU check runs before anything else and must itself run on any x86-64 CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

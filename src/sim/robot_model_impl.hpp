@@ -1,5 +1,5 @@
 #pragma once
-// Private: the parsed robot behind RobotModel (shared by robot_model.cpp and world.cpp).
+// Private: the parsed robot behind RobotModel (shared by robot_model.cpp, urdf_parse.cpp and the world's build stages, world*.cpp).
 #include <array>
 #include <memory>
 #include <optional>

@@ -1,0 +1,234 @@
+#pragma once
+// Private: World::Impl and the Bullet subclasses it is made of. world.cpp builds the Bullet
+// world and keeps step, reset and the readers; the robot goes in by stages, each in its own file:
+//   world_bodies.cpp     fixed-link merging, the merged bodies' inertia and damping, the btMultiBody
+//   world_collision.cpp  self-collision table, collision shapes and colliders, their filtering
+//   world_limits.cpp     joint limits and the order in which the solver sees them
+// All four are compiled without FMA contraction (CMakeLists.txt), so that moving code between
+// them changes no rounding.
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <new>
+#include <vector>
+
+#include "selfmodel/sim/world.hpp"
+#include "sim/bullet.hpp"
+#include "sim/robot_model_impl.hpp"
+
+namespace selfmodel {
+namespace world_detail {
+
+// A link collider that decides self-collision from a table computed once at build time on
+// the robot's original link tree (PyBullet's rule; see World::Impl::build_collision_filter), instead of
+// Bullet's walk up the ancestor chain of the (possibly merged) Bullet tree. Bullet asks it in
+// the broadphase filter below and again in the narrowphase (needsCollision).
+class LinkCollider : public btMultiBodyLinkCollider {
+ public:
+  LinkCollider(btMultiBody* mb, int bullet_link, int original_link, const std::vector<char>* allowed, int stride)
+      : btMultiBodyLinkCollider(mb, bullet_link), original_link_(original_link), stride_(stride), allowed_(allowed) {}
+  int original_link() const { return original_link_; }
+  bool checkCollideWithOverride(const btCollisionObject* co) const override {
+    const btMultiBodyLinkCollider* other = btMultiBodyLinkCollider::upcast(co);
+    if (!other || other->m_multiBody != m_multiBody) return true;
+    // Every collider of our multibody is a LinkCollider (World::Impl::build_colliders makes them all).
+    const int o = static_cast<const LinkCollider*>(other)->original_link_;
+    return (*allowed_)[static_cast<std::size_t>(original_link_ * stride_ + o)] != 0;
+  }
+
+ private:
+  int original_link_;
+  int stride_;
+  const std::vector<char>* allowed_;  // (links x links), owned by World::Impl
+};
+
+// A collider of an original link whose COM frame is not its Bullet body's COM frame (links
+// merged into a body, see World::Impl::build_collision_filter). Bullet places a link's m_collider at the body's
+// COM frame; these stay at their own link's COM frame, so their compound shapes, and with them
+// the contact breaking threshold Bullet derives from the shape's extent about the collider
+// origin, are exactly those of the unmerged link. RobotWorld moves them.
+struct ExtraCollider {
+  btCollisionObject* collider;
+  int body;            // Bullet body (0 = base, k + 1 = link k)
+  btTransform offset;  // body COM frame -> the link's COM frame
+};
+
+// Unites the islands of all the robot's colliders before Bullet stores the island ids
+// (calculateSimulationIslands), as Bullet itself does for the link colliders of a multibody:
+// the robot stays one island, so its contacts and limits are solved together as before.
+class IslandManager : public btSimulationIslandManager {
+ public:
+  explicit IslandManager(const std::vector<btCollisionObject*>* colliders) : colliders_(colliders) {}
+  void storeIslandActivationState(btCollisionWorld* world) override {
+    for (std::size_t i = 1; i < colliders_->size(); ++i)
+      getUnionFind().unite((*colliders_)[i]->getIslandTag(), (*colliders_)[0]->getIslandTag());
+    btSimulationIslandManager::storeIslandActivationState(world);
+  }
+
+ private:
+  const std::vector<btCollisionObject*>* colliders_;
+};
+
+// btMultiBodyDynamicsWorld plus the hooks merged bodies need: extra colliders are moved at
+// exactly the points where Bullet moves the link colliders (after integrating the positions;
+// interpolation transforms after predicting them), from the same body frames Bullet computed
+// there, and `before_substep` runs at the start of every internal step, where the velocities
+// the ABA will use are final.
+class RobotWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RobotWorld(btDispatcher* d, btBroadphaseInterface* b, btMultiBodyConstraintSolver* s, btCollisionConfiguration* c)
+      : btMultiBodyDynamicsWorld(d, b, s, c) {
+    m_islandManager->~btSimulationIslandManager();  // allocated so by btDiscreteDynamicsWorld
+    btAlignedFree(m_islandManager);
+    void* mem = btAlignedAlloc(sizeof(IslandManager), 16);
+    m_islandManager = new (mem) IslandManager(&robot_colliders);
+  }
+  std::vector<ExtraCollider> extras;
+  std::vector<btCollisionObject*> robot_colliders;
+  std::function<void()> before_substep;
+
+  // Body frames as btMultiBody::updateCollisionObjectWorldTransforms computes them.
+  void place_extras(const btAlignedObjectArray<btQuaternion>& world_to_local,
+                    const btAlignedObjectArray<btVector3>& origin, bool world_transform) {
+    for (auto& e : extras) {
+      const btQuaternion& q = world_to_local[e.body];
+      const btTransform t = btTransform(btQuaternion(-q.x(), -q.y(), -q.z(), q.w()), origin[e.body]) * e.offset;
+      if (world_transform) e.collider->setWorldTransform(t);
+      e.collider->setInterpolationWorldTransform(t);
+    }
+  }
+
+ protected:
+  void internalSingleStepSimulation(btScalar dt) override {
+    if (before_substep) before_substep();
+    btMultiBodyDynamicsWorld::internalSingleStepSimulation(dt);
+  }
+  void predictUnconstraintMotion(btScalar dt) override {
+    btMultiBodyDynamicsWorld::predictUnconstraintMotion(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, false);
+  }
+  void integrateTransforms(btScalar dt) override {
+    btMultiBodyDynamicsWorld::integrateTransforms(dt);  // fills the scratch frames
+    if (!extras.empty()) place_extras(m_scratch_world_to_local, m_scratch_local_origin, true);
+  }
+};
+
+// PyBullet's filter mode B3_FILTER_GROUPAMASKB_OR_GROUPBMASKA, plus the multibody's own
+// self-collision rule applied already in the broadphase (so excluded pairs cost nothing).
+struct OverlapFilter : public btOverlapFilterCallback {
+  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override {
+    const bool groups = (p0->m_collisionFilterGroup & p1->m_collisionFilterMask) != 0 ||
+                        (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) != 0;
+    if (!groups) return false;
+    const auto* c0 = static_cast<const btCollisionObject*>(p0->m_clientObject);
+    const auto* c1 = static_cast<const btCollisionObject*>(p1->m_clientObject);
+    return c0->checkCollideWithOverride(c1) && c1->checkCollideWithOverride(c0);
+  }
+};
+
+// Joint limit with the row semantics of Bullet's btMultiBodyJointLimitConstraint (3.24, and the
+// snapshot PyBullet's reference runs came from): each substep a row (lower or upper) is created
+// only while that limit is reached or violated (distance <= 0); ERP m_erp within the
+// split-impulse threshold, velocity-only beyond it. Measured against the reference: with it 9
+// of the 10 fidelity cases pass (docs/robots.md). An earlier version created
+// both rows every substep with a speculative velocity target -distance/dt (the 2014 bullet3
+// code); that was not PyBullet's behaviour and cost Hopper B, HalfCheetah A, Ant B and
+// Humanoid B their match. Only the row filling is ours (faster, same numbers), plus the island
+// lookup for shapeless links.
+class LimitConstraint : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+
+  // Shapeless links have no collider (see World::Impl::build_colliders), and Bullet drops a constraint
+  // whose island id is -1. A multibody's colliders always form one island, so the island of
+  // the nearest ancestor (else any link) that has a collider is this joint's island.
+  int getIslandIdA() const override { return island_of(m_bodyA, m_linkA); }
+  int getIslandIdB() const override { return island_of(m_bodyB, m_linkB); }
+  const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
+
+  int island_of(const btMultiBody* mb, int link) const;
+
+  // Rows only for the limits reached (see the class comment), filled against body A only.
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+
+ private:
+  std::vector<btScalar> upper_jacobian_;
+};
+
+}  // namespace world_detail
+
+struct World::Impl {
+  std::shared_ptr<const RobotModel> robot;
+  PhysicsOptions options;
+  const RobotModel::Impl* model = nullptr;
+
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  world_detail::OverlapFilter filter;
+  btHashedOverlappingPairCache pair_cache;
+  btDbvtBroadphase broadphase{&pair_cache};
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<world_detail::RobotWorld> world;
+
+  btStaticPlaneShape ground_plane{btVector3(0, 0, 1), 0};
+  btCompoundShape ground_compound;
+  btCollisionObject ground;
+
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCompoundShape>> compounds;
+  std::vector<std::unique_ptr<world_detail::LinkCollider>> colliders;
+  std::vector<std::unique_ptr<world_detail::LimitConstraint>> limits;
+
+  // Original links (links() order, index 0 = base) -> Bullet bodies (0 = base, k + 1 = Bullet
+  // link k). With merge_fixed_links several original links can share one Bullet body.
+  std::vector<int> body_of;
+  std::vector<btTransform> body_to_com;  // Bullet body COM frame -> the original link's COM frame
+  std::vector<char> com_is_body;         // body_to_com is the identity (no arithmetic needed)
+  std::vector<char> allowed_pairs;       // self-collision table on original links, (n+1) x (n+1)
+  btTransform base_start;                // Bullet base COM pose at reset
+
+  // Bodies with more than one massive link and the damping correction they need.
+  struct DampedMember {
+    double mass;
+    btVector3 inertia;  // principal, in the link's inertial frame
+    btMatrix3x3 rot;    // link inertial axes -> body axes
+    btVector3 offset;   // link COM in the body COM frame
+  };
+  struct DampedBody {
+    int body = 0;
+    double mass = 0;
+    btVector3 inertia{0, 0, 0};
+    std::vector<DampedMember> members;
+    btVector3 force{0, 0, 0}, torque{0, 0, 0};  // correction applied so far in this control step (world)
+  };
+  std::vector<DampedBody> damped;
+
+  // per-step caches (preallocated)
+  std::vector<btQuaternion> body_world_to_local;  // per Bullet body
+  std::vector<btVector3> body_com_world;
+  std::vector<btQuaternion> world_to_local;  // per original link
+  std::vector<btVector3> com_world;
+  std::vector<btVector3> omega_local, vel_local;  // per Bullet body
+  std::vector<char> ground_contact;               // per original link
+  std::vector<int> motor_link;  // Bullet link index of each motor
+  Eigen::VectorXd last_torque;
+  bool ok = true;
+
+  // Build stages, called in this order by build() (the order fixes Bullet's object ids).
+  void build();                                            // world.cpp: solver, ground, stages, caches
+  void build_collision_filter();                           // world_collision.cpp: allowed_pairs
+  std::vector<int> build_bodies();                         // world_bodies.cpp: returns each body's root link
+  void build_colliders(const std::vector<int>& body_root);  // world_collision.cpp
+  void build_limits();                                     // world_limits.cpp
+
+  void correct_damping();  // world_bodies.cpp
+  void refresh();
+  void check_finite();
+  void clear_contacts();
+  // World COM velocity and angular velocity of original link `link` (world frame).
+  void link_velocity(int link, btVector3& v, btVector3& w);
+};
+
+}  // namespace selfmodel
