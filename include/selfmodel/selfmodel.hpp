@@ -18,6 +18,7 @@
 #include "selfmodel/sim/robot_model.hpp"
 #include "selfmodel/sim/world.hpp"
 #include "selfmodel/env/state_layout.hpp"
+#include "selfmodel/env/state_observer.hpp"
 #include "selfmodel/env/task.hpp"
 #include "selfmodel/env/vec_env.hpp"
 #include "selfmodel/env/world_options.hpp"

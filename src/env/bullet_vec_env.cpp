@@ -4,6 +4,7 @@
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/env/state_observer.hpp"
 #include "shard_pool.hpp"
 
 namespace selfmodel {

@@ -5,6 +5,7 @@
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/env/state_observer.hpp"
 
 namespace selfmodel {
 

@@ -13,37 +13,17 @@
 #include <vector>
 
 #include "selfmodel/sim/world.hpp"
+#include "support/reference_trajectory.hpp"
 
 namespace fs = std::filesystem;
 using namespace selfmodel;
 
 namespace {
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int col(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  Csv c;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    for (std::string f; std::getline(ls, f, ',');) r.push_back(std::stod(f));
-    c.rows.push_back(r);
-  }
-  return c;
-}
+using test_support::Csv;
+using test_support::quat_from_rpy;
+using test_support::read_csv;
+using test_support::rot_angle;
 
 fs::path traj_dir() { return fs::path(SELFMODEL_TEST_DATA_DIR) / "pybullet_trajectories"; }
 
@@ -79,18 +59,6 @@ Trajectory replay(const std::string& robot, char seq) {
     record();
   }
   return r;
-}
-
-// Quaternion from PyBullet's Euler triple R = Rz(yaw) Ry(pitch) Rx(roll).
-std::array<double, 4> quat_from_rpy(double r, double p, double y) {
-  const double cr = std::cos(r / 2), sr = std::sin(r / 2), cp = std::cos(p / 2), sp = std::sin(p / 2),
-               cy = std::cos(y / 2), sy = std::sin(y / 2);
-  return {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-          cr * cp * cy + sr * sp * sy};
-}
-double rot_angle(const std::array<double, 4>& a, const std::array<double, 4>& b) {
-  double d = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-  return 2 * std::acos(std::min(1.0, d));
 }
 
 struct Dev {

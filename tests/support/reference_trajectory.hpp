@@ -1,7 +1,6 @@
 // PyBullet reference trajectory files (the columns of the reference's pybullet_trajectories
-// README): a CSV reader and the orientation comparison the fidelity tests use.
-// (tests/sim/fidelity_itest.cpp still has its own copies; switch it over once issue 15's edits of
-// that file are merged.)
+// README), read with the library's CSV reader (core/csv.hpp), and the orientation comparison the
+// fidelity tests use.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,10 +9,10 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "selfmodel/core/csv.hpp"
 
 namespace selfmodel::test_support {
 
@@ -30,19 +29,15 @@ struct Csv {
   }
 };
 
-/// Reads a header row and rows of numbers.
+/// Reads a header row and rows of numbers (selfmodel::read_csv_table; a malformed file throws).
 inline Csv read_csv(const std::filesystem::path& p) {
+  const CsvTable t = read_csv_table(p);
   Csv c;
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    for (std::string f; std::getline(ls, f, ',');) r.push_back(std::stod(f));
-    c.rows.push_back(r);
+  c.header = t.columns;
+  for (Eigen::Index r = 0; r < t.rows.rows(); ++r) {
+    std::vector<double> row(static_cast<std::size_t>(t.rows.cols()));
+    for (Eigen::Index k = 0; k < t.rows.cols(); ++k) row[static_cast<std::size_t>(k)] = t.rows(r, k);
+    c.rows.push_back(std::move(row));
   }
   return c;
 }

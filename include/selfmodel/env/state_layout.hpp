@@ -2,6 +2,7 @@
 /// @file
 /// The state vector: which named channels it holds and where. One StateLayout serves the real
 /// env, the self-model (which predicts it) and the tasks (which compute rewards from it).
+/// StateObserver (env/state_observer.hpp) fills one from a Bullet World.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -10,7 +11,6 @@
 
 #include "selfmodel/core/config.hpp"
 #include "selfmodel/sim/robot_model.hpp"
-#include "selfmodel/sim/world.hpp"
 
 namespace selfmodel {
 
@@ -90,32 +90,6 @@ class StateLayout {
   std::vector<StateChannel> channels_;
   std::vector<std::string> value_names_;
   std::string signature_;
-};
-
-/// Per-episode memory of the observer (PyBullet's initial_z and the one-step contact lag).
-struct ObserverMemory {
-  double initial_z = 0.0;
-  bool started = false;
-  Eigen::VectorXd prev_contacts;  ///< (num_feet)
-};
-
-/// Reads a World into a state vector of a given layout. Holds preallocated scratch space, so
-/// observe() does not allocate.
-class StateObserver {
- public:
-  StateObserver(const RobotModel& robot, const StateLayout& layout);
-  /// Starts an episode: records initial_z and clears the contact lag. Call right after reset.
-  void begin_episode(const World& world, ObserverMemory& memory);
-  /// Writes the current state of `world` into `out` (layout.dim()).
-  void observe(const World& world, ObserverMemory& memory, Eigen::Ref<Eigen::VectorXd> out);
-  /// PyBullet's walk_target_dist (m) to the target at (1000, 0), from the parts mean (spec §4).
-  static double walk_target_distance(const World& world);
-
- private:
-  StateLayout layout_;
-  std::vector<double> lower_, upper_;
-  std::optional<double> fixed_initial_z_;
-  Eigen::VectorXd q_, qd_, contacts_;
 };
 
 }  // namespace selfmodel

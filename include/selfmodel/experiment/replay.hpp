@@ -10,17 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "selfmodel/core/csv.hpp"
 #include "selfmodel/sim/world.hpp"
 
 namespace selfmodel {
 
-/// A table of numbers with named columns (one row per control step).
-struct Trajectory {
-  std::vector<std::string> columns;
-  Eigen::MatrixXd rows;  ///< (num_rows × columns.size())
-  /// Index of a column; throws ConfigError naming it if absent.
-  int column(const std::string& name) const;
-};
+/// A trajectory: one row per control step, named columns (core/csv.hpp).
+using Trajectory = CsvTable;
 
 /// Applies `actions` (T × num_motors, row t = action of control step t, motor order) from a reset
 /// in `mode` (kZero: all joints zero as the reference runs; kNoisy: the robot's seeded reset) and
@@ -35,11 +31,12 @@ Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::
 /// the first problem (wrong header, wrong count, non-number, non-finite, out of range).
 Eigen::MatrixXd read_action_csv(const std::filesystem::path& path, const RobotModel& robot);
 
-/// Writes a trajectory as CSV (header, then rows with 9 significant digits), atomically.
+/// Writes a trajectory as CSV (header, then rows with 9 significant digits), atomically
+/// (write_csv_table).
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory);
 
-/// Reads a numeric CSV with a header row (e.g. a reference trajectory). Throws FormatError
-/// naming the file and line of the first malformed row.
+/// Reads a numeric CSV with a header row (e.g. a reference trajectory) with read_csv_table.
+/// Throws FormatError naming the file and line of the first malformed row.
 Trajectory read_trajectory_csv(const std::filesystem::path& path);
 
 }  // namespace selfmodel
