@@ -139,4 +139,19 @@ if(SELFMODEL_FUZZ OR SELFMODEL_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 
+# API reference (Doxygen, from the public headers' doc comments): cmake --build build --target docs
+# writes build/docs/html/index.html. The same configuration backs the test api_docs_complete.
+set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs)
+configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs_check)
+configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile.check @ONLY)
+find_program(SELFMODEL_DOXYGEN doxygen)
+if(SELFMODEL_DOXYGEN)
+  add_custom_target(docs COMMAND ${SELFMODEL_DOXYGEN} ${CMAKE_BINARY_DIR}/Doxyfile
+                    COMMENT "API reference: ${CMAKE_BINARY_DIR}/docs/html/index.html" VERBATIM)
+else()
+  add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found: bash scripts/install-deps.sh"
+                    COMMAND ${CMAKE_COMMAND} -E false VERBATIM)
+endif()
+
 include(cmake/install.cmake)

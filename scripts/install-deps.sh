@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
   libopenmpi-dev openmpi-bin
   libassimp-dev libtinyxml-dev
+  doxygen
 )
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update

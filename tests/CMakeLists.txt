@@ -40,12 +40,20 @@ foreach(d ${SELFMODEL_TEST_DIRS})
   endforeach()
 endforeach()
 
+# Every public function and type has a doc comment (Doxygen over include/, cmake/check_api_docs.cmake).
+add_test(NAME api_docs_complete
+         COMMAND ${CMAKE_COMMAND} -DDOXYFILE=${CMAKE_BINARY_DIR}/Doxyfile.check -DOUT=${CMAKE_BINARY_DIR}/docs_check
+                 -P ${CMAKE_SOURCE_DIR}/cmake/check_api_docs.cmake)
+set_tests_properties(api_docs_complete PROPERTIES LABELS unit TIMEOUT 300)
+
 # The consumer test: install into a temporary prefix, then configure, build and run a tiny
-# external project that uses find_package(selfmodel CONFIG REQUIRED).
+# external project that uses find_package(selfmodel CONFIG REQUIRED), and the first program of
+# the documentation (docs/examples) the same way.
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DBINARY_DIR=${CMAKE_BINARY_DIR}
                  -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DAPPS=${SELFMODEL_BUILD_APPS}
+                 -DEXAMPLE_DIR=${CMAKE_SOURCE_DIR}/docs/examples
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 900)

@@ -17,6 +17,15 @@ run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${WORK_DIR}/prefix/lib:${WORK_DIR}/prefix/lib/x86_64-linux-gnu
     ${WORK_DIR}/build/consumer)
 
+# The documentation's first program (docs/examples), built exactly as its CMakeLists.txt says.
+if(EXAMPLE_DIR)
+  run(${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/example
+      -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/example)
+  run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${WORK_DIR}/prefix/lib:${WORK_DIR}/prefix/lib/x86_64-linux-gnu
+      SELFMODEL_DATA_DIR=${WORK_DIR}/prefix/share/selfmodel ${WORK_DIR}/example/first_program)
+endif()
+
 # Installed programs run as installed: no LD_LIBRARY_PATH, and from a moved copy of the prefix.
 if(APPS)
   function(run_app_from prefix)

@@ -32,6 +32,7 @@ class BinaryWriter {
   void bytes(const void* data, std::size_t size);
   /// Appends `n` floats (4 bytes each) / doubles (8 bytes each), no length prefix.
   void f32_array(const float* data, std::size_t n);
+  /// Appends `n` doubles (8 bytes each), no length prefix.
   void f64_array(const double* data, std::size_t n);
 
   /// The bytes written so far.
@@ -52,11 +53,17 @@ class BinaryReader {
   /// `source` names the data in error messages (a file path or "<memory>").
   BinaryReader(std::string_view data, std::string source);
 
+  /// Reads one byte; `what` names the field in the FormatError thrown on truncation (so do all readers below).
   std::uint8_t u8(const char* what);
+  /// Reads a little-endian unsigned 32-bit integer.
   std::uint32_t u32(const char* what);
+  /// Reads a little-endian unsigned 64-bit integer.
   std::uint64_t u64(const char* what);
+  /// Reads a little-endian signed 64-bit integer.
   std::int64_t i64(const char* what);
+  /// Reads an IEEE-754 binary32 value (4 bytes).
   float f32(const char* what);
+  /// Reads an IEEE-754 binary64 value (8 bytes).
   double f64(const char* what);
   /// A length-prefixed string; refuses lengths above `max_len` bytes.
   std::string str(const char* what, std::size_t max_len = 1u << 20);
@@ -64,6 +71,7 @@ class BinaryReader {
   void bytes(void* out, std::size_t size, const char* what);
   /// Reads `n` floats / doubles into `out`.
   void f32_array(float* out, std::size_t n, const char* what);
+  /// Reads `n` doubles (8 bytes each) into `out`.
   void f64_array(double* out, std::size_t n, const char* what);
   /// A view of the next `size` bytes, advancing past them.
   std::string_view view(std::size_t size, const char* what);

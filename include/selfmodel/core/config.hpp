@@ -138,6 +138,7 @@ E enum_from_string(std::string_view name) {
 
 /// Type-erased reference to one option field, handed to OptionVisitor implementations.
 struct FieldRef {
+  /// The C++ type of the referenced field.
   enum class Kind {
     kDouble, kFloat, kInt, kInt64, kUint64, kBool, kString,
     kIntList, kDoubleList, kStringList, kOptionalDouble, kEnum
@@ -267,9 +268,13 @@ class Config {
   /// An empty configuration (every option takes its default).
   Config();
   ~Config();
+  /// Deep copy.
   Config(const Config& other);
+  /// Deep copy assignment.
   Config& operator=(const Config& other);
+  /// Move (the source is left empty).
   Config(Config&&) noexcept;
+  /// Move assignment (the source is left empty).
   Config& operator=(Config&&) noexcept;
 
   /// Parses a YAML file whose root is a mapping (or empty). Throws ConfigError with
@@ -311,6 +316,7 @@ class Config {
     std::string value;
     Origin origin;
   };
+  /// Every scalar value of the tree with its dotted path and origin, in document order.
   std::vector<Entry> entries() const;
   /// The tree as YAML (values only, no comments), e.g. for debugging.
   std::string dump() const;
@@ -332,6 +338,7 @@ namespace detail {
 /// Loads fields from one section of a Config (implementation of load_options).
 class OptionLoader final : public OptionVisitor {
  public:
+  /// Loads from the node at `section_path` (dotted; empty: the root) of `config`.
   OptionLoader(const Config& config, std::string_view section_path);
   ~OptionLoader() override;
   /// Checks for unknown keys at the section root; call after visit().
@@ -351,6 +358,7 @@ class OptionLoader final : public OptionVisitor {
 /// Checks every numeric field against its range and every enum against its table.
 class OptionValidator final : public OptionVisitor {
  public:
+  /// `section_path` prefixes the field names in error messages.
   explicit OptionValidator(std::string_view section_path);
 
  protected:
@@ -366,6 +374,7 @@ class OptionValidator final : public OptionVisitor {
 /// Emits documented YAML.
 class YamlOptionWriter final : public OptionVisitor {
  public:
+  /// `section_path` is the dotted path of the section written.
   explicit YamlOptionWriter(std::string_view section_path);
   /// The YAML text produced so far (closes the prefix sections).
   std::string str() const;

@@ -11,6 +11,7 @@ namespace selfmodel {
 /// Base of every selfmodel exception.
 class Error : public std::runtime_error {
  public:
+  /// An exception whose message is `what` (what was expected, what was found, where).
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
@@ -18,24 +19,28 @@ class Error : public std::runtime_error {
 /// out-of-range value). Message names the file/line or key and the allowed range.
 class ConfigError : public Error {
  public:
+  /// Constructs with message `what` (see Error).
   using Error::Error;
 };
 
 /// A robot description (URDF or robot YAML) is invalid. Message names the file, element and rule.
 class RobotError : public Error {
  public:
+  /// Constructs with message `what` (see Error).
   using Error::Error;
 };
 
 /// A data, model or policy file is unreadable, truncated, corrupt or of the wrong kind/version.
 class FormatError : public Error {
  public:
+  /// Constructs with message `what` (see Error).
   using Error::Error;
 };
 
 /// An I/O operation failed (cannot create, write or rename a file; refusing to overwrite a run).
 class IoError : public Error {
  public:
+  /// Constructs with message `what` (see Error).
   using Error::Error;
 };
 

@@ -39,6 +39,7 @@ class ProgressPrinter {
  public:
   /// Monotonic clock in seconds (injectable for tests).
   using Clock = std::function<double()>;
+  /// How the printer draws (TTY line or plain lines) and how often.
   struct Options {
     bool tty = false;             ///< redraw one line in place (else: plain lines)
     double interval_s = 10.0;     ///< plain mode: minimum seconds between lines

@@ -16,6 +16,7 @@ struct BulletEnvOptions : WorldOptions {
   int num_envs = 1;
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("num_envs", num_envs, "environments stepped together", Range::at_least(1));
@@ -31,9 +32,13 @@ class BulletVecEnv : public VecEnv {
                std::shared_ptr<const Task> task);
   ~BulletVecEnv() override;
 
+  /// Number of parallel environments N.
   int num_envs() const override;
+  /// Length of the observation vector (layout().dim()).
   int obs_dim() const override;
+  /// Number of actions (the robot's motors), each in [-1, 1].
   int action_dim() const override;
+  /// The layout of the observation vector.
   const StateLayout& layout() const override;
   double control_dt() const override;
   void reset(std::uint64_t seed, Eigen::Ref<Eigen::MatrixXd> obs) override;

@@ -39,6 +39,7 @@ struct StateOptions {
   StateKind kind = StateKind::kSelfModel;
   bool torso_height = false;   ///< append channel "z": torso COM height (m)
   bool foot_contacts = false;  ///< append channel "feet": current foot contact flags (0/1)
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("kind", kind, "selfmodel: the paper's 2m+5 state; pybullet: PyBullet's 8+2m+f observation");
@@ -62,13 +63,18 @@ struct StateChannel {
 /// Names and offsets of the channels of a robot's state vector.
 class StateLayout {
  public:
+  /// The channels of `robot`'s state vector for `options` (base channels, then the extras).
   StateLayout(const RobotModel& robot, const StateOptions& options);
 
   /// Number of values in the state vector.
   int dim() const { return dim_; }
+  /// The channels in vector order.
   const std::vector<StateChannel>& channels() const { return channels_; }
+  /// The options the layout was built from.
   const StateOptions& options() const { return options_; }
+  /// Number of motors m of the robot.
   int num_motors() const { return num_motors_; }
+  /// Number of feet f of the robot.
   int num_feet() const { return num_feet_; }
   /// Offset of a channel, or nullopt if the layout has no such channel.
   std::optional<int> find(std::string_view channel) const;

@@ -24,6 +24,7 @@ struct ObserverMemory {
 /// observe() does not allocate.
 class StateObserver {
  public:
+  /// An observer of `robot` for `layout` (joint ranges for PyBullet's scaled joints taken from the robot).
   StateObserver(const RobotModel& robot, const StateLayout& layout);
   /// Starts an episode: records initial_z and clears the contact lag. Call right after reset.
   void begin_episode(const World& world, ObserverMemory& memory);

@@ -56,9 +56,11 @@ class Task {
   virtual TaskOutput evaluate(const TaskInput& in, TaskMemory& memory) const = 0;
   /// Control time step (s) used to turn velocities into distances.
   double dt() const { return dt_; }
+  /// The layout of the state vectors this task reads.
   const StateLayout& layout() const { return layout_; }
 
  protected:
+  /// For subclasses: the state layout and the control step `dt` (s).
   Task(const StateLayout& layout, double dt) : layout_(layout), dt_(dt) {}
   StateLayout layout_;
   double dt_;
@@ -70,6 +72,7 @@ struct WalkTaskOptions {
   bool terminate_on_fall = false;  ///< end the episode when the robot's alive rule fails
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
@@ -81,6 +84,7 @@ struct WalkTaskOptions {
 /// metres travelled along the robot's heading. Uses channel "v" (or "v_scaled" / 0.3).
 class WalkTask : public Task {
  public:
+  /// Walking forward for `robot` with states of `layout` and control step `dt` (s); throws ConfigError if the layout lacks a channel it needs.
   WalkTask(const RobotModel& robot, const StateLayout& layout, double dt,
            const WalkTaskOptions& options = {});
   std::string name() const override { return "walk"; }
@@ -99,7 +103,9 @@ class WalkTask : public Task {
 struct JumpTaskOptions {
   int episode_steps = 100;
   double target_height = 0.5;  ///< m above the start height at which the episode ends
+  /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
@@ -114,6 +120,7 @@ struct JumpTaskOptions {
 /// the predicted v_z: h += v_z × dt.
 class JumpTask : public Task {
  public:
+  /// Jumping with states of `layout` (needs channel "z") and control step `dt` (s); throws ConfigError otherwise.
   JumpTask(const StateLayout& layout, double dt, const JumpTaskOptions& options = {});
   std::string name() const override { return "jump"; }
   int max_episode_steps() const override { return options_.episode_steps; }
@@ -130,7 +137,9 @@ class JumpTask : public Task {
 /// Options of PyBullet's own locomotion reward.
 struct PybulletTaskOptions {
   int episode_steps = 1000;
+  /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("episode_steps", episode_steps, "steps per episode (time limit)", Range::at_least(1));
@@ -142,6 +151,7 @@ struct PybulletTaskOptions {
 /// kPybullet state layout and RealInfo (the real env).
 class PybulletTask : public Task {
  public:
+  /// PyBullet's walker reward for `robot` (pybullet state kind) with control step `dt` (s).
   PybulletTask(const RobotModel& robot, const StateLayout& layout, double dt,
                const PybulletTaskOptions& options = {});
   std::string name() const override { return "pybullet"; }
@@ -164,6 +174,7 @@ struct TaskOptions {
   WalkTaskOptions walk;
   JumpTaskOptions jump;
   PybulletTaskOptions pybullet;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("name", name, "task: walk, jump or pybullet");

@@ -43,9 +43,13 @@ struct VecStep {
 class VecEnv {
  public:
   virtual ~VecEnv() = default;
+  /// Number of parallel environments N (columns of every batch).
   virtual int num_envs() const = 0;
+  /// Length of the observation vector (rows of obs).
   virtual int obs_dim() const = 0;
+  /// Number of actions per environment (rows of the action batch), each in [-1, 1].
   virtual int action_dim() const = 0;
+  /// The layout of the observation vector.
   virtual const StateLayout& layout() const = 0;
   /// Control time step in seconds.
   virtual double control_dt() const = 0;

@@ -19,6 +19,7 @@ struct CollectOptions : WorldOptions {
   int episode_steps = 100;     ///< steps per episode before the robot is reset
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("steps", steps, "transitions to record", Range::at_least(1));

@@ -31,6 +31,7 @@ struct IterativeOptions {
   bool sample_actions = true;    ///< real episodes use sampled (noisy) actions, else the mean
   /// Throws ConfigError naming the bad field (dyna.iterative.*).
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("rounds", rounds, "rounds of real episodes of the current policy (0 = plain Dyna)",
@@ -65,6 +66,7 @@ struct DynaOptions {
   void validate() const;
   /// The imagined env's options after applying rollout_length.
   ModelEnvOptions training_env() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v.section("ppo", ppo, "PPO inside the self-model (total_steps = imagined-step budget)");

@@ -33,6 +33,7 @@ struct ReferenceReturns {
       humanoid;
   /// R_ref of `robot` (a shipped robot name), or nullopt if unset or not a shipped robot.
   std::optional<double> get(const std::string& robot) const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("hopper", hopper, "R_ref of hopper (null: unavailable)");
@@ -53,6 +54,7 @@ struct ReproOptions {
   double min_r2 = 0.8;     ///< the claim: R² of the benefit on DoF at least this
   double min_slope = 0.0;  ///< the claim: slope strictly above this
   std::string metric = "improvement_pct";  ///< improvement_pct, diff_m or normalised_gain
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("enforce", enforce, "fail the repro test when the claim is not met (false: report only)");
@@ -65,6 +67,7 @@ struct ReproOptions {
 /// Model-free arm: PPO on BulletVecEnv with ppo_options_for_budget(|D|, num_envs).
 struct ModelFreeOptions {
   int num_envs = 4;  ///< real environments stepped together (|D| must be a multiple)
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("num_envs", num_envs, "real envs of the model-free PPO (|D| must be a multiple)",
@@ -98,6 +101,7 @@ struct SweepConfig {
   /// Throws ConfigError naming the bad field (unknown robot/arm/task, duplicates, |D| not a
   /// multiple of model_free.num_envs, ...).
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("seed", seed, "root seed of the sweep");

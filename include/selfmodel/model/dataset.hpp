@@ -31,9 +31,13 @@ struct Dataset {
   /// (N) 1 where the episode ended early there (numerical failure); time-limit ends are 0.
   std::vector<std::uint8_t> terminated;
 
+  /// Length of a state vector (rows of states).
   int state_dim() const { return static_cast<int>(states.rows()); }
+  /// Number of actions per transition (rows of actions).
   int action_dim() const { return static_cast<int>(actions.rows()); }
+  /// Number of transitions (columns of states).
   std::int64_t num_transitions() const { return static_cast<std::int64_t>(states.cols()); }
+  /// Number of episodes (episode_begin holds one more entry, the end).
   int num_episodes() const { return static_cast<int>(episode_begin.size()) - 1; }
   /// Throws FormatError if the shapes, boundaries or values are inconsistent or non-finite.
   void validate(const std::string& where = "dataset") const;

@@ -41,6 +41,7 @@ class LinearDynamics {
 struct MetricsOptions {
   std::vector<int> horizons = {1, 5, 10, 25, 100};  ///< open-loop horizons H (steps)
   int start_stride = 5;  ///< open-loop rollouts start every start_stride steps of an episode
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("horizons", horizons, "open-loop horizons in steps", Range::at_least(1));

@@ -98,6 +98,7 @@ struct ModelEnvOptions {
   bool needs_members() const { return halt_threshold > 0.0 || uncertainty_penalty > 0.0; }
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("num_envs", num_envs, "imagined environments stepped together", Range::at_least(1));
@@ -164,8 +165,11 @@ struct GuardStats {
   std::int64_t measured = 0;         ///< steps on which d was measured
   /// The difference of two snapshots (this − earlier): the counters of an interval.
   GuardStats since(const GuardStats& earlier) const;
+  /// Fraction of steps that entered HALT (0 when no step was counted).
   double halt_rate() const { return steps > 0 ? static_cast<double>(halts) / steps : 0.0; }
+  /// Mean uncertainty penalty per step (reward units).
   double mean_penalty() const { return steps > 0 ? penalty_sum / steps : 0.0; }
+  /// Mean ensemble disagreement over the steps where it was measured (normalised Δs).
   double mean_disagreement() const { return measured > 0 ? disagreement_sum / measured : 0.0; }
 };
 
@@ -193,9 +197,13 @@ class ModelVecEnv : public VecEnv {
   ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr<const Task> task,
               const Dataset& data, const ModelEnvOptions& options, std::int64_t transitions = 0);
 
+  /// Number of imagined environments N.
   int num_envs() const override { return options_.num_envs; }
+  /// Length of the state vector the self-model predicts.
   int obs_dim() const override { return model_->state_dim(); }
+  /// Number of actions per environment, each in [-1, 1].
   int action_dim() const override { return model_->action_dim(); }
+  /// The layout of the state vector (the task's).
   const StateLayout& layout() const override { return task_->layout(); }
   /// The model's control time step (s), equal to the task's.
   double control_dt() const override { return model_->control_dt(); }
@@ -213,6 +221,7 @@ class ModelVecEnv : public VecEnv {
 
   /// The lower and upper clip bounds (S); ±infinity when clip_states is off.
   const Eigen::VectorXd& clip_low() const { return lo_; }
+  /// Upper bound per state value of the imagined states (see clip_low).
   const Eigen::VectorXd& clip_high() const { return hi_; }
   /// Steps after which an imagined episode is truncated: min(rollout_length,
   /// task.max_episode_steps()), or the task's length when rollout_length is 0.

@@ -80,6 +80,7 @@ struct SelfModelOptions {
   /// Throws ConfigError naming the first bad field (ranges, an unknown activation,
   /// elites > ensemble).
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("transitions", transitions, "|D|: use the first N transitions of the data (0 = all)",
@@ -203,6 +204,7 @@ class SelfModel {
   /// Gaussian member k's learned upper / lower log-variance bounds (S values, normalised Δs
   /// units). ConfigError for a deterministic model or a bad k.
   const Eigen::VectorXf& max_logvar(int k) const;
+  /// Lower soft bound of member k's log-variance head (normalised Δs; gaussian members).
   const Eigen::VectorXf& min_logvar(int k) const;
   /// Normaliser of the input [s; a] (S+A channels).
   const RunningMeanStd& input_normalizer() const { return input_norm_; }
@@ -212,12 +214,15 @@ class SelfModel {
   const std::string& layout_signature() const { return layout_signature_; }
   /// Robot name, state value names and action names of the training data.
   const std::string& robot() const { return robot_; }
+  /// One name per state value (StateLayout::value_names of the data).
   const std::vector<std::string>& state_names() const { return state_names_; }
+  /// One name per action (the robot's motors).
   const std::vector<std::string>& action_names() const { return action_names_; }
   /// Seconds per transition of the training data.
   double control_dt() const { return control_dt_; }
   /// Free-form JSON saved with the model: options, seed, fit summary, provenance.
   const nlohmann::json& info() const { return info_; }
+  /// Free-form metadata saved with the model (mutable).
   nlohmann::json& info() { return info_; }
 
   /// Sizes `ws` for batches of up to `max_batch` columns (the only allocating call on the

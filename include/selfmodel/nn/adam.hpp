@@ -28,6 +28,7 @@ struct AdamOptions {
 template <typename Scalar>
 class Adam {
  public:
+  /// A parameter-sized vector of Scalar.
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 
   /// An optimiser for `num_params` parameters (options validated, ConfigError if bad).
@@ -51,6 +52,7 @@ class Adam {
   Eigen::Index num_params() const { return m_.size(); }
   /// First and second moment estimates (for checkpoints).
   const Vector& m() const { return m_; }
+  /// Second-moment estimate (same size as the parameters).
   const Vector& v() const { return v_; }
   /// Restores a checkpointed state; std::invalid_argument on size mismatch or t < 0.
   void set_state(const Eigen::Ref<const Vector>& m, const Eigen::Ref<const Vector>& v,

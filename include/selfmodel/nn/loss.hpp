@@ -7,6 +7,7 @@
 
 namespace selfmodel {
 
+///@{
 /// Mean squared error L = 1/(m·n) Σ_ij (Y_ij − T_ij)² over an m × n prediction Y and target T.
 /// Writes dL/dY = 2 (Y − T) / (m·n) into dY (m × n; may alias Y). Returns L (accumulated in
 /// double). std::invalid_argument on a shape mismatch.
@@ -14,18 +15,24 @@ double mse_loss(const Eigen::Ref<const Eigen::MatrixXf>& Y, const Eigen::Ref<con
                 Eigen::Ref<Eigen::MatrixXf> dY);
 double mse_loss(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Ref<const Eigen::MatrixXd>& T,
                 Eigen::Ref<Eigen::MatrixXd> dY);
+///@}
 
+///@{
 /// Per-sample weighted MSE L = 1/(m·n) Σ_j w_j Σ_i (Y_ij − T_ij)² (w: n, e.g. 0/1 masks or
 /// importance weights; w ≡ 1 gives mse_loss). Writes dL/dY = 2 w_j (Y − T)_·j / (m·n).
 double mse_loss(const Eigen::Ref<const Eigen::MatrixXf>& Y, const Eigen::Ref<const Eigen::MatrixXf>& T,
                 const Eigen::Ref<const Eigen::VectorXf>& w, Eigen::Ref<Eigen::MatrixXf> dY);
 double mse_loss(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Ref<const Eigen::MatrixXd>& T,
                 const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::MatrixXd> dY);
+///@}
 
+///@{
 /// The MSE value only (no gradient), 1/(m·n) Σ (Y − T)².
 double mse_value(const Eigen::Ref<const Eigen::MatrixXf>& Y, const Eigen::Ref<const Eigen::MatrixXf>& T);
 double mse_value(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Ref<const Eigen::MatrixXd>& T);
+///@}
 
+///@{
 /// Soft-bounded log-variance of a Gaussian output head (PETS / mbrl-lib): with learned
 /// per-channel bounds hi (max_logvar) and lo (min_logvar),
 ///   v  = hi − softplus(hi − raw),   logvar = lo + softplus(v − lo),
@@ -37,10 +44,12 @@ void soft_bounded_logvar(const Eigen::Ref<const Eigen::MatrixXf>& raw,
 void soft_bounded_logvar(const Eigen::Ref<const Eigen::MatrixXd>& raw,
                          const Eigen::Ref<const Eigen::VectorXd>& hi,
                          const Eigen::Ref<const Eigen::VectorXd>& lo, Eigen::Ref<Eigen::MatrixXd> logvar);
+///@}
 
 /// Half of log(2π): the constant of a Gaussian NLL per value.
 constexpr double kHalfLog2Pi = 0.91893853320467274178;
 
+///@{
 /// Mean Gaussian negative log-likelihood of targets T under N(M, exp(logvar)), logvar the
 /// soft-bounded log-variance of `raw` (soft_bounded_logvar), plus a penalty on the bounds:
 ///   L = 1/(m·n) Σ_ij ½ [(T_ij − M_ij)² e^{−logvar_ij} + logvar_ij + log 2π]
@@ -62,7 +71,9 @@ double gaussian_nll_loss(const Eigen::Ref<const Eigen::MatrixXd>& M,
                          const Eigen::Ref<const Eigen::VectorXd>& lo, double bound_penalty,
                          Eigen::Ref<Eigen::MatrixXd> dM, Eigen::Ref<Eigen::MatrixXd> draw,
                          Eigen::Ref<Eigen::VectorXd> dhi, Eigen::Ref<Eigen::VectorXd> dlo);
+///@}
 
+///@{
 /// The mean NLL only (no gradient, no bound penalty): 1/(m·n) Σ ½[(T − M)² e^{−logvar} +
 /// logvar + log 2π], logvar = soft_bounded_logvar(raw, hi, lo). In nats per value.
 double gaussian_nll_value(const Eigen::Ref<const Eigen::MatrixXf>& M,
@@ -75,5 +86,6 @@ double gaussian_nll_value(const Eigen::Ref<const Eigen::MatrixXd>& M,
                           const Eigen::Ref<const Eigen::MatrixXd>& T,
                           const Eigen::Ref<const Eigen::VectorXd>& hi,
                           const Eigen::Ref<const Eigen::VectorXd>& lo);
+///@}
 
 }  // namespace selfmodel

@@ -42,6 +42,7 @@ struct MlpSpec {
   Activation output = Activation::kIdentity;
 
   MlpSpec() = default;
+  /// Layer widths `sizes_` (input first, output last) and the hidden and output activations.
   MlpSpec(std::vector<int> sizes_, Activation hidden_ = Activation::kTanh,
           Activation output_ = Activation::kIdentity)
       : sizes(std::move(sizes_)), hidden(hidden_), output(output_) {}
@@ -68,9 +69,11 @@ struct MlpSpec {
   /// Human-readable form, e.g. "50-256-256-40 relu/identity".
   std::string to_string() const;
 
+  /// Same sizes and activations.
   friend bool operator==(const MlpSpec& a, const MlpSpec& b) {
     return a.sizes == b.sizes && a.hidden == b.hidden && a.output == b.output;
   }
+  /// Not operator==.
   friend bool operator!=(const MlpSpec& a, const MlpSpec& b) { return !(a == b); }
 };
 
@@ -100,6 +103,7 @@ class MlpWorkspace {
 
  private:
   friend class Mlp<Scalar>;
+  /// Column vector of Scalar.
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
   std::vector<int> sizes_;
   Eigen::Index max_batch_ = 0;
@@ -126,15 +130,22 @@ enum class MlpInit : std::uint8_t {
 template <typename Scalar>
 class Mlp {
  public:
+  /// Column-major matrix of Scalar (one sample per column).
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  /// Column vector of Scalar.
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  /// A weight matrix viewed inside the flat parameter vector.
   using MatrixMap = Eigen::Map<Matrix>;
+  /// Read-only MatrixMap.
   using ConstMatrixMap = Eigen::Map<const Matrix>;
+  /// A bias or the whole parameter vector viewed in place.
   using VectorMap = Eigen::Map<Vector>;
+  /// Read-only VectorMap.
   using ConstVectorMap = Eigen::Map<const Vector>;
   /// Column-major matrix argument with unit inner stride (a Matrix, a Map, or a block of
   /// whole columns such as X.middleCols(i, n)) — passed without a copy.
   using ConstMatrixRef = Eigen::Ref<const Matrix>;
+  /// Writable reference to a batch (an output argument).
   using MatrixRef = Eigen::Ref<Matrix>;
 
   /// An empty network (num_params() == 0); assign or load one before use.
@@ -151,14 +162,17 @@ class Mlp {
 
   /// Flat parameters [W_0, b_0, W_1, b_1, ...]; writable (the size is fixed).
   VectorMap params() { return VectorMap(params_.data(), params_.size()); }
+  /// All parameters, read-only (see the non-const overload).
   ConstVectorMap params() const { return ConstVectorMap(params_.data(), params_.size()); }
   /// Copies a flat vector of num_params() values in (ConfigError on a size mismatch).
   void set_params(const Eigen::Ref<const Vector>& p);
   /// View of W_l (out × in) inside params().
   MatrixMap weight(int layer);
+  /// Weight matrix of `layer`, read-only (see the non-const overload).
   ConstMatrixMap weight(int layer) const;
   /// View of b_l (out) inside params().
   VectorMap bias(int layer);
+  /// Bias of `layer`, read-only (see the non-const overload).
   ConstVectorMap bias(int layer) const;
 
   /// PyTorch nn.Linear default: W_l and b_l ~ U(±1/√in_l), drawn layer by layer (W then b,

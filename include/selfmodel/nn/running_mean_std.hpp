@@ -28,11 +28,13 @@ class RunningMeanStd {
   /// Adds a batch X (dim × n, one sample per column); a no-op when frozen or n = 0.
   /// std::invalid_argument on a row mismatch. Does not allocate.
   void update(const Eigen::Ref<const Eigen::MatrixXd>& X);
+  /// As update() for a float batch (dim × n).
   void update(const Eigen::Ref<const Eigen::MatrixXf>& X);
 
   /// Stops (true) or resumes (false) updating, e.g. after the self-model's training data is
   /// fixed or for evaluation.
   void set_frozen(bool frozen) { frozen_ = frozen; }
+  /// True if update() is ignored (statistics fixed).
   bool frozen() const { return frozen_; }
 
   /// Running mean (dim).
@@ -43,7 +45,9 @@ class RunningMeanStd {
   Eigen::VectorXd stddev() const { return (var_.array() + eps_).sqrt().matrix(); }
   /// Number of samples seen (double, as the Chan update needs).
   double count() const { return count_; }
+  /// Variance floor added before the square root.
   double eps() const { return eps_; }
+  /// Normalised values are clipped to ±clip (0 = no clip).
   double clip() const { return clip_; }
   /// Sets the statistics directly (e.g. from a dataset's precomputed moments).
   void set_stats(const Eigen::Ref<const Eigen::VectorXd>& mean,
@@ -51,16 +55,19 @@ class RunningMeanStd {
 
   /// Y = normalize(X) (dim × n each; Y may alias X). Float or double. No allocation.
   void normalize(const Eigen::Ref<const Eigen::MatrixXf>& X, Eigen::Ref<Eigen::MatrixXf> Y) const;
+  /// As normalize() for double batches (dim × n).
   void normalize(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const;
   /// X = Y · √(var + eps) + mean, the inverse of normalize() where nothing was clipped (e.g. to
   /// map a network's normalised prediction back to physical units).
   void denormalize(const Eigen::Ref<const Eigen::MatrixXf>& Y, Eigen::Ref<Eigen::MatrixXf> X) const;
+  /// As denormalize() for double batches (dim × n).
   void denormalize(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const;
   /// Backward of normalize() w.r.t. its input (the Jacobian is diagonal): dX = dY / √(var+eps)
   /// where |normalised x| < clip (or clip disabled), 0 where it was clipped. X is the raw input
   /// given to normalize(). dX may alias dY.
   void backward(const Eigen::Ref<const Eigen::MatrixXf>& X, const Eigen::Ref<const Eigen::MatrixXf>& dY,
                 Eigen::Ref<Eigen::MatrixXf> dX) const;
+  /// As backward() for double batches (dim × n).
   void backward(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::Ref<const Eigen::MatrixXd>& dY,
                 Eigen::Ref<Eigen::MatrixXd> dX) const;
 

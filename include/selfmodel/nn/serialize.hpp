@@ -52,6 +52,7 @@ Mlp<Scalar> load_mlp(const std::filesystem::path& path,
 /// Low level, no envelope/CRC (for formats that checksum their own payload): appends the spec
 /// and the parameters / reads them back (FormatError via `r`).
 void write_mlp_spec(BinaryWriter& w, const MlpSpec& spec);
+/// Reads what write_mlp_spec wrote; FormatError on bad sizes or activation codes.
 MlpSpec read_mlp_spec(BinaryReader& r);
 
 }  // namespace selfmodel

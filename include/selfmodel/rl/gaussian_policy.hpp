@@ -36,6 +36,7 @@ struct PolicyNetOptions {
   double obs_eps = 1e-8;               ///< variance floor of the observation normaliser
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("hidden", hidden, "hidden layer widths of actor and critic", Range::at_least(1));
@@ -62,7 +63,9 @@ class GaussianPolicy {
   /// then the critic's initial weights from `rng`. ConfigError on bad options or dims < 1.
   GaussianPolicy(int obs_dim, int action_dim, const PolicyNetOptions& options, Rng& rng);
 
+  /// Length of the observation vector.
   int obs_dim() const { return static_cast<int>(normalizer_.dim()); }
+  /// Number of actions.
   int action_dim() const { return static_cast<int>(log_std_.size()); }
 
   /// Actions for raw observations obs (obs_dim × N): the mean μ (deterministic) or μ + σ·ε with
@@ -91,17 +94,23 @@ class GaussianPolicy {
 
   /// The action-mean network (obs_dim → action_dim) and the value network (obs_dim → 1).
   Mlp<double>& actor() { return actor_; }
+  /// The mean network, read-only.
   const Mlp<double>& actor() const { return actor_; }
+  /// The value network (normalised observation → V).
   Mlp<double>& critic() { return critic_; }
+  /// The value network, read-only.
   const Mlp<double>& critic() const { return critic_; }
   /// log σ (action_dim), writable.
   Eigen::VectorXd& log_std() { return log_std_; }
+  /// State-independent log standard deviation per action, read-only.
   const Eigen::VectorXd& log_std() const { return log_std_; }
   /// The observation normaliser (updated by PPO during training; frozen after loading).
   RunningMeanStd& normalizer() { return normalizer_; }
+  /// The observation normaliser, read-only.
   const RunningMeanStd& normalizer() const { return normalizer_; }
   /// Free-form provenance stored in the file (robot, task, layout signature, training steps).
   nlohmann::json& metadata() { return metadata_; }
+  /// Free-form metadata saved with the policy, read-only.
   const nlohmann::json& metadata() const { return metadata_; }
 
   /// The whole policy as a versioned byte string (see save_policy for the layout).

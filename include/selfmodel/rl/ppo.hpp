@@ -76,6 +76,7 @@ struct PpoOptions {
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("total_steps", total_steps, "environment steps in total (all envs); a multiple of num_envs",
@@ -133,6 +134,7 @@ struct PpoBatchT {
     values.resize(batch);
   }
 };
+/// PpoBatchT in double precision.
 using PpoBatch = PpoBatchT<double>;
 
 /// Loss terms of one minibatch (means over its samples).
@@ -159,6 +161,7 @@ struct PpoGradientsT {
     log_std.setZero(policy.action_dim());
   }
 };
+/// PpoGradientsT in double precision.
 using PpoGradients = PpoGradientsT<double>;
 
 /// Scratch of ppo_loss (network workspaces and per-sample buffers), sized for one batch size.
@@ -170,6 +173,7 @@ struct PpoLossWorkspaceT {
   Eigen::VectorXd adv;                                       // B
   Eigen::VectorXd inv_std, d_log_std;                        // action_dim
 };
+/// PpoLossWorkspaceT in double precision.
 using PpoLossWorkspace = PpoLossWorkspaceT<double>;
 
 /// The PPO loss of `batch` under `policy`'s actor, log σ and critic, with options' clip_coef,
@@ -189,10 +193,12 @@ template <typename S>
 PpoLossTerms ppo_loss(const Mlp<S>& actor, const Mlp<S>& critic, const Eigen::VectorXd& log_std,
                       const PpoBatchT<S>& batch, const PpoOptions& options,
                       PpoLossWorkspaceT<S>& ws, PpoGradientsT<S>* grads);
+/// ppo_loss in single precision (instantiated in ppo.cpp).
 extern template PpoLossTerms ppo_loss<float>(const Mlp<float>&, const Mlp<float>&,
                                              const Eigen::VectorXd&, const PpoBatchT<float>&,
                                              const PpoOptions&, PpoLossWorkspaceT<float>&,
                                              PpoGradientsT<float>*);
+/// ppo_loss in double precision (instantiated in ppo.cpp).
 extern template PpoLossTerms ppo_loss<double>(const Mlp<double>&, const Mlp<double>&,
                                               const Eigen::VectorXd&, const PpoBatchT<double>&,
                                               const PpoOptions&, PpoLossWorkspaceT<double>&,
@@ -204,6 +210,7 @@ struct RolloutBuffer;
 /// is per-parameter), with options' lr and adam_eps. The float update keeps its actor/critic
 /// moments in actor_f/critic_f (float, as its weights); log σ always uses log_std (double).
 struct PpoOptimizer {
+  /// Adam states sized for `policy`'s parameters, with `options`' learning rate.
   PpoOptimizer(const GaussianPolicy& policy, const PpoOptions& options);
   /// Sets the learning rate of all of them.
   void set_lr(double lr);
@@ -215,6 +222,7 @@ struct PpoOptimizer {
 /// float copies of the nets the float update trains), allocated on first use.
 struct PpoUpdateScratch {
   template <typename S>
+  /// Scratch of one network part (actor or critic) in precision S.
   struct Part {
     PpoBatchT<S> batch;     // the whole rollout in this epoch's shuffled order
     PpoBatchT<S> unsorted;  // the rollout in sample order k = t·N + i, obs already in S

@@ -55,7 +55,9 @@ struct RolloutBuffer {
   void finish(double gamma, double lambda);
   /// Advantage / return / old value of flat sample index k = t·N + i.
   double advantage(Eigen::Index k) const { return advantages(k / num_envs, k % num_envs); }
+  /// Return target of flat sample k (see advantage()).
   double return_(Eigen::Index k) const { return returns(k / num_envs, k % num_envs); }
+  /// Value estimate of flat sample k (see advantage()).
   double value(Eigen::Index k) const { return values(k / num_envs, k % num_envs); }
 };
 

@@ -80,29 +80,42 @@ struct PybulletRewardParams {
 /// Immutable, validated robot description.
 class RobotModel {
  public:
+  /// The robot's name (robot YAML, else the URDF's <robot name>).
   const std::string& name() const;
+  /// The URDF file it was loaded from.
   const std::filesystem::path& urdf_path() const;
   const std::filesystem::path& yaml_path() const;  ///< empty if built from a URDF alone
+  /// True if the base is fixed to the world.
   bool fixed_base() const;
   const std::vector<LinkInfo>& links() const;    ///< links()[0] is the base
   const std::vector<JointInfo>& joints() const;  ///< every non-base link's joint, link order
   const std::vector<MotorInfo>& motors() const;  ///< action order
+  /// Number of motors m (the action dimension).
   int num_motors() const;
+  /// The motors' joint names, in action order.
   std::vector<std::string> motor_names() const;
+  /// Names of the foot links, in the order of the contact channels.
   const std::vector<std::string>& foot_links() const;
+  /// Number of feet f.
   int num_feet() const;
+  /// Name of the torso link (its COM gives position, velocity and orientation).
   const std::string& torso_link() const;
+  /// Index of the torso link in links().
   int torso_link_index() const;
   std::array<double, 3> base_position() const;   ///< initial base position (m)
   std::array<double, 4> base_orientation() const;  ///< initial base quaternion (x, y, z, w)
   double reset_noise() const;                    ///< joint-angle noise half-width (rad)
+  /// When an episode of this robot ends early (fall detection).
   const AliveRule& alive_rule() const;
+  /// Parameters of PyBullet's walker reward for this robot.
   const PybulletRewardParams& pybullet_reward() const;
   /// Total mass of all links (kg).
   double total_mass() const;
 
   struct Impl;
+  /// Internal: built by load_robot.
   explicit RobotModel(std::shared_ptr<const Impl> impl);
+  /// Internal: the parsed robot (sim/ only).
   const Impl& impl() const { return *impl_; }
 
  private:

@@ -32,6 +32,7 @@ struct PhysicsOptions {
   bool merge_fixed_links = true;
   /// Throws ConfigError naming the first field out of range.
   void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("control_dt", control_dt, "seconds per control step", Range::positive());
@@ -61,14 +62,19 @@ inline const EnumNames<ResetMode>& enum_names(ResetMode) {
 /// A robot in its own Bullet world.
 class World {
  public:
+  /// A Bullet world holding `robot` on a ground plane, reset to ResetMode::kZero. Throws std::invalid_argument for a null robot, ConfigError for bad options.
   explicit World(std::shared_ptr<const RobotModel> robot, const PhysicsOptions& options = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+  /// Move (the source is left empty).
   World(World&&) noexcept;
+  /// Move assignment.
   World& operator=(World&&) noexcept;
 
+  /// The robot it simulates.
   const RobotModel& robot() const;
+  /// The physics settings it was built with.
   const PhysicsOptions& options() const;
 
   /// Resets the robot (no physics step is taken). `rng` is used only in kNoisy mode.
@@ -95,6 +101,7 @@ class World {
   std::array<double, 3> torso_rpy() const;
   /// Torso COM linear velocity (m/s) and angular velocity (rad/s), world frame.
   std::array<double, 3> torso_linear_velocity() const;
+  /// Torso angular velocity (world frame, rad/s).
   std::array<double, 3> torso_angular_velocity() const;
   /// Foot contact flags (num_feet), 1 if the foot link has a manifold point with the ground
   /// after the last step (PyBullet's getContactPoints semantics), else 0.

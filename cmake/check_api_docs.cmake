@@ -1,0 +1,33 @@
+# The API reference check (ctest api_docs_complete, label unit): runs Doxygen over the public
+# headers (docs/Doxyfile.in as configured into DOXYFILE) and fails if any public function or type
+# has no doc comment, listing each with file and line. Data members are counted, not failed.
+# Usage: cmake -DDOXYFILE=<configured Doxyfile> -DOUT=<its OUTPUT_DIRECTORY> [-DDOXYGEN=<exe>] -P check_api_docs.cmake
+if(NOT DOXYGEN)
+  find_program(DOXYGEN doxygen)
+endif()
+if(NOT DOXYGEN)
+  message(FATAL_ERROR "api docs check: doxygen not found; install it (scripts/install-deps.sh installs Debian's doxygen)")
+endif()
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${DOXYGEN} ${DOXYFILE} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "api docs check: doxygen failed (${rc}): ${err}")
+endif()
+file(STRINGS ${OUT}/warnings.txt lines)
+set(missing "")
+set(fields 0)
+foreach(line IN LISTS lines)
+  if(line MATCHES "is not documented")
+    if(line MATCHES "\\(variable\\)")
+      math(EXPR fields "${fields} + 1")
+    else()
+      string(APPEND missing "  ${line}\n")
+    endif()
+  endif()
+endforeach()
+if(NOT missing STREQUAL "")
+  message(FATAL_ERROR "api docs check: public functions and types without a doc comment "
+                      "(write a /// comment above each, with shapes and units):\n${missing}")
+endif()
+message(STATUS "api docs check: every public function and type is documented (${fields} data members without a comment)")
