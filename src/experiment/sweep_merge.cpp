@@ -1,0 +1,391 @@
+// The sweep's merge: the finished cells' rows, per-robot benefit with bootstrap CIs, the
+// regression on DoF, and the report (results.csv, summary.json, report.md, SVG plots).
+#include "selfmodel/experiment/sweep.hpp"
+#include "experiment/sweep_internal.hpp"
+
+#include <time.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/io.hpp"
+#include "selfmodel/core/log.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/core/stats.hpp"
+#include "selfmodel/core/svg_plot.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/policy_eval.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/rl/evaluate.hpp"
+#include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace selfmodel {
+
+namespace fs = std::filesystem;
+
+using namespace sweep_detail;
+
+// ---------------------------------------------------------------------------------------------
+// Merge
+
+BenefitFigures benefit_figures(const std::vector<double>& sm, const std::vector<double>& mf,
+                               const std::vector<double>& rand, std::optional<double> r_ref) {
+  auto finite_mean = [](const std::vector<double>& xs) {
+    std::vector<double> f;
+    for (double x : xs)
+      if (std::isfinite(x)) f.push_back(x);
+    return f.empty() ? NAN : mean(f);
+  };
+  BenefitFigures b;
+  b.r_sm = finite_mean(sm);
+  b.r_mf = finite_mean(mf);
+  b.r_rand = finite_mean(rand);
+  b.diff_m = b.r_sm - b.r_mf;
+  b.improvement_pct = 100.0 * b.diff_m / std::abs(b.r_mf);
+  b.normalised_gain = r_ref ? b.diff_m / (*r_ref - b.r_rand) : NAN;
+  if (!std::isfinite(b.improvement_pct)) b.improvement_pct = NAN;
+  if (!std::isfinite(b.normalised_gain)) b.normalised_gain = NAN;
+  return b;
+}
+
+namespace {
+
+double metric_of(const BenefitFigures& b, const std::string& m) {
+  if (m == "improvement_pct") return b.improvement_pct;
+  if (m == "diff_m") return b.diff_m;
+  return b.normalised_gain;
+}
+
+struct RobotRows {
+  std::string robot;
+  int dof = 0;
+  std::map<std::string, std::vector<double>> per_seed;  // arm → seed → mean return (NaN: missing)
+};
+
+std::vector<double> pick(const std::vector<double>& xs, const std::vector<std::size_t>& idx) {
+  std::vector<double> out;
+  out.reserve(idx.size());
+  for (std::size_t i : idx) out.push_back(xs[i]);
+  return out;
+}
+
+BenefitFigures figures_for(const RobotRows& r, const SweepConfig& c, const std::vector<std::size_t>& idx) {
+  auto arm = [&](const char* a) {
+    auto it = r.per_seed.find(a);
+    return it == r.per_seed.end() ? std::vector<double>(idx.size(), NAN) : pick(it->second, idx);
+  };
+  return benefit_figures(arm("self_model"), arm("model_free"), arm("random"), c.reference.get(r.robot));
+}
+
+LinearFit fit_metric(const std::vector<RobotRows>& robots, const SweepConfig& c,
+                     const std::vector<std::size_t>& idx, const std::string& metric) {
+  std::vector<double> x, y;
+  for (const auto& r : robots) {
+    const double v = metric_of(figures_for(r, c, idx), metric);
+    if (std::isfinite(v)) {
+      x.push_back(r.dof);
+      y.push_back(v);
+    }
+  }
+  if (x.size() < 2) {
+    LinearFit f;
+    f.intercept = f.slope = f.r_squared = f.p_value = NAN;
+    f.n = x.size();
+    return f;
+  }
+  return linear_fit(x, y);
+}
+
+nlohmann::json ci_json(const ConfidenceInterval& ci) { return {num_or_null(ci.lo), num_or_null(ci.hi)}; }
+
+void error_bars(SvgSeries& s, double x, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return;
+  s.x.insert(s.x.end(), {x, x, NAN});
+  s.y.insert(s.y.end(), {lo, hi, NAN});
+}
+
+}  // namespace
+
+nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
+  config.validate();
+  const std::vector<SweepCell> cells = enumerate_cells(config);
+  std::ostringstream csv;
+  csv << "key,robot,dof,task,data_size,seed,arm,mean_return,ci95_lo,ci95_hi,stddev,episodes,real_training_steps,config_hash\n";
+  nlohmann::json missing = nlohmann::json::array();
+  // (task, |D|) → robot → rows
+  std::map<std::pair<std::string, int>, std::vector<RobotRows>> groups;
+  const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
+  for (const auto& t : config.tasks)
+    for (int d : config.data_sizes)
+      for (const auto& robot : config.robots) {
+        RobotRows rr;
+        rr.robot = robot;
+        for (const auto& a : config.arms) rr.per_seed[a] = std::vector<double>(n_seeds, NAN);
+        groups[{t, d}].push_back(rr);
+      }
+  std::ostringstream timing;
+  timing << "key,wall_s,cpu_s\n";
+  for (const auto& c : cells) {
+    if (cell_state(config, c, out_dir) != CellState::kFinished) {
+      missing.push_back(c.key());
+      continue;
+    }
+    const nlohmann::json r = read_json(cell_dir(out_dir, c) / "result.json");
+    const nlohmann::json& e = r.at("real_eval");
+    const double m = r.at("mean_return").is_number() ? r.at("mean_return").get<double>() : NAN;
+    auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+    char line[1024];
+    std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
+                  c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, c.arm.c_str(), m,
+                  num(e.at("ci95")[0]), num(e.at("ci95")[1]), num(e.at("stddev")), e.at("episodes").get<int>(),
+                  static_cast<long long>(r.value("real_training_steps", std::int64_t{0})),
+                  r.at("config_hash").get<std::string>().c_str());
+    csv << line;
+    if (r.contains("timing"))
+      timing << c.key() << "," << num(r["timing"]["wall_s"]) << "," << num(r["timing"]["cpu_s"]) << "\n";
+    for (auto& rr : groups[{c.task, c.data_size}])
+      if (rr.robot == c.robot) {
+        rr.dof = c.dof;
+        rr.per_seed[c.arm][static_cast<std::size_t>(c.seed)] = m;
+      }
+  }
+  for (auto& [k, rows] : groups)
+    for (auto& rr : rows)
+      if (rr.dof == 0) rr.dof = load_robot(rr.robot)->num_motors();
+
+  std::vector<std::size_t> identity(n_seeds);
+  for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
+  const Rng boot_root = Rng(config.seed).derive("bootstrap");
+
+  nlohmann::json summary;
+  summary["paper_r2"] = kPaperR2;
+  summary["seeds"] = config.seeds;
+  summary["cells"] = cells.size();
+  summary["finished"] = cells.size() - missing.size();
+  summary["missing"] = missing;
+  summary["groups"] = nlohmann::json::array();
+  std::ostringstream md;
+  md << "# DoF-versus-benefit sweep\n\n"
+     << "Seeds 0.." << config.seeds - 1 << ", " << config.eval_episodes
+     << " deterministic real evaluation episodes per policy, " << config.episode_steps
+     << "-step episodes. Benefit = improvement % = 100 (R_sm − R_mf) / |R_mf| with R the mean real "
+        "return over seeds (the paper's \"performance as a percentage of the baseline\"). "
+     << (cells.size() - missing.size()) << " of " << cells.size() << " cells finished.\n\n";
+
+  for (auto& group : groups) {
+    // Not a structured binding: lambdas below capture `rows` (C++17 forbids capturing a binding;
+    // clang rejects it, which the fuzzing build needs).
+    const auto& gk = group.first;
+    auto& rows = group.second;
+    const std::string& task = gk.first;
+    const int d = gk.second;
+    std::sort(rows.begin(), rows.end(), [](const RobotRows& a, const RobotRows& b) {
+      return a.dof != b.dof ? a.dof < b.dof : a.robot < b.robot;
+    });
+    nlohmann::json g;
+    g["task"] = task;
+    g["data_size"] = d;
+    g["robots"] = nlohmann::json::array();
+    md << "## " << task << ", |D| = " << d << "\n\n"
+       << "| robot | DoF | R_sm (95% CI) | R_mf (95% CI) | R_rand (95% CI) | R_ref | improvement % (95% CI) | R_sm − R_mf (m) | normalised gain |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    std::map<std::string, SvgSeries> metric_pts, metric_bars, arm_pts, arm_bars;
+    for (const auto& rr : rows) {
+      nlohmann::json rj;
+      rj["robot"] = rr.robot;
+      rj["dof"] = rr.dof;
+      nlohmann::json arms = nlohmann::json::object();
+      std::map<std::string, ConfidenceInterval> cis;
+      for (const auto& [arm, xs] : rr.per_seed) {
+        std::vector<double> f;
+        for (double x : xs)
+          if (std::isfinite(x)) f.push_back(x);
+        ConfidenceInterval ci = f.empty() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : t_confidence_interval(f);
+        cis[arm] = ci;
+        nlohmann::json per = nlohmann::json::array();
+        for (double x : xs) per.push_back(num_or_null(x));
+        arms[arm] = {{"mean", num_or_null(ci.estimate)}, {"ci95", ci_json(ci)}, {"seeds", f.size()}, {"per_seed", per}};
+      }
+      rj["arms"] = arms;
+      const BenefitFigures b = figures_for(rr, config, identity);
+      const std::optional<double> ref = config.reference.get(rr.robot);
+      rj["reference_return"] = ref ? nlohmann::json(*ref) : nlohmann::json();
+      rj["improvement_pct"] = num_or_null(b.improvement_pct);
+      rj["diff_m"] = num_or_null(b.diff_m);
+      rj["normalised_gain"] = num_or_null(b.normalised_gain);
+      // Per-robot bootstrap over seeds (paired: the same seed indices for every arm).
+      const Rng rb = boot_root.derive("robot").derive(rr.robot + "/" + task + "/d" + std::to_string(d));
+      std::map<std::string, ConfidenceInterval> metric_ci;
+      for (const char* metric : kMetrics) {
+        Rng r = rb;  // the same resamples for every metric
+        const ConfidenceInterval mci = bootstrap_ci(
+            n_seeds, [&](const std::vector<std::size_t>& idx) { return metric_of(figures_for(rr, config, idx), metric); },
+            r, config.bootstrap_resamples);
+        metric_ci[metric] = mci;
+        rj[std::string(metric) + "_ci95"] = ci_json(mci);
+        const double v = metric_of(b, metric);
+        if (std::isfinite(v)) {
+          SvgSeries& ps = metric_pts[metric];
+          ps.x.insert(ps.x.end(), {static_cast<double>(rr.dof), NAN});
+          ps.y.insert(ps.y.end(), {v, NAN});
+          error_bars(metric_bars[metric], rr.dof, mci.lo, mci.hi);
+        }
+      }
+      const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
+      g["robots"].push_back(rj);
+      auto cell_txt = [&](const std::string& a) {
+        auto it = cis.find(a);
+        if (it == cis.end()) return std::string("—");
+        return fmt(it->second.estimate) + " (" + fmt(it->second.lo) + ", " + fmt(it->second.hi) + ")";
+      };
+      md << "| " << rr.robot << " | " << rr.dof << " | " << cell_txt("self_model") << " | " << cell_txt("model_free")
+         << " | " << cell_txt("random") << " | " << (ref ? fmt(*ref) : std::string("n/a")) << " | "
+         << fmt(b.improvement_pct, 1) << " (" << fmt(imp_ci.lo, 1) << ", " << fmt(imp_ci.hi, 1) << ") | "
+         << fmt(b.diff_m) << " | " << fmt(b.normalised_gain) << " |\n";
+      for (const auto& [arm, ci] : cis) {
+        if (!std::isfinite(ci.estimate)) continue;
+        SvgSeries& s = arm_pts[arm];
+        s.label = arm;
+        s.markers = true;
+        s.x.push_back(rr.dof);
+        s.y.push_back(ci.estimate);
+        error_bars(arm_bars[arm], rr.dof, ci.lo, ci.hi);
+      }
+    }
+    // Regression of each metric on DoF, with bootstrap CIs over seeds.
+    nlohmann::json reg = nlohmann::json::object();
+    md << "\nRegression of the benefit on DoF (bootstrap 95% CIs resampling seeds, " << config.bootstrap_resamples
+       << " replicates):\n\n| metric | n | slope (95% CI) | intercept | R² (95% CI) | p-value | paper R² |\n|---|---|---|---|---|---|---|\n";
+    std::map<std::string, LinearFit> fits;
+    for (const char* metric : kMetrics) {
+      const LinearFit f = fit_metric(rows, config, identity, metric);
+      Rng r1 = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
+      Rng r2 = r1;  // the same resamples for R² and slope
+      const ConfidenceInterval r2ci = bootstrap_ci(
+          n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(rows, config, idx, metric).r_squared; },
+          r1, config.bootstrap_resamples);
+      const ConfidenceInterval slci = bootstrap_ci(
+          n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(rows, config, idx, metric).slope; }, r2,
+          config.bootstrap_resamples);
+      reg[metric] = {{"n", f.n},
+                     {"slope", num_or_null(f.slope)},
+                     {"intercept", num_or_null(f.intercept)},
+                     {"r2", num_or_null(f.r_squared)},
+                     {"p_value", num_or_null(f.p_value)},
+                     {"slope_ci95", ci_json(slci)},
+                     {"r2_ci95", ci_json(r2ci)}};
+      md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(slci.lo) << ", " << fmt(slci.hi)
+         << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(r2ci.lo) << ", " << fmt(r2ci.hi)
+         << ") | " << fmt(f.p_value, 4) << " | " << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
+      fits[metric] = f;
+    }
+    g["regression"] = reg;
+    summary["groups"].push_back(g);
+    md << "\n";
+
+    const std::string suffix = task + "_d" + std::to_string(d);
+    for (const char* metric : kMetrics) {
+      if (!metric_pts.count(metric)) continue;
+      const std::string m = metric;
+      SvgSeries pts = metric_pts[m], bars = metric_bars[m];
+      pts.label = m == "improvement_pct" ? "improvement % (95% bootstrap CI over seeds)" : m + " (95% bootstrap CI over seeds)";
+      pts.color = bars.color = "#1f77b4";
+      pts.markers = true;
+      std::vector<SvgSeries> series{pts, bars};
+      const LinearFit& f = fits[m];
+      if (std::isfinite(f.slope) && !rows.empty()) {
+        const double x0 = rows.front().dof, x1 = rows.back().dof;
+        series.push_back({"fit: R² = " + fmt(f.r_squared, 2) + (m == "improvement_pct" ? " (paper 0.90)" : ""),
+                          {x0, x1},
+                          {f.intercept + f.slope * x0, f.intercept + f.slope * x1},
+                          "#d62728",
+                          false});
+      }
+      SvgPlotOptions po;
+      po.title = "Benefit of the self-model vs DoF (" + task + ", |D| = " + std::to_string(d) + ")";
+      po.x_label = "degrees of freedom";
+      po.y_label = m == "improvement_pct" ? "improvement over model-free PPO (%)"
+                   : m == "diff_m"        ? "R_sm - R_mf (m)"
+                                          : "(R_sm - R_mf) / (R_ref - R_rand)";
+      po.hlines = {{0.0, "no benefit"}};
+      const std::string name = m == "improvement_pct" ? "benefit_vs_dof_" : "benefit_" + m + "_vs_dof_";
+      write_svg_line_plot(out_dir / (name + suffix + ".svg"), series, po);
+    }
+    std::vector<SvgSeries> rs;
+    const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c"};
+    int ci = 0;
+    for (const char* arm : kArms) {
+      if (!arm_pts.count(arm)) continue;
+      SvgSeries p = arm_pts[arm], b = arm_bars[arm];
+      p.color = b.color = colors[ci++ % 3];
+      rs.push_back(p);
+      rs.push_back(b);
+    }
+    SvgPlotOptions ro;
+    ro.title = "Real return per arm (" + task + ", |D| = " + std::to_string(d) + "), mean over seeds, 95% CI";
+    ro.x_label = "degrees of freedom";
+    ro.y_label = "return (m walked)";
+    write_svg_line_plot(out_dir / ("returns_" + suffix + ".svg"), rs, ro);
+    md << "Plots: `benefit_vs_dof_" << suffix << ".svg` (improvement %), `benefit_diff_m_vs_dof_" << suffix
+       << ".svg`, `returns_" << suffix << ".svg`.\n\n";
+  }
+  const nlohmann::json repro = repro_check(config, summary);
+  summary["repro"] = repro;
+  auto jnum = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+  md << "## Reproduction check\n\nMetric " << config.repro.metric << ": slope " << fmt(jnum(repro["slope"]))
+     << ", R² " << fmt(jnum(repro["r2"])) << " (paper 0.90; claim: slope > " << config.repro.min_slope
+     << " and R² ≥ " << config.repro.min_r2 << "): " << (repro["claim_met"].get<bool>() ? "met" : "NOT met")
+     << (config.repro.enforce ? " (enforced)" : " (repro.enforce is false: reported only)") << ".\n";
+  if (!missing.empty()) md << "\n" << missing.size() << " cells are missing; see summary.json \"missing\".\n";
+  write_atomic(out_dir / "results.csv", csv.str());
+  write_atomic(out_dir / "timing.csv", timing.str());
+  write_json(out_dir / "summary.json", summary);
+  write_atomic(out_dir / "report.md", md.str());
+  return summary;
+}
+
+nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary) {
+  nlohmann::json out;
+  out["metric"] = config.repro.metric;
+  out["paper_r2"] = kPaperR2;
+  out["enforce"] = config.repro.enforce;
+  out["min_r2"] = config.repro.min_r2;
+  out["min_slope"] = config.repro.min_slope;
+  double slope = NAN, r2 = NAN, p = NAN;
+  if (summary.contains("groups") && !summary["groups"].empty()) {
+    const nlohmann::json& g = summary["groups"][0];
+    out["task"] = g["task"];
+    out["data_size"] = g["data_size"];
+    const nlohmann::json& m = g["regression"][config.repro.metric];
+    auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+    slope = num(m["slope"]);
+    r2 = num(m["r2"]);
+    p = num(m["p_value"]);
+    out["r2_ci95"] = m["r2_ci95"];
+    out["slope_ci95"] = m["slope_ci95"];
+  }
+  out["slope"] = num_or_null(slope);
+  out["r2"] = num_or_null(r2);
+  out["p_value"] = num_or_null(p);
+  out["claim_met"] = std::isfinite(slope) && std::isfinite(r2) && slope > config.repro.min_slope &&
+                     r2 >= config.repro.min_r2;
+  return out;
+}
+
+}  // namespace selfmodel

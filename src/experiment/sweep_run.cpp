@@ -1,0 +1,280 @@
+// The sweep's runs: one cell (collect → fit → Dyna → real evaluation, or model-free PPO, or
+// random actions), the parallel/sharded driver with resume, and status.
+#include "selfmodel/experiment/sweep.hpp"
+#include "experiment/sweep_internal.hpp"
+
+#include <time.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/io.hpp"
+#include "selfmodel/core/log.hpp"
+#include "selfmodel/core/rng.hpp"
+#include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/core/stats.hpp"
+#include "selfmodel/core/svg_plot.hpp"
+#include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/policy_eval.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/rl/evaluate.hpp"
+#include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace selfmodel {
+
+namespace fs = std::filesystem;
+
+using namespace sweep_detail;
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
+  // Single-threaded inside: Eigen's GEMM blocking depends on its thread count. Eigen keeps that
+  // count in a process-wide static and run_cell runs on several threads at once, so it is set
+  // once (a thread-safe static; ThreadSanitizer reported the repeated writes as a data race).
+  static const bool eigen_single_threaded = (Eigen::setNbThreads(1), true);
+  (void)eigen_single_threaded;
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+#endif
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  const CellSeeds seeds = cell_seeds(config, cell);
+  auto robot = load_robot(cell.robot);
+  const BulletEnvOptions eval_env = cell_env_options(config, config.eval_episodes);
+  const StateLayout layout(*robot, eval_env.state);
+  const TaskOptions task_options = cell_task_options(config, cell);
+  auto task = make_task(*robot, layout, eval_env.physics.control_dt, task_options);
+  RealEvalOptions eval_options;
+  eval_options.episodes = config.eval_episodes;
+  eval_options.num_envs = config.eval_episodes;
+  eval_options.threads = 1;
+  eval_options.deterministic = true;
+
+  nlohmann::json r;
+  r["key"] = cell.key();
+  r["config_hash"] = cell_config_hash(config, cell);
+  r["robot"] = cell.robot;
+  r["dof"] = cell.dof;
+  r["task"] = cell.task;
+  r["data_size"] = cell.data_size;
+  r["seed"] = cell.seed;
+  r["arm"] = cell.arm;
+  PolicyEvaluation evaluation;
+  std::int64_t real_steps = 0;
+  if (cell.arm == "self_model") {
+    CollectOptions co;
+    co.steps = cell.data_size;
+    co.episode_steps = config.episode_steps;
+    co.threads = 1;
+    co.state = eval_env.state;
+    co.physics = eval_env.physics;
+    co.reset_mode = eval_env.reset_mode;
+    const Dataset data = collect_random_motion(robot, co, seeds.data);
+    SelfModelOptions mo = config.model;
+    mo.transitions = 0;
+    FitSummary fit;
+    SelfModel fitted = fit_self_model(data, mo, seeds.train, {}, &fit);
+    auto model = std::make_shared<const SelfModel>(std::move(fitted));
+    DynaResult dyna = train_dyna(robot, eval_env, task, model, model_env_data(data), config.dyna, seeds.train);
+    evaluation = evaluate_in_real_env(robot, eval_env, task_options, dyna.ppo.policy, eval_options,
+                                      seeds.eval)
+                     .evaluation;
+    real_steps = data.num_transitions();
+    nlohmann::json fj = fit.to_json();
+    fj.erase("seconds");
+    fj.erase("cpu_seconds");
+    r["fit"] = fj;
+    nlohmann::json pj = dyna.ppo.summary.to_json();
+    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
+    r["ppo"] = pj;
+    r["imagined_eval"] = dyna.imagined_eval.to_json();
+  } else if (cell.arm == "model_free") {
+    const BulletEnvOptions train_env = cell_env_options(config, config.model_free.num_envs);
+    BulletVecEnv env(robot, train_env, task);
+    const PpoOptions ppo = ppo_options_for_budget(cell.data_size, config.model_free.num_envs);
+    PpoResult res = train_ppo(env, ppo, seeds.train);
+    if (res.summary.env_steps != cell.data_size)
+      throw Error("model-free arm of " + cell.key() + " took " + std::to_string(res.summary.env_steps) +
+                  " real steps, expected exactly |D| = " + std::to_string(cell.data_size));
+    evaluation = evaluate_in_real_env(robot, eval_env, task_options, res.policy, eval_options, seeds.eval)
+                     .evaluation;
+    real_steps = res.summary.env_steps;
+    nlohmann::json pj = res.summary.to_json();
+    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
+    r["ppo"] = pj;
+  } else {
+    // Uniform random actions, on the same evaluation episodes (reset seeds) as the policies.
+    evaluation = evaluate_baseline_in_real_env(robot, eval_env, task_options, Baseline::kRandom, eval_options,
+                                               seeds.eval)
+                     .evaluation;
+  }
+  r["real_training_steps"] = real_steps;
+  r["mean_return"] = evaluation.ci.estimate;
+  r["real_eval"] = evaluation.to_json();
+  // Timing is kept apart from the results (it differs between runs).
+  r["timing"] = {
+      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+      {"cpu_s", thread_cpu_seconds() - c0}};
+  r["config"] = cell_config_json(config, cell);
+  const fs::path dir = cell_dir(out_dir, cell);
+  fs::create_directories(dir);
+  std::error_code ec;
+  fs::remove(dir / "error.txt", ec);
+  // Provenance (git revision, library versions, host, time) apart from result.json, whose bytes
+  // must not depend on when or where the cell ran.
+  write_json(dir / "run.json", make_run_info(config.seed, {cell.key()}));
+  write_json(dir / "result.json", r);  // last, atomically: its presence means "finished"
+  return r;
+}
+
+CellState cell_state(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
+  const fs::path dir = cell_dir(out_dir, cell);
+  if (fs::is_regular_file(dir / "result.json")) {
+    try {
+      const nlohmann::json r = read_json(dir / "result.json");
+      if (r.value("config_hash", std::string()) == cell_config_hash(config, cell)) return CellState::kFinished;
+    } catch (const Error&) {
+    }
+    return CellState::kStale;
+  }
+  if (fs::exists(dir / "error.txt")) return CellState::kFailed;
+  return CellState::kMissing;
+}
+
+std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shard_index, int shard_count) {
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+    throw ConfigError("--cells: expected i/n with 0 <= i < n, found " + std::to_string(shard_index) + "/" +
+                      std::to_string(shard_count));
+  std::vector<SweepCell> out;
+  for (const auto& c : cells)
+    if (static_cast<int>(c.index % static_cast<std::size_t>(shard_count)) == shard_index) out.push_back(c);
+  auto rank = [](const std::string& arm) { return arm == "self_model" ? 0 : arm == "model_free" ? 1 : 2; };
+  std::stable_sort(out.begin(), out.end(), [&](const SweepCell& a, const SweepCell& b) {
+    if (rank(a.arm) != rank(b.arm)) return rank(a.arm) < rank(b.arm);
+    if (a.data_size != b.data_size) return a.data_size > b.data_size;
+    return a.dof > b.dof;
+  });
+  return out;
+}
+
+std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const fs::path& out_dir, int shard_index,
+                                     int shard_count, int* skipped) {
+  config.validate();
+  fs::create_directories(out_dir / "cells");
+  SweepConfig resolved = config;
+  resolved.reference_file.clear();  // its values are inlined in `reference`
+  write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + to_yaml(resolved));
+  // Provenance of this invocation (each shard or rank rewrites it atomically; the cells keep
+  // their own run.json).
+  write_json(out_dir / "run.json", make_run_info(config.seed, {"shard", std::to_string(shard_index),
+                                                               std::to_string(shard_count)}));
+  std::vector<SweepCell> todo;
+  int skip = 0;
+  for (const auto& c : shard_cells(enumerate_cells(config), shard_index, shard_count)) {
+    const CellState st = cell_state(config, c, out_dir);
+    if (st == CellState::kFinished) {
+      ++skip;
+      continue;
+    }
+    if (st == CellState::kStale) log_warn("cell " + c.key() + ": result.json has another config hash; re-running it");
+    todo.push_back(c);
+  }
+  if (skipped) *skipped = skip;
+  return todo;
+}
+
+CellState run_cell_recorded(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir,
+                            std::string* message) {
+  try {
+    run_cell(config, cell, out_dir);
+    return CellState::kFinished;
+  } catch (const std::exception& e) {
+    if (message) *message = e.what();
+    try {
+      write_atomic(cell_dir(out_dir, cell) / "error.txt", std::string(e.what()) + "\n");
+    } catch (const std::exception&) {
+    }
+    return CellState::kFailed;
+  }
+}
+
+SweepRunSummary run_sweep(const SweepConfig& config, const fs::path& out_dir, const SweepRunOptions& options) {
+  if (options.jobs < 1) throw ConfigError("--jobs: expected at least 1, found " + std::to_string(options.jobs));
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepRunSummary summary;
+  const std::vector<SweepCell> todo =
+      prepare_sweep(config, out_dir, options.shard_index, options.shard_count, &summary.skipped);
+  std::atomic<std::size_t> next{0};
+  std::mutex mu;
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= todo.size()) return;
+      const SweepCell& c = todo[i];
+      const auto c0 = std::chrono::steady_clock::now();
+      std::string message;
+      const CellState st = run_cell_recorded(config, c, out_dir, &message);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      std::lock_guard<std::mutex> lock(mu);
+      if (st == CellState::kFinished) ++summary.finished;
+      else ++summary.failed;
+      if (options.on_cell) options.on_cell(c, st, secs, message);
+    }
+  };
+  const int n = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1)));
+  if (n <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < n; ++k) threads.emplace_back(worker);
+    for (auto& t : threads) t.join();
+  }
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+std::string sweep_status(const SweepConfig& config, const fs::path& out_dir) {
+  std::ostringstream os;
+  int counts[4] = {0, 0, 0, 0};
+  const char* names[4] = {"missing", "finished", "stale", "failed"};
+  for (const auto& c : enumerate_cells(config)) {
+    const CellState st = cell_state(config, c, out_dir);
+    ++counts[static_cast<int>(st)];
+    os << names[static_cast<int>(st)] << " " << c.key();
+    if (st == CellState::kFailed) {
+      std::string msg = read_file(cell_dir(out_dir, c) / "error.txt");
+      while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+      os << ": " << msg;
+    }
+    os << "\n";
+  }
+  os << counts[1] << " finished, " << counts[0] << " missing, " << counts[2] << " stale, " << counts[3]
+     << " failed\n";
+  return os.str();
+}
+
+}  // namespace selfmodel
