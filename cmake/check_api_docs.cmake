@@ -2,6 +2,7 @@
 # headers (docs/Doxyfile.in as configured into DOXYFILE) and fails if any public function or type
 # has no doc comment, listing each with file and line. Data members are counted, not failed.
 # Usage: cmake -DDOXYFILE=<configured Doxyfile> -DOUT=<its OUTPUT_DIRECTORY> [-DDOXYGEN=<exe>] -P check_api_docs.cmake
+cmake_minimum_required(VERSION 3.22)
 if(NOT DOXYGEN)
   find_program(DOXYGEN doxygen)
 endif()

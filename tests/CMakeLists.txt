@@ -40,6 +40,12 @@ foreach(d ${SELFMODEL_TEST_DIRS})
   endforeach()
 endforeach()
 
+# The modules include only the modules below them, and the env interface, model/ and rl/ do not
+# reach sim/world.hpp (cmake/check_layering.cmake).
+add_test(NAME module_layering
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(module_layering PROPERTIES LABELS unit TIMEOUT 60)
+
 # Every public function and type has a doc comment (Doxygen over include/, cmake/check_api_docs.cmake).
 add_test(NAME api_docs_complete
          COMMAND ${CMAKE_COMMAND} -DDOXYFILE=${CMAKE_BINARY_DIR}/Doxyfile.check -DOUT=${CMAKE_BINARY_DIR}/docs_check
