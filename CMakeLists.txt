@@ -143,6 +143,7 @@ endif()
 # writes build/docs/html/index.html. The same configuration backs the test api_docs_complete.
 set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs)
 configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+file(MAKE_DIRECTORY ${DOXYGEN_OUTPUT_DIR})  # Doxygen writes its warning log there
 set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs_check)
 configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile.check @ONLY)
 find_program(SELFMODEL_DOXYGEN doxygen)
