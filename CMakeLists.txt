@@ -89,7 +89,9 @@ add_library(selfmodel ${SELFMODEL_SOURCES})
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
+# The world's build stages (src/sim/world_*.cpp) are compiled so too.
+file(GLOB SELFMODEL_WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world*.cpp)
+set_source_files_properties(${SELFMODEL_WORLD_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The CPU check runs before anything else and must itself run on any x86-64 CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -135,6 +137,22 @@ if(SELFMODEL_BUILD_BENCH)
 endif()
 if(SELFMODEL_FUZZ OR SELFMODEL_BUILD_TESTS)
   add_subdirectory(fuzz)
+endif()
+
+# API reference (Doxygen, from the public headers' doc comments): cmake --build build --target docs
+# writes build/docs/html/index.html. The same configuration backs the test api_docs_complete.
+set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs)
+configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+file(MAKE_DIRECTORY ${DOXYGEN_OUTPUT_DIR})  # Doxygen writes its warning log there
+set(DOXYGEN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/docs_check)
+configure_file(docs/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile.check @ONLY)
+find_program(SELFMODEL_DOXYGEN doxygen)
+if(SELFMODEL_DOXYGEN)
+  add_custom_target(docs COMMAND ${SELFMODEL_DOXYGEN} ${CMAKE_BINARY_DIR}/Doxyfile
+                    COMMENT "API reference: ${CMAKE_BINARY_DIR}/docs/html/index.html" VERBATIM)
+else()
+  add_custom_target(docs COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found: bash scripts/install-deps.sh"
+                    COMMAND ${CMAKE_COMMAND} -E false VERBATIM)
 endif()
 
 include(cmake/install.cmake)
