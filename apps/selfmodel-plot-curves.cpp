@@ -1,23 +1,14 @@
 // selfmodel-plot-curves: plots columns of CSV files (e.g. ppo.csv learning curves of several
-// seeds or robots) into one SVG with selfmodel's own SVG writer.
-#include <fstream>
+// seeds or robots) into one SVG with selfmodel's own SVG writer. Every CSV is read by
+// read_csv_log's rule: a last line without its newline is a torn row (a run still writing, or
+// killed) and is left out with a warning; any other malformed line or cell is an error naming
+// the file, line and column.
+#include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "app_common.hpp"
+#include "selfmodel/core/csv_log.hpp"
 #include "selfmodel/core/svg_plot.hpp"
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace selfmodel;
@@ -34,27 +25,31 @@ int main(int argc, char** argv) {
   app.cli().add_option("--y-label", y_label, "y axis label (default: the column)");
   app.cli().add_option("--hline", hlines, "reference line VALUE:LABEL (repeatable)");
   app.cli().add_option("--out", out, "SVG file to write")->required();
+  bool force = false;
+  app.cli().add_flag("--force", force, "overwrite an existing SVG file");
   return app::run_app(argc, argv, app, [&](app::App&) {
+    if (std::filesystem::exists(out) && !force)
+      throw IoError("'" + out + "' exists; pass --force to overwrite it");
     std::vector<SvgSeries> series;
     for (std::size_t f = 0; f < csvs.size(); ++f) {
-      std::ifstream in(csvs[f]);
-      if (!in) throw IoError("cannot read '" + csvs[f] + "'");
-      std::string line;
-      std::getline(in, line);
-      const auto header = split(line);
+      const CsvLog log = read_csv_log(csvs[f]);
       auto col = [&](const std::string& name) {
-        for (std::size_t i = 0; i < header.size(); ++i)
-          if (header[i] == name) return i;
-        throw ConfigError("'" + csvs[f] + "': no column '" + name + "' (columns: " + line + ")");
+        for (std::size_t i = 0; i < log.header.size(); ++i)
+          if (log.header[i] == name) return i;
+        std::string columns;
+        for (const std::string& h : log.header) columns += (columns.empty() ? "" : ",") + h;
+        throw ConfigError("'" + csvs[f] + "': no column '" + name + "' (columns: " + columns + ")");
       };
       const std::size_t xi = col(x), yi = col(y);
+      if (!log.torn_tail.empty())
+        log_warn("'" + csvs[f] + "': ignoring its unfinished last line (" +
+                 std::to_string(log.torn_tail.size()) + " bytes without a newline: a torn row)");
       SvgSeries s;
       s.label = f < labels.size() ? labels[f] : csvs[f];
-      while (std::getline(in, line)) {
-        const auto cells = split(line);
-        if (cells.size() <= std::max(xi, yi)) continue;
-        s.x.push_back(std::strtod(cells[xi].c_str(), nullptr));
-        s.y.push_back(std::strtod(cells[yi].c_str(), nullptr));  // "nan" → NaN: a gap
+      for (std::size_t r = 0; r < log.rows.size(); ++r) {
+        const std::string where = csvs[f] + ":" + std::to_string(r + 2) + ", column ";
+        s.x.push_back(parse_csv_number(log.rows[r][xi], where + x));
+        s.y.push_back(parse_csv_number(log.rows[r][yi], where + y));  // "nan" → NaN: a gap
       }
       series.push_back(std::move(s));
     }
@@ -64,7 +59,13 @@ int main(int argc, char** argv) {
     o.y_label = y_label.empty() ? y : y_label;
     for (const std::string& h : hlines) {
       const auto colon = h.find(':');
-      o.hlines.emplace_back(std::stod(h.substr(0, colon)), colon == std::string::npos ? "" : h.substr(colon + 1));
+      double value = 0.0;
+      try {
+        value = parse_csv_number(h.substr(0, colon), "--hline " + h);
+      } catch (const FormatError& e) {
+        throw ConfigError(std::string(e.what()) + " before the ':' (VALUE:LABEL)");
+      }
+      o.hlines.emplace_back(value, colon == std::string::npos ? "" : h.substr(colon + 1));
     }
     write_svg_line_plot(out, series, o);
     std::cout << "wrote " << out << "\n";

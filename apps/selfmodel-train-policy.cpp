@@ -4,11 +4,11 @@
 // saved as model.smself) by train_dyna, which evaluates the policy in the imagined and in the
 // real env (dyna.csv, dyna.svg: the two returns side by side).
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "app_common.hpp"
+#include "selfmodel/core/csv_log.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
@@ -143,22 +143,19 @@ int main(int argc, char** argv) {
     summary["task"] = task_obj->name();
     summary["policy"] = "policy.smpol";
     summary["env"] = cfg.env.kind;
-    std::ofstream csv(run.file("ppo.csv"));
-    if (!csv) throw IoError("cannot write '" + run.file("ppo.csv").string() + "'");
-    csv << ppo_csv_header();
-    auto write_row = [&](const PpoUpdateStats& s) { csv << ppo_csv_row(s) << std::flush; };
+    // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog: one
+    // write(2) per row), so a reader never sees a torn row, even while the run goes on.
+    CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
+    auto write_row = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
     PpoResult res;
     if (imagined) {
       const Dataset data = load_dataset(cfg.env.data);
-      const std::string dyna_csv_path = run.file("dyna.csv").string();
-      std::ofstream dcsv(dyna_csv_path);
-      if (!dcsv) throw IoError("cannot write '" + dyna_csv_path + "'");
-      dcsv << dyna_csv_header() << std::flush;
+      CsvAppendLog dcsv(run.file("dyna.csv"), dyna_csv_header());
       DynaCallbacks cb;
       cb.progress = a.progress();
       cb.on_update = write_row;
       cb.on_eval = [&](const DynaEvalPoint& p) {
-        dcsv << dyna_csv_row(p) << std::flush;
+        dcsv.append(dyna_csv_row(p));
         log_info("update " + std::to_string(p.update) + ": imagined return " +
                  std::to_string(p.imagined.ci.estimate) + ", real return " + std::to_string(p.real.ci.estimate));
       };

@@ -5,7 +5,8 @@
 # crashing, hanging, leaking or out-of-memory input is copied into fuzz/regression/<harness>/
 # (commit it: ctest replays that folder in the normal build, test fuzz_regression_<harness>),
 # and the script then exits 1. Per-harness logs with libFuzzer's final statistics (executions,
-# coverage) go to runs/fuzz/logs/. See docs/fuzzing.md.
+# coverage) go to runs/fuzz/logs/, the CPU time each harness received to runs/fuzz/logs/<h>.time
+# (user, sys, wall seconds; /usr/bin/time). See docs/fuzzing.md.
 #   bash scripts/fuzz.sh [SECONDS_PER_HARNESS (default 1800)] [HARNESS...]
 #   (SELFMODEL_FUZZ_NO_BUILD=1: skip configure and build, use the harnesses already in build-fuzz)
 #   harnesses: urdf robot_yaml config npz self_model policy actions_csv
@@ -42,11 +43,15 @@ for h in "${harnesses[@]}"; do
   seed "$h" fuzz/seeds/"$h"/* fuzz/regression/"$h"/*
   echo "fuzz.sh: $h for ${secs} s ($(ls "$work/corpus/$h" | wc -l) corpus files)"
   set +e
-  "$dir/fuzz/fuzz_$h" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  timer=()  # CPU time the harness received (user + sys; less than the wall time on a busy machine)
+  [ -x /usr/bin/time ] && timer=(/usr/bin/time -f "%U %S %e" -o "$work/logs/$h.time")
+  "${timer[@]}" "$dir/fuzz/fuzz_$h" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$work/artifacts/$h/" "$work/corpus/$h" > "$work/logs/$h.log" 2>&1
   rc=$?
   set -e
   grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|cov: " "$work/logs/$h.log" | tail -3 || true
+  [ -f "$work/logs/$h.time" ] && tail -1 "$work/logs/$h.time" |
+    awk -v h="$h" '{ printf "fuzz.sh: %s received %.2f CPU-minutes (user %.1f s + sys %.1f s) in %.1f wall minutes\n", h, ($1 + $2) / 60, $1, $2, $3 / 60 }'
   for a in "$work/artifacts/$h"/*; do
     [ -f "$a" ] || continue
     mkdir -p "fuzz/regression/$h"

@@ -9,8 +9,25 @@
 # Random kill moments come from $RANDOM seeded by KILL_RESUME_SEED (default 1), uniform in
 # [KILL_MIN_S, KILL_MAX_S] seconds after each start (defaults 0.2 and 2 x reference time / KILLS,
 # so that the kills spread over the whole sweep instead of landing after it has finished).
+# The CI sweep (configs/ci.yaml, 90 cells, ~4 min on 2 idle cores per run):
+#   nice -n 10 bash scripts/kill_resume.sh 20
+#
+# selfmodel-train-policy (not resumable: a killed run is rerun from the start with --force):
+#   bash scripts/kill_resume.sh policy [KILLS (20)] [WORK (runs/kill_resume_policy)]
+# a tiny --env model run (fits its self-model, PPO in it, real-env evaluation every update) once
+# uninterrupted, then KILLS runs into one directory, each SIGKILLed at a random moment in
+# [KILL_MIN_S, reference time]. After each kill: ppo.csv and dyna.csv (if there yet) must hold
+# whole rows only (every line ends with a newline and has the header's cell count) whose
+# deterministic cells (all but ppo.csv's timings steps_per_s, env_s, learner_s) are the first rows
+# of the reference; selfmodel-plot-curves must read them without a torn-row warning; every JSON
+# file present must parse. Last, one uninterrupted rerun: policy.smpol and dyna.csv
+# byte-identical to the reference; ppo.csv, summary.json and model.smself identical but for
+# timings (wall and CPU seconds, which model.smself records of its fit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = policy ]; then
+  exec bash scripts/kill_resume_policy.sh "${@:2}"
+fi
 kills=${1:-20}
 config=${2:-}
 jobs=${3:-2}
