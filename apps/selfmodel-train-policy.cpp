@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
     summary["task"] = task_obj->name();
     summary["policy"] = "policy.smpol";
     summary["env"] = cfg.env.kind;
-    // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog: one
-    // write(2) per row), so a reader never sees a torn row, even while the run goes on.
+    // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog replaces
+    // the file atomically at each row), so no reader ever sees a torn row, even mid-run.
     CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
     auto write_row = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
     PpoResult res;

@@ -25,6 +25,7 @@
 # timings (wall and CPU seconds, which model.smself records of its fit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/kill_lib.sh
 if [ "${1:-}" = policy ]; then
   exec bash scripts/kill_resume_policy.sh "${@:2}"
 fi
@@ -47,16 +48,10 @@ echo "kill_resume: reference run ${ref_s} s; kills uniform in [${lo}, ${hi}] s a
 finished() { { find "$work/killed/cells" -name result.json 2>/dev/null || true; } | wc -l; }
 hits=0
 for i in $(seq 1 "$kills"); do
-  delay=$(awk -v r=$RANDOM -v lo="$lo" -v hi="$hi" 'BEGIN { printf "%.2f", lo + (hi - lo) * r / 32767 }')
+  r=$RANDOM
+  delay=$(random_delay "$r" "$lo" "$hi")
   before=$(finished)
-  "$sweep" run "${cfg_args[@]}" --out "$work/killed" --jobs "$jobs" -q >> "$work/killed.log" 2>&1 &
-  pid=$!
-  sleep "$delay"
-  if kill -0 "$pid" 2>/dev/null; then
-    kill -KILL "$pid"
-    hits=$((hits + 1))
-  fi
-  wait "$pid" 2>/dev/null || true
+  run_and_kill "$delay" "$work/killed.log" "$sweep" run "${cfg_args[@]}" --out "$work/killed" --jobs "$jobs" -q
   # Every file a resumed run reads back must be whole: status parses every cell's result.json.
   if ! "$sweep" status "${cfg_args[@]}" --out "$work/killed" > "$work/status_$i.txt" 2>&1; then
     echo "kill_resume: FAIL: status after kill $i could not read the run directory:"; cat "$work/status_$i.txt"; exit 1

@@ -5,6 +5,7 @@
 # SELFMODEL_APPS (build/apps), POLICY_STEPS (16384 imagined steps: 16 updates of 4 x 256).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/kill_lib.sh
 kills=${1:-20}
 work=${2:-runs/kill_resume_policy}
 apps=${SELFMODEL_APPS:-build/apps}
@@ -79,15 +80,9 @@ EOF
 
 hits=0
 for i in $(seq 1 "$kills"); do
-  delay=$(awk -v r=$RANDOM -v lo="$lo" -v hi="$hi" 'BEGIN { printf "%.2f", lo + (hi - lo) * r / 32767 }')
-  "$apps/selfmodel-train-policy" "${args[@]}" --force --out "$work/killed" >> "$work/killed.log" 2>&1 &
-  pid=$!
-  sleep "$delay"
-  if kill -0 "$pid" 2>/dev/null; then
-    kill -KILL "$pid"
-    hits=$((hits + 1))
-  fi
-  wait "$pid" 2>/dev/null || true
+  r=$RANDOM
+  delay=$(random_delay "$r" "$lo" "$hi")
+  run_and_kill "$delay" "$work/killed.log" "$apps/selfmodel-train-policy" "${args[@]}" --force --out "$work/killed"
   counts=$(check "$work/killed") || { echo "kill_resume policy: kill $i after ${delay} s: $counts"; exit 1; }
   for f in ppo.csv dyna.csv; do
     [ -f "$work/killed/$f" ] || continue

@@ -1,9 +1,5 @@
 #include "selfmodel/core/csv_log.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -32,46 +28,27 @@ std::size_t cells_of_line(std::string_view line, const char* what) {
 }  // namespace
 
 CsvAppendLog::CsvAppendLog(const fs::path& path, std::string_view header)
-    : path_(path), columns_(cells_of_line(header, "header")) {
-  write_atomic(path_, header);
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd_ < 0)
-    throw IoError("cannot open '" + path_.string() + "' for appending: " + std::strerror(errno));
-  size_ = header.size();
-}
-
-CsvAppendLog::~CsvAppendLog() { close(); }
-
-void CsvAppendLog::close() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
+    : path_(path), text_(header), columns_(cells_of_line(header, "header")) {
+  write_atomic(path_, text_);
 }
 
 void CsvAppendLog::append(std::string_view row) {
-  if (fd_ < 0) throw std::logic_error("CsvAppendLog::append on closed '" + path_.string() + "'");
+  if (closed_) throw std::logic_error("CsvAppendLog::append on closed '" + path_.string() + "'");
   const std::size_t cells = cells_of_line(row, "row");
   if (cells != columns_)
     throw std::invalid_argument("CsvAppendLog: '" + path_.string() + "' has " +
                                 std::to_string(columns_) + " columns, the row has " +
                                 std::to_string(cells) + " cells");
-  ssize_t n;
-  do {
-    n = ::write(fd_, row.data(), row.size());  // one call: the row reaches the file whole
-  } while (n < 0 && errno == EINTR);
-  if (n == static_cast<ssize_t>(row.size())) {
-    size_ += row.size();
-    ++rows_;
-    return;
+  const std::size_t old_size = text_.size();
+  text_ += row;
+  try {
+    write_atomic(path_, text_);  // the old file or the new one, never a part of a row
+  } catch (const IoError& e) {
+    text_.resize(old_size);
+    throw IoError("cannot append row " + std::to_string(rows_ + 1) + ": " + e.what() + "; '" +
+                  path_.string() + "' keeps its " + std::to_string(rows_) + " whole rows");
   }
-  const std::string why = n < 0 ? std::string(std::strerror(errno))
-                                : "only " + std::to_string(n) + " of " + std::to_string(row.size()) +
-                                      " bytes written (disk full or file size limit?)";
-  // Cut a partial row back off, so that the file still holds whole rows only.
-  const bool cut = ::ftruncate(fd_, static_cast<off_t>(size_)) == 0;
-  throw IoError("cannot append row " + std::to_string(rows_ + 1) + " to '" + path_.string() +
-                "': " + why + (cut ? "; the file keeps its " + std::to_string(rows_) + " whole rows"
-                                   : "; and cutting the partial row off failed too: " +
-                                         std::string(std::strerror(errno))));
+  ++rows_;
 }
 
 std::vector<std::string> split_csv_line(std::string_view line) {

@@ -1,4 +1,4 @@
-// CsvAppendLog (rows reach the file whole: one write(2) per row, a short write cut back) and
+// CsvAppendLog (rows reach the file whole: the file is replaced atomically at every row) and
 // read_csv_log (a torn last line is left out, any other malformed line is an error).
 #include "selfmodel/core/csv_log.hpp"
 
@@ -88,8 +88,8 @@ TEST(CsvAppendLog, RefusesMalformedRowsAndWritesNothing) {
 }
 
 // A write cut short by the file size limit (as by a full disk) must not leave a partial row:
-// the writer cuts the file back to its whole rows before it throws.
-TEST(CsvAppendLog, AShortWriteIsCutBackToTheWholeRows) {
+// the file keeps its whole rows.
+TEST(CsvAppendLog, AFailedWriteKeepsTheWholeRows) {
   const fs::path p = scratch("short.csv");
   const std::string r1 = "1,first,0.5\n", r2 = "2,second_row_that_does_not_fit,1.5\n";
   const pid_t pid = ::fork();
@@ -121,9 +121,11 @@ TEST(CsvAppendLog, AShortWriteIsCutBackToTheWholeRows) {
 
 // A writer SIGKILLed at random moments while it appends rows as fast as it can: every time, the
 // file holds the header and rows 0..n-1, each whole, and ends with a newline (no torn row).
+// (Appending each row with one write(2) on an O_APPEND descriptor failed this test: a SIGKILL
+// tore a row that spanned a page boundary.)
 TEST(CsvAppendLog, AWriterKilledAtRandomMomentsLeavesOnlyWholeRows) {
   std::mt19937 rng(15);
-  std::uniform_int_distribution<int> delay_us(0, 20000);
+  std::uniform_int_distribution<int> delay_us(0, 100000);
   int rows_seen_max = 0, landed = 0;
   for (int kill = 0; kill < 25; ++kill) {
     const fs::path p = scratch("killed.csv");

@@ -10,12 +10,11 @@
 
 namespace fs = std::filesystem;
 using selfmodel::test_support::AppResult;
+using selfmodel::test_support::q;
 using selfmodel::test_support::run_app_binary;
 using selfmodel::test_support::scratch_dir;
 
 namespace {
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 // Expects exit code 2 and every one of `needles` in stderr.
 void expect_refused(const AppResult& r, std::initializer_list<const char*> needles, const std::string& what) {

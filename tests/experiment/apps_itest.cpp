@@ -13,12 +13,9 @@
 #include "support/app_runner.hpp"
 
 namespace fs = std::filesystem;
+using selfmodel::test_support::q;
 using selfmodel::test_support::run_app_binary;
 using selfmodel::test_support::scratch_dir;
-
-namespace {
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-}  // namespace
 
 TEST(CollectApp, WritesADatasetAndRefusesToOverwrite) {
   const fs::path d = scratch_dir("collect_app");

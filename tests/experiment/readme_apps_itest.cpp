@@ -14,12 +14,11 @@
 
 namespace fs = std::filesystem;
 using selfmodel::test_support::AppResult;
+using selfmodel::test_support::q;
 using selfmodel::test_support::run_app_binary;
 using selfmodel::test_support::scratch_dir;
 
 namespace {
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -124,6 +123,7 @@ TEST(PlotCurvesApp, IgnoresATornLastRowAndRejectsMalformedOnes) {
   r = run_app_binary("selfmodel-plot-curves", "--csv " + q(csv) + " --force --out " + q(svg));
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find(csv.string() + ":2: expected 2"), std::string::npos) << r.err;
+  write_text(csv, "env_steps,episode_return\n100,1.5\n");
   r = run_app_binary("selfmodel-plot-curves", "--csv " + q(csv) + " -y nope --force --out " + q(svg));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("no column 'nope'"), std::string::npos) << r.err;

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 using selfmodel::CsvLog;
 using selfmodel::read_csv_log;
 using selfmodel::test_support::app_binary;
+using selfmodel::test_support::q;
 using selfmodel::test_support::run_app_binary;
 using selfmodel::test_support::scratch_dir;
 
@@ -64,7 +65,7 @@ TEST(TrainPolicyKill, KilledRunsLeaveOnlyWholeRowsOfTheUninterruptedRun) {
   fs::remove(data);
   fs::remove_all(ref);
   fs::remove_all(run);
-  ASSERT_EQ(run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 1 -q --out '" + data.string() + "'").code, 0);
+  ASSERT_EQ(run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 1 -q --out " + q(data)).code, 0);
   const std::vector<std::string> args = {
       "--env", "model", "--robot", "hopper", "--task", "walk", "--data", data.string(), "--steps", "8192",
       "--seed", "1", "-q", "--set", "model.hidden=[16]", "--set", "model.ensemble=2", "--set",

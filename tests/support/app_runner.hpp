@@ -39,6 +39,9 @@ inline std::filesystem::path app_binary(const std::string& name) {
   return std::filesystem::path(SELFMODEL_BINARY_DIR) / "apps" / name;
 }
 
+/// `p` in single quotes, as one shell word for run_app_binary's `args`.
+inline std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
 /// Runs `name args` through the shell (args are shell words, quote paths yourself).
 inline AppResult run_app_binary(const std::string& name, const std::string& args) {
   const auto d = scratch_dir("app_run");

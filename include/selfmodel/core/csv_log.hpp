@@ -1,24 +1,23 @@
 #pragma once
 /// @file
-/// Append-only CSV logs (ppo.csv, dyna.csv: one row per PPO update or evaluation) whose rows
-/// reach the file whole, and the matching strict reader.
+/// Growing CSV logs (ppo.csv, dyna.csv: one row per PPO update or evaluation) whose rows reach
+/// the file whole, and the matching strict reader.
 ///
-/// Writer (CsvAppendLog): the header is written with write_atomic (an older file of the same
-/// name is replaced whole, never mixed with new rows); each row is then appended with a single
-/// write(2) of the complete line on an O_APPEND descriptor. A short or failed write (disk full,
-/// file size limit) is cut back with ftruncate to the last whole row before the IoError is
-/// thrown. The file is therefore always "header + whole rows", except in one case a process
-/// cannot guard against: the kernel is killed or loses power, or the process is SIGKILLed in the
-/// microseconds in which the kernel copies a row that spans two pages. Then at most the last
-/// line is unfinished, and it has no trailing newline. (Why not rewrite-and-rename per row, which
-/// would close that gap too: it rewrites the whole file at every row, O(rows²) bytes plus an
-/// fsync per row; a 10M-step PPO run has ~5000 rows, ~2.5 GB rewritten. The reader's rule below
-/// covers the remaining case instead.)
+/// Writer (CsvAppendLog): keeps the file's text (header and rows) in memory and, at every
+/// append, replaces the file by write_atomic (temporary file, fsync, rename). The file is
+/// therefore at every moment the header plus whole rows, whatever kills the process (SIGKILL,
+/// power loss) and whenever a reader looks. Why not append each row with one write(2) on an
+/// O_APPEND descriptor: that was tried, and tests/core/csv_log_test.cpp's kill test found torn
+/// rows (the kernel checks for a fatal signal between the pages of one write, so a SIGKILL tears
+/// a row that spans a 4 KiB boundary). The price is O(file size) per row: ~150 rows of ~200 bytes
+/// for a Dyna run, ~5000 rows (1 MB) for a 10M-step PPO run, whose last rows then cost a 1 MB
+/// write and an fsync per PPO update (docs/ppo.md gives the measured times).
 ///
 /// Reader (read_csv_log), the documented rule: every line ends with '\n'; a last line without it
-/// is a torn row: it is not returned as a row but kept in CsvLog::torn_tail for the caller to
-/// report. Every complete line must have as many comma-separated cells as the header; anything
-/// else is a FormatError naming the file, the line and both counts.
+/// is a torn row (CsvAppendLog never leaves one; other writers, or a copy made mid-write, can):
+/// it is not returned as a row but kept in CsvLog::torn_tail for the caller to report. Every
+/// complete line must have as many comma-separated cells as the header; anything else is a
+/// FormatError naming the file, the line and both counts.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -27,24 +26,20 @@
 
 namespace selfmodel {
 
-/// Writer of an append-only CSV log (see the file comment for the guarantees).
+/// Writer of a growing CSV log (see the file comment for the guarantees).
 class CsvAppendLog {
  public:
-  /// Creates or atomically replaces `path` with `header` (one line ending in '\n'), then opens it
-  /// for appending. Throws IoError if the file cannot be written, std::invalid_argument if
-  /// `header` is not exactly one newline-terminated line.
+  /// Creates or atomically replaces `path` with `header` (one line ending in '\n'). Throws
+  /// IoError if the file cannot be written, std::invalid_argument if `header` is not exactly one
+  /// newline-terminated line.
   CsvAppendLog(const std::filesystem::path& path, std::string_view header);
-  /// Closes the file (rows already appended stay).
-  ~CsvAppendLog();
-  CsvAppendLog(const CsvAppendLog&) = delete;
-  CsvAppendLog& operator=(const CsvAppendLog&) = delete;
 
-  /// Appends `row` (one line ending in '\n', as many cells as the header) with one write(2).
-  /// Throws std::invalid_argument for a malformed row (nothing written) and IoError if the write
-  /// fails or is short; the file is then cut back to its previous whole rows.
+  /// Appends `row` (one line ending in '\n', as many cells as the header): the file is replaced
+  /// atomically by its previous text plus the row. Throws std::invalid_argument for a malformed
+  /// row and IoError if the file cannot be replaced; the file then keeps its previous rows.
   void append(std::string_view row);
-  /// Closes the file; append() afterwards throws std::logic_error.
-  void close();
+  /// Ends the log; append() afterwards throws std::logic_error.
+  void close() { closed_ = true; }
 
   /// The file.
   const std::filesystem::path& path() const { return path_; }
@@ -53,10 +48,10 @@ class CsvAppendLog {
 
  private:
   std::filesystem::path path_;
-  int fd_ = -1;
+  std::string text_;  // the file's contents: header and whole rows
   std::size_t columns_ = 0;
-  std::uint64_t size_ = 0;  // bytes of whole lines in the file
   std::int64_t rows_ = 0;
+  bool closed_ = false;
 };
 
 /// A CSV log read back: header cells, the rows of complete lines and any torn last line.
