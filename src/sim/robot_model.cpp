@@ -305,11 +305,17 @@ std::string at(const fs::path& file, const YAML::Node& n) {
   throw RobotError(at(file, n) + ": " + msg);
 }
 
+// A mapping key as text; a key that is itself a mapping or list (`{a: 1}: x`) is refused.
+std::string key_name(const fs::path& file, const YAML::Node& key, const std::string& what) {
+  if (!key.IsScalar()) yfail(file, key, "the keys of " + what + " must be plain names, found a mapping or list");
+  return key.as<std::string>();
+}
+
 void check_keys(const fs::path& file, const YAML::Node& map, const std::string& what,
                 const std::set<std::string>& allowed) {
   if (!map.IsMap()) yfail(file, map, what + " must be a mapping");
   for (const auto& kv : map) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = key_name(file, kv.first, what);
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -553,7 +559,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
       if (F["links"]) {
         if (!F["links"].IsMap()) yfail(yaml_file, F["links"], "friction.links must be a mapping link: friction");
         for (const auto& kv : F["links"]) {
-          const auto ln = kv.first.as<std::string>();
+          const auto ln = key_name(yaml_file, kv.first, "friction.links");
           const int l = find_link(u, ln);
           if (l < 0) yfail(yaml_file, kv.first, "friction link '" + ln + "' does not exist");
           const double f = get_double(yaml_file, kv.second, "friction of " + ln);
