@@ -1,15 +1,17 @@
-# R_ref per robot for the sweep's normalised gain (R_sm - R_mf) / (R_ref - R_rand): model-free
-# PPO at 1M real steps (walk, 100-step episodes, CleanRL defaults, 1 env, seed 0), mean of 10
-# deterministic real episodes (selfmodel-eval, seed 0), in metres per 100-step episode.
-# Produced by: bash scripts/reference_returns.sh /work/runs/reference (2026-12-13; humanoid added
-# later the same day by `bash scripts/reference_returns.sh /work/runs/reference humanoid`).
-# One seed per robot. null (quadruped4/8: not run): that robot's normalised gain is reported as
-# unavailable.
+# R_ref recomputed in session 5 (scripts/reference_returns.sh, REF_SEEDS="0 1 2", 1M real steps,
+# the session-5 build); per robot the mean over seeds; robots with fewer than 3 seeds keep the
+# file's earlier one-seed value. Seeds:
+#   hopper: 4.807 4.252 4.437 -> 4.499 ± 0.703 (95 % t)
+#   walker2d: 3.301 3.310 3.200 -> 3.270 ± 0.151 (95 % t)
+#   half_cheetah: 3.874 4.249 4.272 -> 4.132 ± 0.555 (95 % t)
+#   ant: 3.240 3.369 3.149 -> 3.252 ± 0.275 (95 % t)
+#   quadruped12: 1 seed(s) 1.567; earlier value kept
+#   humanoid: 0 seed(s) ; earlier value kept
 reference:
-  hopper: 6.778548920851568
-  walker2d: 3.239913740420511
-  half_cheetah: 4.4919776237960845
-  ant: 3.1299897734625244
+  hopper: 4.498553247283634
+  walker2d: 3.27045214532599
+  half_cheetah: 4.131764836454966
+  ant: 3.252496002872762
   quadruped4: null
   quadruped8: null
   quadruped12: 2.4242681956526857

@@ -63,7 +63,7 @@ def main():
         if not m or name.endswith((".log", ".tmp", ".smself")):
             continue
         robot, seed, size, arm, is_json = m.group(1), int(m.group(2)), int(m.group(3)), m.group(4), m.group(5)
-        if arm in ("model",):
+        if arm in ("model", "jump"):  # jump: the figures' jump policy, not an arm
             continue
         real = imagined = float("nan")
         if is_json:
@@ -84,23 +84,27 @@ def main():
         m, h = ci(real)
         rnd = runs.get((robot, size, "random"), {})
         mf = runs.get((robot, size, "modelfree"), {})
+        pl = runs.get((robot, size, "plain"), {})
         r_rand = ci([rnd[s][0] for s in rnd])[0] if rnd else float("nan")
         r_ref = ref.get(robot)
         norm = [(r[s][0] - r_rand) / (r_ref - r_rand) for s in seeds] if r_ref is not None and rnd else []
         nm, nh = ci(norm)
         d_rand = ci([r[s][0] - rnd[s][0] for s in seeds if s in rnd])
         d_mf = ci([r[s][0] - mf[s][0] for s in seeds if s in mf])
+        d_pl = ci([r[s][0] - pl[s][0] for s in seeds if s in pl])
         ratio = [r[s][1] / r[s][0] for s in seeds if not math.isnan(r[s][1]) and r[s][0] > 0]
         rm, rh = ci(ratio) if len(ratio) == len(seeds) and ratio else (float("nan"), float("nan"))
         rows.append(f"| {robot} | {size} | {arm} | {len(seeds)} | {fmt(m, h)} | {fmt(nm, nh)} | "
                     f"{fmt(*d_rand) if arm != 'random' else '–'} | "
-                    f"{fmt(*d_mf) if arm not in ('modelfree', 'random') else '–'} | {fmt(rm, rh)} |")
+                    f"{fmt(*d_mf) if arm not in ('modelfree', 'random') else '–'} | "
+                    f"{fmt(*d_pl) if arm not in ('plain', 'modelfree', 'random') else '–'} | {fmt(rm, rh)} |")
         js.append({"robot": robot, "size": size, "arm": arm, "seeds": seeds, "real": real,
                    "imagined": [r[s][1] for s in seeds], "real_mean": m, "real_ci95_half": h,
                    "normalised": nm, "normalised_ci95_half": nh, "minus_random": d_rand,
-                   "minus_modelfree": d_mf, "imagined_over_real": rm})
+                   "minus_modelfree": d_mf, "minus_plain": d_pl, "imagined_over_real": rm})
     head = ("| robot | \\|D\\| | arm | seeds | real return (m / 100 steps) | normalised score | "
-            "− random (paired) | − model-free (paired) | imagined / real |\n|---|---|---|---|---|---|---|---|---|")
+            "− random (paired) | − model-free (paired) | − plain Dyna (paired) | imagined / real |\n"
+            "|---|---|---|---|---|---|---|---|---|---|")
     text = head + "\n" + "\n".join(rows) + "\n"
     # Per |D| and arm: the mean over robots of each robot's mean normalised score (the
     # development round's decision rule, docs/dyna.md), with the robots it averages.
