@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/core/npy.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/model/dataset.hpp"
@@ -178,22 +179,43 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
   const std::string tiny =
       " --set model.hidden=[32] --set model.ensemble=2 --set model.max_epochs=3 --set dyna.eval_episodes=2"
       " --set dyna.model_env.num_envs=4 --set dyna.ppo.num_steps=128 --quiet";
-  // The README's transfer command, with the shipped config and tiny settings on top.
+  // The README's transfer command, with the shipped config and tiny settings on top: the run
+  // uses the shipped file's settings (whichever it chose) and spends exactly |D| real steps.
+  const fs::path shipped_path = fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer.yaml";
   r = run_app_binary("selfmodel-train-policy",
-                     "--env model --config " + q(fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer.yaml") +
-                         " --robot hopper --task walk --data " + q(data) +
-                         " --set model.transitions=500 --steps 1024 --seed 0 --set dyna.model_env.halt_threshold=0.5"
-                         " --set dyna.model_env.halt_reward=-1" + tiny + " --out " + q(run));
+                     "--env model --config " + q(shipped_path) + " --robot hopper --task walk --data " + q(data) +
+                         " --set model.transitions=500 --steps 1536 --seed 0" + tiny + " --out " + q(run));
   ASSERT_EQ(r.code, 0) << r.err;
   {
-    std::ifstream cfg(run / "config.yaml");
-    const std::string text((std::istreambuf_iterator<char>(cfg)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("uncertainty_penalty: 0.01"), std::string::npos);
-    std::ifstream dc(run / "dyna.csv");
+    const selfmodel::Config shipped = selfmodel::Config::from_file(shipped_path.string());
+    const selfmodel::Config used = selfmodel::Config::from_file((run / "config.yaml").string());
+    for (const char* k : {"dyna.iterative.rounds", "dyna.rollout_length"})
+      if (shipped.has(k)) {
+        EXPECT_EQ(std::stoi(used.scalar(k)), std::stoi(shipped.scalar(k))) << k;
+      }
+    for (const char* k : {"dyna.model_env.uncertainty_penalty", "dyna.model_env.halt_threshold"})
+      if (shipped.has(k)) {
+        EXPECT_EQ(std::stod(used.scalar(k)), std::stod(shipped.scalar(k))) << k;
+      }
+    std::ifstream in(run / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_EQ(s["real_transitions"], 500);
+  }
+  // The guards on a plain Dyna run: HALT calibrated on the data, the penalty, their columns.
+  const fs::path guarded = d / "guarded";
+  fs::remove_all(guarded);
+  r = run_app_binary("selfmodel-train-policy",
+                     "--env model --robot hopper --task walk --data " + q(data) +
+                         " --set model.transitions=500 --steps 1024 --seed 0 --set dyna.model_env.uncertainty_penalty=0.01"
+                         " --set dyna.model_env.halt_threshold=0.5 --set dyna.model_env.halt_reward=-1" + tiny +
+                         " --out " + q(guarded));
+  ASSERT_EQ(r.code, 0) << r.err;
+  {
+    std::ifstream dc(guarded / "dyna.csv");
     std::string header;
     std::getline(dc, header);
     EXPECT_NE(header.find("halt_rate,mean_penalty,mean_disagreement"), std::string::npos) << header;
-    std::ifstream in(run / "summary.json");
+    std::ifstream in(guarded / "summary.json");
     const nlohmann::json s = nlohmann::json::parse(in);
     EXPECT_EQ(s["real_transitions"], 500);
     EXPECT_GT(s["disagreement_on_data"]["max"].get<double>(), 0.0);
