@@ -27,6 +27,8 @@ EVAL_EVERY=${EVAL_EVERY:-50}
 NICE=${NICE:-"nice -n 10"}
 B=$BUILD/apps
 mkdir -p "$OUT"
+# shellcheck source=scripts/figure_lib.sh
+source "$(dirname "$0")/figure_lib.sh"
 max_size=0
 for s in $SIZES; do (( s > max_size )) && max_size=$s; done
 
@@ -94,15 +96,8 @@ figures() {
   $NICE "$B/selfmodel-eval" --baseline zero --robot ant --task walk --episodes 5 --seed 0 -q --force \
     --out "$OUT/fig.none" > /dev/null
   mkdir -p docs/figures
-  for k in walk jump none; do  # episode 0 of each run: one height trace per controller
-    python3 -c 'import sys; rows = open(sys.argv[1]).read().splitlines(); print(rows[0]); print("\n".join(r for r in rows[1:] if r.split(",")[0] == "0"))' \
-      "$OUT/fig.$k/trajectories.csv" > "$OUT/fig.$k.ep0.csv"
-  done
-  "$B/selfmodel-plot-curves" --csv "$OUT/fig.jump.ep0.csv" --csv "$OUT/fig.walk.ep0.csv" \
-    --csv "$OUT/fig.none.ep0.csv" --label "jump policy" --label "walk policy" --label "no policy" \
-    -x t -y z --x-label "time (s)" --y-label "torso height z (m)" \
-    --title "ant, policies trained in the self-model (|D| = $max_size, seed 0): torso height" \
-    --out docs/figures/dyna_ant_fig5_height.svg
+  height_figure "$B" "$OUT/fig" "ant, policies trained in the self-model (|D| = $max_size, seed 0): torso height" \
+    docs/figures/dyna_ant_fig5_height.svg
   cp "$OUT/fig.walk/path.svg" docs/figures/dyna_ant_fig4_path.svg
   cp "$OUT/$tag.dyna/dyna.svg" docs/figures/dyna_ant_walk_curve.svg
   cp "$OUT/$tag.jump/dyna.svg" docs/figures/dyna_ant_jump_curve.svg

@@ -42,6 +42,8 @@ HALT_REWARD=${HALT_REWARD:--1}
 ROUNDS=${ROUNDS:-2}
 NICE=${NICE-"nice -n 5"}  # NICE= (empty) runs at the caller's priority
 mkdir -p "$OUT"
+# shellcheck source=scripts/figure_lib.sh
+source "$(dirname "$0")/figure_lib.sh"
 
 arm_flags() {
   case $1 in
@@ -147,15 +149,8 @@ figures() {
       --set task.jump.target_height=1000 --out "$OUT/$tag.fig.jump" > "$OUT/$tag.fig.jump.json"
     $NICE "$B/selfmodel-eval" --baseline zero --robot "$robot" --task walk --episodes 5 --seed "$seed" -q \
       --force --out "$OUT/$tag.fig.none" > "$OUT/$tag.fig.none.json"
-    for k in walk jump none; do  # episode 0 of each: one height trace per controller
-      python3 -c 'import sys; rows = open(sys.argv[1]).read().splitlines(); print(rows[0]); print("\n".join(r for r in rows[1:] if r.split(",")[0] == "0"))' \
-        "$OUT/$tag.fig.$k/trajectories.csv" > "$OUT/$tag.fig.$k.ep0.csv"
-    done
-    "$B/selfmodel-plot-curves" --csv "$OUT/$tag.fig.jump.ep0.csv" --csv "$OUT/$tag.fig.walk.ep0.csv" \
-      --csv "$OUT/$tag.fig.none.ep0.csv" --label "jump policy" --label "walk policy" --label "no policy" \
-      -x t -y z --x-label "time (s)" --y-label "torso height z (m)" \
-      --title "$robot, configs/transfer.yaml (|D| = $size, seed $seed): torso height" \
-      --out "docs/figures/transfer_${robot}_fig5_height.svg"
+    height_figure "$B" "$OUT/$tag.fig" "$robot, configs/transfer.yaml (|D| = $size, seed $seed): torso height" \
+      "docs/figures/transfer_${robot}_fig5_height.svg"
     cp "$OUT/$tag.fig.walk/path.svg" "docs/figures/transfer_${robot}_fig4_path.svg"
     cp "$walk/dyna.svg" "docs/figures/transfer_${robot}_walk_curve.svg"
     cp "$OUT/$tag.jump/dyna.svg" "docs/figures/transfer_${robot}_jump_curve.svg"
