@@ -40,10 +40,7 @@ TEST(TransferIntegration, HopperChosenConfigurationBeatsRandomOnTheRealRobot) {
     r = std::move(ir.final);
   } else {
     auto model = std::make_shared<const SelfModel>(fit_self_model(data, mo, 0));
-    ModelEnvData env_data = model_env_data(data);
-    if (o.model_env.halt_threshold > 0.0)
-      env_data.disagreement_max = measure_disagreement(*model, data, kBudget).max;
-    r = train_dyna(robot, real, task, model, env_data, o, 0);
+    r = train_dyna(robot, real, task, model, model_env_data(data, kBudget, *model), o, 0);
   }
   test_support::expect_beats_random(r, robot, real, walk, o.eval_episodes);
 }
