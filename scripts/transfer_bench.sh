@@ -60,6 +60,22 @@ arm_flags() {
   esac
 }
 
+# The arms' helpers; they read robot, seed, size, data, arm and dir of run_all's loop.
+# fit_model MODEL LOG [--set ...]: fit MODEL on the first |D| transitions unless it exists.
+fit_model() {
+  local out=$1 log=$2
+  shift 2
+  [[ -f $out ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$out" --seed "$seed" \
+    --set model.transitions="$size" "$@" -q --force > "$log"
+}
+# train_in_model [--model M]: PPO inside the self-model with the arm's flags, into $dir.
+train_in_model() {
+  # shellcheck disable=SC2046
+  $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk "$@" --data "$data" \
+    --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm" "$size") \
+    -q --force --out "$dir" > "$dir.log" 2>&1
+}
+
 run_all() {
   for robot in $ROBOTS; do
     for seed in $SEEDS; do
@@ -83,41 +99,25 @@ run_all() {
                 -q > "$dir.json.tmp" && mv "$dir.json.tmp" "$dir.json";;
             iter|iterpen*)
               # The iterative mode fits its own models, round by round, on the same |D|.
-              # shellcheck disable=SC2046
-              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
-                --set model.transitions="$size" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
-                $(arm_flags "$arm" "$size") -q --force --out "$dir" > "$dir.log" 2>&1;;
+              train_in_model --set model.transitions="$size";;
             gauss*)
-              local gmodel=$OUT/$tag.gauss.smself
-              [[ -f $gmodel ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$gmodel" --seed "$seed" \
-                --set model.transitions="$size" --set model.member=gaussian --set model.ensemble=7 \
-                --set model.elites=5 -q --force > "$OUT/$tag.gaussmodel.log"
-              # shellcheck disable=SC2046
-              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --model "$gmodel" \
-                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm" "$size") \
-                -q --force --out "$dir" > "$dir.log" 2>&1;;
+              fit_model "$OUT/$tag.gauss.smself" "$OUT/$tag.gaussmodel.log" --set model.member=gaussian \
+                --set model.ensemble=7 --set model.elites=5
+              train_in_model --model "$OUT/$tag.gauss.smself";;
             chosen)
               # configs/transfer.yaml as a user runs it. With a `model` section or the iterative
               # mode, the run fits its own model on the first |D| transitions (model.smself in
               # the run); otherwise it trains in the default model that the other arms share
               # (the same fit: selfmodel-train-model with the same seed and |D|).
-              local given=()
-              if ! grep -qE '^model:|^  iterative:' configs/transfer.yaml; then
-                [[ -f $model ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$model" --seed "$seed" \
-                  --set model.transitions="$size" -q --force > "$OUT/$tag.model.log"
-                given=(--model "$model")
-              fi
-              # shellcheck disable=SC2046
-              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --data "$data" \
-                "${given[@]}" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" \
-                $(arm_flags "$arm" "$size") -q --force --out "$dir" > "$dir.log" 2>&1;;
+              if grep -qE '^model:|^  iterative:' configs/transfer.yaml; then
+                train_in_model
+              else
+                fit_model "$model" "$OUT/$tag.model.log"
+                train_in_model --model "$model"
+              fi;;
             *)
-              [[ -f $model ]] || $NICE "$B/selfmodel-train-model" --data "$data" --out "$model" --seed "$seed" \
-                --set model.transitions="$size" -q --force > "$OUT/$tag.model.log"
-              # shellcheck disable=SC2046
-              $NICE "$B/selfmodel-train-policy" --env model --robot "$robot" --task walk --model "$model" \
-                --data "$data" --steps "$STEPS" --eval-every "$EVAL_EVERY" --seed "$seed" $(arm_flags "$arm" "$size") \
-                -q --force --out "$dir" > "$dir.log" 2>&1;;
+              fit_model "$model" "$OUT/$tag.model.log"
+              train_in_model --model "$model";;
           esac
         done
       done
