@@ -11,6 +11,9 @@
 #   gauss     plain Dyna in a probabilistic model (gaussian members, K = 7, E = 5 elites)
 #   gausspenNNN the same with the penalty 0.NNN on u = max_k ||sigma_k|| (MOPO's u)
 #   chosen    configs/transfer.yaml as it is (the configuration chosen on development seeds)
+#   richplain plain Dyna with the richer state (torso height z and foot contacts appended;
+#             its own collection, same seed: the paper's values are identical)
+#   richchosen  configs/transfer.yaml with the richer state
 #   modelfree PPO on the same |D| real transitions (--budget |D|)
 #   random    uniform random actions
 # and writes $OUT/summary.md: real return, normalised score (R - R_rand) / (R_ref - R_rand)
@@ -40,6 +43,7 @@ PENALTY=${PENALTY:-0.01}
 HALT=${HALT:-0.5}
 HALT_REWARD=${HALT_REWARD:--1}
 ROUNDS=${ROUNDS:-2}
+RICH_ENV="--set env.state.torso_height=true --set env.state.foot_contacts=true"
 NICE=${NICE-"nice -n 5"}  # NICE= (empty) runs at the caller's priority
 mkdir -p "$OUT"
 # shellcheck source=scripts/figure_lib.sh
@@ -56,6 +60,8 @@ arm_flags() {
     gauss) echo "";;
     gausspen[0-9]*) echo "--set dyna.model_env.uncertainty_penalty=0.${1#gausspen} --set dyna.model_env.uncertainty=max_sigma";;
     chosen) echo "--config configs/transfer.yaml --set model.transitions=$2";;
+    richplain) echo "$RICH_ENV";;
+    richchosen) echo "--config configs/transfer.yaml --set model.transitions=$2 $RICH_ENV";;
     *) echo "unknown arm $1" >&2; exit 2;;
   esac
 }
@@ -104,6 +110,18 @@ run_all() {
               fit_model "$OUT/$tag.gauss.smself" "$OUT/$tag.gaussmodel.log" --set model.member=gaussian \
                 --set model.ensemble=7 --set model.elites=5
               train_in_model --model "$OUT/$tag.gauss.smself";;
+            rich*)
+              # The richer state needs its own collection (same seed and actions as $data).
+              local rdata=$OUT/$robot.s$seed.rich.npz
+              # shellcheck disable=SC2046
+              [[ -f $rdata ]] || $NICE "$B/selfmodel-collect" --robot "$robot" --steps "$max" --seed "$seed" \
+                $(echo "$RICH_ENV" | sed 's/env\.state/collect.state/g') -q --out "$rdata"
+              if [[ $arm == richplain ]]; then
+                data=$rdata fit_model "$OUT/$tag.rich.smself" "$OUT/$tag.richmodel.log"
+                data=$rdata train_in_model --model "$OUT/$tag.rich.smself"
+              else
+                data=$rdata train_in_model
+              fi;;
             chosen)
               # configs/transfer.yaml as a user runs it. With a `model` section or the iterative
               # mode, the run fits its own model on the first |D| transitions (model.smself in
