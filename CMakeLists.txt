@@ -85,7 +85,19 @@ configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sel
 # The library: one target, every module. Sources are globbed per module so that adding a file
 # to src/<module>/ needs no edit here.
 file(GLOB_RECURSE SELFMODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(selfmodel ${SELFMODEL_SOURCES})
+# The results revision (core/version.hpp): a hash of the sources, robots and build rules, made
+# at build time whenever one of them changes; the sweep reruns cells of another revision.
+file(GLOB_RECURSE SELFMODEL_HASHED_FILES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/robots/*)
+set(SELFMODEL_RESULTS_REVISION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/results_revision.cpp)
+add_custom_command(OUTPUT ${SELFMODEL_RESULTS_REVISION_CPP}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${SELFMODEL_RESULTS_REVISION_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
+  DEPENDS ${SELFMODEL_HASHED_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/dependencies.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
+  COMMENT "Hashing the library's sources (results revision)" VERBATIM)
+add_library(selfmodel ${SELFMODEL_SOURCES} ${SELFMODEL_RESULTS_REVISION_CPP})
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).

@@ -46,6 +46,12 @@ add_test(NAME module_layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(module_layering PROPERTIES LABELS unit TIMEOUT 60)
 
+# The results revision (cmake/source_hash.cmake) follows every input it is meant to cover.
+add_test(NAME results_revision_hash
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/source_hash.cmake
+                 -DWORK=${CMAKE_BINARY_DIR}/source_hash_test -P ${CMAKE_SOURCE_DIR}/tests/cmake/source_hash_test.cmake)
+set_tests_properties(results_revision_hash PROPERTIES LABELS unit TIMEOUT 60)
+
 # Every public function and type has a doc comment (Doxygen over include/, cmake/check_api_docs.cmake).
 add_test(NAME api_docs_complete
          COMMAND ${CMAKE_COMMAND} -DDOXYFILE=${CMAKE_BINARY_DIR}/Doxyfile.check -DOUT=${CMAKE_BINARY_DIR}/docs_check

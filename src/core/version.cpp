@@ -19,6 +19,7 @@ std::map<std::string, std::string> library_versions() {
   std::map<std::string, std::string> v;
   v["selfmodel"] = SELFMODEL_VERSION_STRING;
   v["git_revision"] = SELFMODEL_GIT_REVISION;
+  v["results_revision"] = results_revision();
   v["build_type"] = SELFMODEL_BUILD_TYPE;
   v["compiler"] = SELFMODEL_COMPILER;
   v["bullet"] = std::string(SELFMODEL_BULLET_PC_VERSION) + " (btGetVersion " + std::to_string(btGetVersion()) + ")";

@@ -221,10 +221,6 @@ nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell
   const CellSeeds s = cell_seeds(config, cell);
   nlohmann::json j;
   j["format"] = 1;
-  // Bumped by hand when a code change alters what a cell computes with the same config (the
-  // hash covers the config, not the code): 2 = session 3's joint-limit rows and merged fixed
-  // links. Resuming a sweep directory from an older revision then reruns its cells.
-  j["results_revision"] = kSweepResultsRevision;
   j["key"] = cell.key();
   j["robot"] = cell.robot;
   j["dof"] = cell.dof;

@@ -28,6 +28,7 @@
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/stats.hpp"
 #include "selfmodel/core/svg_plot.hpp"
+#include "selfmodel/core/version.hpp"
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
@@ -77,6 +78,9 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   nlohmann::json r;
   r["key"] = cell.key();
   r["config_hash"] = cell_config_hash(config, cell);
+  // The code that computed it (core/version.hpp): kept out of config_hash, so results.csv
+  // stays byte-identical across changes that leave the results alone, yet checked on resume.
+  r["results_revision"] = results_revision();
   r["robot"] = cell.robot;
   r["dof"] = cell.dof;
   r["task"] = cell.task;
@@ -156,7 +160,9 @@ CellState cell_state(const SweepConfig& config, const SweepCell& cell, const fs:
   if (fs::is_regular_file(dir / "result.json")) {
     try {
       const nlohmann::json r = read_json(dir / "result.json");
-      if (r.value("config_hash", std::string()) == cell_config_hash(config, cell)) return CellState::kFinished;
+      if (r.value("config_hash", std::string()) == cell_config_hash(config, cell) &&
+          r.value("results_revision", std::string()) == results_revision())
+        return CellState::kFinished;
     } catch (const Error&) {
     }
     return CellState::kStale;

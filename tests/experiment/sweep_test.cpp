@@ -14,6 +14,7 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/core/version.hpp"
 
 namespace selfmodel {
 namespace {
@@ -163,11 +164,16 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   ref.reference.hopper = 99.0;  // merge-only settings leave the cells alone
   ref.repro.enforce = false;
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
-  // The results revision is hashed: a cell of an older revision is stale, not finished.
-  nlohmann::json j = cell_config_json(c, cells[0]);
-  EXPECT_EQ(j.at("results_revision").get<int>(), kSweepResultsRevision);
-  j["results_revision"] = kSweepResultsRevision - 1;
-  EXPECT_NE(fnv1a64(j.dump()), fnv1a64(cell_config_json(c, cells[0]).dump()));
+  // The code's revision is not part of the config hash (results.csv keeps its bytes across
+  // changes that leave the results alone); cell_state checks it separately.
+  EXPECT_FALSE(cell_config_json(c, cells[0]).contains("results_revision"));
+}
+
+TEST(SweepCellsTest, ResultsRevisionIsTheBuildsSourceHash) {
+  const std::string rev = results_revision();
+  ASSERT_EQ(rev.size(), 16u);
+  EXPECT_EQ(rev.find_first_not_of("0123456789abcdef"), std::string::npos) << rev;
+  EXPECT_EQ(library_versions().at("results_revision"), rev);
 }
 
 TEST(SweepCellsTest, ShardsPartitionTheCells) {
@@ -210,6 +216,7 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   nlohmann::json r;
   r["key"] = cell.key();
   r["config_hash"] = cell_config_hash(c, cell);
+  r["results_revision"] = results_revision();
   r["mean_return"] = ret;
   r["real_training_steps"] = cell.arm == "random" ? 0 : cell.data_size;
   r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};
@@ -269,15 +276,23 @@ TEST(SweepMergeTest, StatusListsMissingStaleAndFailed) {
   SweepConfig other = c;
   other.dyna.ppo.total_steps = 777;
   fake_result(other, cells[3], out, 1.0);  // written by another config: stale
+  fake_result(c, cells[4], out, 1.0);
+  {  // the same config computed by other code (another results revision): stale
+    const fs::path f = out / "cells" / cells[4].key() / "result.json";
+    nlohmann::json r = read_json(f);
+    r["results_revision"] = "0000000000000000";
+    write_json(f, r);
+  }
   write_atomic(out / "cells" / cells[1].key() / "error.txt", "boom\n");
   EXPECT_EQ(cell_state(c, cells[0], out), CellState::kFinished);
   EXPECT_EQ(cell_state(c, cells[3], out), CellState::kStale);
   EXPECT_EQ(cell_state(c, cells[1], out), CellState::kFailed);
   EXPECT_EQ(cell_state(c, cells[2], out), CellState::kMissing);
+  EXPECT_EQ(cell_state(c, cells[4], out), CellState::kStale);
   const std::string st = sweep_status(c, out);
   EXPECT_NE(st.find("finished hopper/walk/d1000/s0/self_model"), std::string::npos) << st;
   EXPECT_NE(st.find("failed hopper/walk/d1000/s0/model_free: boom"), std::string::npos) << st;
-  EXPECT_NE(st.find("1 finished, 15 missing, 1 stale, 1 failed"), std::string::npos) << st;
+  EXPECT_NE(st.find("1 finished, 14 missing, 2 stale, 1 failed"), std::string::npos) << st;
   const nlohmann::json s = merge_sweep(c, out);
   EXPECT_EQ(s["missing"].size(), 17u);
 }

@@ -168,11 +168,6 @@ struct CellSeeds {
 /// See CellSeeds.
 CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell);
 
-/// Revision of the code's results, part of every cell's hash: bumped when a code change alters
-/// what a cell computes from the same config (physics, learning), so that resume reruns cells
-/// of an older revision instead of mixing them in.
-inline constexpr int kSweepResultsRevision = 2;
-
 /// The resolved configuration of one cell (everything that can change its result) as JSON.
 nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell);
 /// 16 hex digits: FNV-1a 64 of cell_config_json(...).dump().
