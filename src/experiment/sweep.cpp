@@ -116,6 +116,13 @@ std::optional<double> ReferenceReturns::get(const std::string& robot) const {
   return std::nullopt;
 }
 
+std::vector<std::pair<std::string, std::vector<std::string>>> AxesOptions::named() const {
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
+  if (!morphology.empty()) out.emplace_back("morphology", morphology);
+  if (!same_body.empty()) out.emplace_back("same_body", same_body);
+  return out;
+}
+
 void SweepConfig::validate() const {
   selfmodel::validate(*this);
   if (robots.empty()) throw ConfigError("robots: expected at least one robot, found an empty list");
@@ -138,8 +145,33 @@ void SweepConfig::validate() const {
     if (t != "walk" && t != "jump")
       throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" + t + "'");
   for (const auto& a : arms)
-    if (a != "self_model" && a != "model_free" && a != "random")
-      throw ConfigError("arms: expected self_model, model_free or random, found '" + a + "'");
+    if (std::find(std::begin(sweep_detail::kArms), std::end(sweep_detail::kArms), a) == std::end(sweep_detail::kArms))
+      throw ConfigError("arms: expected self_model, self_model_iterative, model_free or random, found '" + a + "'");
+  const bool iterative_arm = std::find(arms.begin(), arms.end(), "self_model_iterative") != arms.end();
+  if (iterative_arm && dyna.iterative.rounds < 1)
+    throw ConfigError("dyna.iterative.rounds: the arm self_model_iterative needs at least 1 round, found " +
+                      std::to_string(dyna.iterative.rounds));
+  for (const auto& [name, members] : axes.named()) {
+    if (members.size() < 2)
+      throw ConfigError("axes." + name + ": expected at least 2 robots for a regression, found " +
+                        std::to_string(members.size()));
+    check_unique(members, "axes." + name);
+    for (const auto& r : members)
+      if (std::find(robots.begin(), robots.end(), r) == robots.end())
+        throw ConfigError("axes." + name + ": '" + r + "' is not one of the sweep's robots");
+  }
+  if (repro.arm != "self_model" && repro.arm != "self_model_iterative")
+    throw ConfigError("repro.arm: expected self_model or self_model_iterative, found '" + repro.arm + "'");
+  // (A sweep without the self_model arm stays valid: its paper check then reports no figures.)
+  if (repro.arm != "self_model" && std::find(arms.begin(), arms.end(), repro.arm) == arms.end())
+    throw ConfigError("repro.arm: '" + repro.arm + "' is not one of the sweep's arms");
+  if (!repro.axis.empty()) {
+    if (repro.axis != "morphology" && repro.axis != "same_body")
+      throw ConfigError("repro.axis: expected empty, morphology or same_body, found '" + repro.axis + "'");
+    const auto& members = repro.axis == "morphology" ? axes.morphology : axes.same_body;
+    if (members.empty())
+      throw ConfigError("repro.axis: '" + repro.axis + "' names an axis that axes." + repro.axis + " does not set");
+  }
   for (int d : data_sizes) {
     if (d % model_free.num_envs != 0)
       throw ConfigError("data_sizes: |D| = " + std::to_string(d) +
@@ -233,11 +265,13 @@ nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell
   j["episode_steps"] = config.episode_steps;
   j["eval_episodes"] = config.eval_episodes;
   j["env"] = to_json(cell_env_options(config, config.eval_episodes));
-  if (cell.arm == "self_model") {
+  if (cell.arm == "self_model" || cell.arm == "self_model_iterative") {
     SelfModelOptions m = config.model;
     m.transitions = 0;
     j["model"] = to_json(m);
-    j["dyna"] = to_json(config.dyna);
+    DynaOptions dyna = config.dyna;
+    if (cell.arm == "self_model") dyna.iterative = IterativeOptions();  // plain Dyna ignores it
+    j["dyna"] = to_json(dyna);
   } else if (cell.arm == "model_free") {
     j["model_free_num_envs"] = config.model_free.num_envs;
     j["ppo"] = to_json(ppo_options_for_budget(cell.data_size, config.model_free.num_envs));

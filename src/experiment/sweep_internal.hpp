@@ -14,7 +14,11 @@
 namespace selfmodel::sweep_detail {
 
 inline constexpr double kPaperR2 = 0.90;  // Kwiatkowski et al. 2022, benefit vs DoF at |D| = 1000
-inline const char* const kArms[] = {"self_model", "model_free", "random"};
+inline const char* const kArms[] = {"self_model", "self_model_iterative", "model_free", "random"};
+/// True for the arms that train in a self-model (their benefit over model_free is reported).
+inline bool is_self_model_arm(const std::string& arm) {
+  return arm == "self_model" || arm == "self_model_iterative";
+}
 inline const char* const kMetrics[] = {"improvement_pct", "diff_m", "normalised_gain"};
 
 /// A number as JSON, or null if it is not finite.

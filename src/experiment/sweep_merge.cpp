@@ -85,19 +85,22 @@ std::vector<double> pick(const std::vector<double>& xs, const std::vector<std::s
   return out;
 }
 
-BenefitFigures figures_for(const RobotRows& r, const SweepConfig& c, const std::vector<std::size_t>& idx) {
-  auto arm = [&](const char* a) {
+// The benefit of self-model arm `sm_arm` over model_free on the seeds `idx`.
+BenefitFigures figures_for(const RobotRows& r, const SweepConfig& c, const std::vector<std::size_t>& idx,
+                           const std::string& sm_arm = "self_model") {
+  auto arm = [&](const std::string& a) {
     auto it = r.per_seed.find(a);
     return it == r.per_seed.end() ? std::vector<double>(idx.size(), NAN) : pick(it->second, idx);
   };
-  return benefit_figures(arm("self_model"), arm("model_free"), arm("random"), c.reference.get(r.robot));
+  return benefit_figures(arm(sm_arm), arm("model_free"), arm("random"), c.reference.get(r.robot));
 }
 
 LinearFit fit_metric(const std::vector<RobotRows>& robots, const SweepConfig& c,
-                     const std::vector<std::size_t>& idx, const std::string& metric) {
+                     const std::vector<std::size_t>& idx, const std::string& metric,
+                     const std::string& sm_arm = "self_model") {
   std::vector<double> x, y;
   for (const auto& r : robots) {
-    const double v = metric_of(figures_for(r, c, idx), metric);
+    const double v = metric_of(figures_for(r, c, idx, sm_arm), metric);
     if (std::isfinite(v)) {
       x.push_back(r.dof);
       y.push_back(v);
@@ -113,6 +116,73 @@ LinearFit fit_metric(const std::vector<RobotRows>& robots, const SweepConfig& c,
 }
 
 nlohmann::json ci_json(const ConfidenceInterval& ci) { return {num_or_null(ci.lo), num_or_null(ci.hi)}; }
+
+// A regression of one metric of `sm_arm`'s benefit on DoF over `robots`, with bootstrap CIs of
+// its slope and R² (the same resamples of the seeds for both, drawn from `rng`).
+struct Regression {
+  LinearFit fit;
+  ConfidenceInterval slope_ci, r2_ci;
+  nlohmann::json to_json() const {
+    return {{"n", fit.n},
+            {"slope", num_or_null(fit.slope)},
+            {"intercept", num_or_null(fit.intercept)},
+            {"r2", num_or_null(fit.r_squared)},
+            {"p_value", num_or_null(fit.p_value)},
+            {"slope_ci95", ci_json(slope_ci)},
+            {"r2_ci95", ci_json(r2_ci)}};
+  }
+};
+
+Regression regress(const std::vector<RobotRows>& robots, const SweepConfig& c, const std::string& metric,
+                   const std::string& sm_arm, Rng rng) {
+  const std::size_t n_seeds = static_cast<std::size_t>(c.seeds);
+  std::vector<std::size_t> identity(n_seeds);
+  for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
+  Regression out;
+  out.fit = fit_metric(robots, c, identity, metric, sm_arm);
+  Rng r2 = rng;  // the same resamples for R² and slope
+  out.r2_ci = bootstrap_ci(
+      n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).r_squared; },
+      rng, c.bootstrap_resamples);
+  out.slope_ci = bootstrap_ci(
+      n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).slope; },
+      r2, c.bootstrap_resamples);
+  return out;
+}
+
+// The regressions beyond the paper's (self_model on every robot): each further self-model arm
+// on every robot, and every self-model arm on each axis of c.axes. Empty if there are none.
+nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const SweepConfig& c,
+                                   const Rng& group_rng, std::ostringstream& md) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> subsets{{"", {}}};
+  for (const auto& a : c.axes.named()) subsets.push_back(a);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& arm : c.arms) {
+    if (!is_self_model_arm(arm)) continue;
+    for (const auto& [axis, members] : subsets) {
+      if (arm == "self_model" && axis.empty()) continue;  // the paper's regression, reported above
+      std::vector<RobotRows> sub;
+      for (const auto& r : rows)
+        if (axis.empty() || std::find(members.begin(), members.end(), r.robot) != members.end()) sub.push_back(r);
+      nlohmann::json e;
+      e["arm"] = arm;
+      e["axis"] = axis.empty() ? "all" : axis;
+      nlohmann::json robots = nlohmann::json::array();
+      for (const auto& r : sub) robots.push_back(r.robot);
+      e["robots"] = robots;
+      for (const char* metric : kMetrics) {
+        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + (axis.empty() ? "all" : axis)));
+        e[metric] = g.to_json();
+        md << "| " << arm << " | " << (axis.empty() ? "all" : axis) << " | " << metric << " | " << g.fit.n << " | "
+           << fmt(g.fit.slope) << " (" << fmt(g.slope_ci.lo) << ", " << fmt(g.slope_ci.hi) << ") | "
+           << fmt(g.fit.r_squared) << " (" << fmt(g.r2_ci.lo) << ", " << fmt(g.r2_ci.hi) << ") | "
+           << fmt(g.fit.p_value, 4) << " |\n";
+      }
+      out.push_back(e);
+    }
+  }
+  return out;
+}
 
 void error_bars(SvgSeries& s, double x, double lo, double hi) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) return;
@@ -248,6 +318,23 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
         }
       }
       const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
+      // The benefit of each further self-model arm (the same seed resamples as above).
+      nlohmann::json further = nlohmann::json::object();
+      for (const auto& arm : config.arms) {
+        if (!is_self_model_arm(arm) || arm == "self_model") continue;
+        const BenefitFigures fb = figures_for(rr, config, identity, arm);
+        nlohmann::json fj;
+        for (const char* metric : kMetrics) {
+          Rng r = rb;
+          const ConfidenceInterval mci = bootstrap_ci(
+              n_seeds, [&](const std::vector<std::size_t>& idx) { return metric_of(figures_for(rr, config, idx, arm), metric); },
+              r, config.bootstrap_resamples);
+          fj[metric] = num_or_null(metric_of(fb, metric));
+          fj[std::string(metric) + "_ci95"] = ci_json(mci);
+        }
+        further[arm] = fj;
+      }
+      if (!further.empty()) rj["benefit_by_arm"] = further;
       g["robots"].push_back(rj);
       auto cell_txt = [&](const std::string& a) {
         auto it = cis.find(a);
@@ -273,29 +360,28 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     md << "\nRegression of the benefit on DoF (bootstrap 95% CIs resampling seeds, " << config.bootstrap_resamples
        << " replicates):\n\n| metric | n | slope (95% CI) | intercept | R² (95% CI) | p-value | paper R² |\n|---|---|---|---|---|---|---|\n";
     std::map<std::string, LinearFit> fits;
+    const Rng group_rng = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
     for (const char* metric : kMetrics) {
-      const LinearFit f = fit_metric(rows, config, identity, metric);
-      Rng r1 = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
-      Rng r2 = r1;  // the same resamples for R² and slope
-      const ConfidenceInterval r2ci = bootstrap_ci(
-          n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(rows, config, idx, metric).r_squared; },
-          r1, config.bootstrap_resamples);
-      const ConfidenceInterval slci = bootstrap_ci(
-          n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(rows, config, idx, metric).slope; }, r2,
-          config.bootstrap_resamples);
-      reg[metric] = {{"n", f.n},
-                     {"slope", num_or_null(f.slope)},
-                     {"intercept", num_or_null(f.intercept)},
-                     {"r2", num_or_null(f.r_squared)},
-                     {"p_value", num_or_null(f.p_value)},
-                     {"slope_ci95", ci_json(slci)},
-                     {"r2_ci95", ci_json(r2ci)}};
-      md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(slci.lo) << ", " << fmt(slci.hi)
-         << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(r2ci.lo) << ", " << fmt(r2ci.hi)
-         << ") | " << fmt(f.p_value, 4) << " | " << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
+      const Regression rg = regress(rows, config, metric, "self_model", group_rng);
+      const LinearFit& f = rg.fit;
+      reg[metric] = rg.to_json();
+      md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(rg.slope_ci.lo) << ", "
+         << fmt(rg.slope_ci.hi) << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(rg.r2_ci.lo)
+         << ", " << fmt(rg.r2_ci.hi) << ") | " << fmt(f.p_value, 4) << " | "
+         << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
       fits[metric] = f;
     }
     g["regression"] = reg;
+    {
+      std::ostringstream further_md;
+      const nlohmann::json further = further_regressions(rows, config, group_rng, further_md);
+      if (!further.empty()) {
+        g["regressions"] = further;
+        md << "\nFurther regressions on DoF (each self-model arm against model_free; axes of `axes`):\n\n"
+           << "| arm | robots | metric | n | slope (95% CI) | R² (95% CI) | p-value |\n|---|---|---|---|---|---|---|\n"
+           << further_md.str();
+      }
+    }
     summary["groups"].push_back(g);
     md << "\n";
 
@@ -328,12 +414,14 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       write_svg_line_plot(out_dir / (name + suffix + ".svg"), series, po);
     }
     std::vector<SvgSeries> rs;
-    const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c"};
-    int ci = 0;
-    for (const char* arm : kArms) {
+    // One colour per arm of kArms, whichever arms the sweep has.
+    const char* colors[] = {"#1f77b4", "#9467bd", "#ff7f0e", "#2ca02c"};
+    static_assert(std::size(colors) == std::size(kArms), "a colour per arm");
+    for (std::size_t ai = 0; ai < std::size(kArms); ++ai) {
+      const char* arm = kArms[ai];
       if (!arm_pts.count(arm)) continue;
       SvgSeries p = arm_pts[arm], b = arm_bars[arm];
-      p.color = b.color = colors[ci++ % 3];
+      p.color = b.color = colors[ai];
       rs.push_back(p);
       rs.push_back(b);
     }
@@ -367,24 +455,38 @@ nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summ
   out["enforce"] = config.repro.enforce;
   out["min_r2"] = config.repro.min_r2;
   out["min_slope"] = config.repro.min_slope;
-  double slope = NAN, r2 = NAN, p = NAN;
+  double slope = NAN, r2 = NAN, p = NAN, slope_lo = NAN;
   if (summary.contains("groups") && !summary["groups"].empty()) {
     const nlohmann::json& g = summary["groups"][0];
     out["task"] = g["task"];
     out["data_size"] = g["data_size"];
-    const nlohmann::json& m = g["regression"][config.repro.metric];
+    nlohmann::json m = nlohmann::json::object();
+    const std::string axis = config.repro.axis.empty() ? "all" : config.repro.axis;
+    if (config.repro.arm == "self_model" && axis == "all") {
+      m = g["regression"][config.repro.metric];
+    } else if (g.contains("regressions")) {
+      for (const nlohmann::json& e : g["regressions"])
+        if (e["arm"] == config.repro.arm && e["axis"] == axis) m = e[config.repro.metric];
+    }
+    if (config.repro.arm != "self_model" || axis != "all") {  // the paper's check keeps its keys
+      out["arm"] = config.repro.arm;
+      out["axis"] = axis;
+    }
     auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
     slope = num(m["slope"]);
     r2 = num(m["r2"]);
     p = num(m["p_value"]);
-    out["r2_ci95"] = m["r2_ci95"];
-    out["slope_ci95"] = m["slope_ci95"];
+    out["r2_ci95"] = m.value("r2_ci95", nlohmann::json());
+    out["slope_ci95"] = m.value("slope_ci95", nlohmann::json());
+    if (m.contains("slope_ci95") && m["slope_ci95"].is_array() && m["slope_ci95"][0].is_number())
+      slope_lo = m["slope_ci95"][0].get<double>();
   }
   out["slope"] = num_or_null(slope);
   out["r2"] = num_or_null(r2);
   out["p_value"] = num_or_null(p);
   out["claim_met"] = std::isfinite(slope) && std::isfinite(r2) && slope > config.repro.min_slope &&
-                     r2 >= config.repro.min_r2;
+                     r2 >= config.repro.min_r2 &&
+                     (!config.repro.slope_ci_above || (std::isfinite(slope_lo) && slope_lo > config.repro.min_slope));
   return out;
 }
 

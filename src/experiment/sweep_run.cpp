@@ -30,6 +30,7 @@
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/core/version.hpp"
 #include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/experiment/dyna_iterative.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/rl/evaluate.hpp"
@@ -48,6 +49,20 @@ double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The random-motion collection of a self-model cell: |D| transitions in the evaluation env's
+// state, physics and resets, single-threaded.
+CollectOptions random_motion_options(const SweepConfig& config, const SweepCell& cell,
+                                     const BulletEnvOptions& env) {
+  CollectOptions co;
+  co.steps = cell.data_size;
+  co.episode_steps = config.episode_steps;
+  co.threads = 1;
+  co.state = env.state;
+  co.physics = env.physics;
+  co.reset_mode = env.reset_mode;
+  return co;
 }
 
 }  // namespace
@@ -90,14 +105,7 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   PolicyEvaluation evaluation;
   std::int64_t real_steps = 0;
   if (cell.arm == "self_model") {
-    CollectOptions co;
-    co.steps = cell.data_size;
-    co.episode_steps = config.episode_steps;
-    co.threads = 1;
-    co.state = eval_env.state;
-    co.physics = eval_env.physics;
-    co.reset_mode = eval_env.reset_mode;
-    const Dataset data = collect_random_motion(robot, co, seeds.data);
+    const Dataset data = collect_random_motion(robot, random_motion_options(config, cell, eval_env), seeds.data);
     SelfModelOptions mo = config.model;
     mo.transitions = 0;
     FitSummary fit;
@@ -116,6 +124,24 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
     for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
     r["ppo"] = pj;
     r["imagined_eval"] = dyna.imagined_eval.to_json();
+  } else if (cell.arm == "self_model_iterative") {
+    // The same |D| random-motion data as the self_model arm (seeds.data); the iterative mode
+    // uses its first share and spends the rest on real episodes of its policy.
+    const Dataset data = collect_random_motion(robot, random_motion_options(config, cell, eval_env), seeds.data);
+    SelfModelOptions mo = config.model;
+    mo.transitions = 0;
+    IterativeResult it = train_dyna_iterative(robot, cell_env_options(config, 1), task, data,
+                                              cell.data_size, mo, config.dyna, seeds.train);
+    if (it.real_transitions() != cell.data_size)
+      throw Error("self_model_iterative arm of " + cell.key() + " used " + std::to_string(it.real_transitions()) +
+                  " real transitions, expected exactly |D| = " + std::to_string(cell.data_size));
+    evaluation = evaluate_in_real_env(robot, eval_env, task_options, it.final.ppo.policy, eval_options,
+                                      seeds.eval)
+                     .evaluation;
+    real_steps = it.real_transitions();
+    nlohmann::json rounds = iterative_rounds_json(it);
+    r["rounds"] = rounds;
+    r["imagined_eval"] = it.final.imagined_eval.to_json();
   } else if (cell.arm == "model_free") {
     const BulletEnvOptions train_env = cell_env_options(config, config.model_free.num_envs);
     BulletVecEnv env(robot, train_env, task);
@@ -178,7 +204,7 @@ std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shar
   std::vector<SweepCell> out;
   for (const auto& c : cells)
     if (static_cast<int>(c.index % static_cast<std::size_t>(shard_count)) == shard_index) out.push_back(c);
-  auto rank = [](const std::string& arm) { return arm == "self_model" ? 0 : arm == "model_free" ? 1 : 2; };
+  auto rank = [](const std::string& arm) { return is_self_model_arm(arm) ? 0 : arm == "model_free" ? 1 : 2; };
   std::stable_sort(out.begin(), out.end(), [&](const SweepCell& a, const SweepCell& b) {
     if (rank(a.arm) != rank(b.arm)) return rank(a.arm) < rank(b.arm);
     if (a.data_size != b.data_size) return a.data_size > b.data_size;

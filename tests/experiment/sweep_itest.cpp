@@ -149,5 +149,36 @@ TEST_F(SweepItest, FailingCellIsRecordedAndOthersGoOn) {
   EXPECT_NE(sweep_status(c, out).find("failed hopper/walk/d200/s0/self_model"), std::string::npos);
 }
 
+TEST(SweepIterativeItest, SpendsExactlyDAndIsDeterministic) {
+  SweepConfig c = tiny();
+  c.robots = {"hopper"};
+  c.seeds = 1;
+  c.data_sizes = {400};  // 200 random transitions (2 episodes: a hold-out one), 2 rounds of 100
+  c.arms = {"self_model_iterative", "model_free"};
+  c.dyna.iterative.rounds = 2;
+  c.validate();
+  const fs::path a = temp_dir("iter_a"), b = temp_dir("iter_b");
+  SweepRunOptions o;
+  o.jobs = 1;
+  ASSERT_EQ(run_sweep(c, a, o).finished, 2);
+  ASSERT_EQ(run_sweep(c, b, o).finished, 2);
+  const auto cells = enumerate_cells(c);
+  const nlohmann::json r = read_json(a / "cells" / cells[0].key() / "result.json");
+  EXPECT_EQ(r.at("arm"), "self_model_iterative");
+  EXPECT_EQ(r.at("real_training_steps").get<int>(), 400);
+  ASSERT_EQ(r.at("rounds").size(), 3u);
+  EXPECT_EQ(r.at("rounds")[0].at("real_transitions").get<int>(), 200);
+  EXPECT_EQ(r.at("rounds")[2].at("real_transitions").get<int>(), 400);
+  EXPECT_TRUE(std::isfinite(r.at("mean_return").get<double>()));
+  // Same config and seed, same bytes; another config seed, another result.
+  EXPECT_EQ(merged(c, a).csv, merged(c, b).csv);
+  SweepConfig other = c;
+  other.seed = 4;
+  const fs::path d = temp_dir("iter_d");
+  ASSERT_EQ(run_sweep(other, d, o).finished, 2);
+  const nlohmann::json rd = read_json(d / "cells" / enumerate_cells(other)[0].key() / "result.json");
+  EXPECT_NE(rd.at("mean_return").get<double>(), r.at("mean_return").get<double>());
+}
+
 }  // namespace
 }  // namespace selfmodel

@@ -92,6 +92,27 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("seeds: 0\n", "seeds");
   bad("seeds: two\n", "seeds");
   bad("repro:\n  metric: r2\n", "repro.metric");
+  // The iterative arm, the axes and the repro check's arm and axis.
+  bad("arms: [self_model_iterative, model_free]\n", "dyna.iterative.rounds");
+  bad("robots: [hopper, ant]\naxes:\n  same_body: [hopper]\n", "at least 2 robots");
+  bad("robots: [hopper, ant]\naxes:\n  same_body: [hopper, quadruped8]\n", "'quadruped8' is not one of");
+  bad("robots: [hopper, ant]\naxes:\n  morphology: [hopper, ant, hopper]\n", "twice");
+  bad("repro:\n  arm: model_free\n", "repro.arm");
+  bad("repro:\n  arm: self_model_iterative\n", "not one of the sweep's arms");
+  bad("repro:\n  axis: same_body\n", "does not set");
+  bad("repro:\n  axis: dof\n", "repro.axis");
+}
+
+TEST(SweepConfigTest, IterativeArmAndAxesLoad) {
+  const SweepConfig c = load_sweep_config_text(
+      "robots: [hopper, ant, quadruped12]\narms: [self_model, self_model_iterative, model_free, random]\n"
+      "dyna:\n  iterative:\n    rounds: 2\naxes:\n  same_body: [ant, quadruped12]\n"
+      "repro:\n  arm: self_model_iterative\n  axis: same_body\n  slope_ci_above: true\n",
+      "<test>", "");
+  EXPECT_EQ(c.dyna.iterative.rounds, 2);
+  ASSERT_EQ(c.axes.named().size(), 1u);
+  EXPECT_EQ(c.axes.named()[0].first, "same_body");
+  EXPECT_EQ(enumerate_cells(c).size(), 3u * 5u * 4u);
 }
 
 TEST(SweepConfigTest, ReferenceFileIsReadAndConfigWins) {
@@ -164,6 +185,23 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   ref.reference.hopper = 99.0;  // merge-only settings leave the cells alone
   ref.repro.enforce = false;
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
+  // Plain Dyna ignores dyna.iterative, so its cells keep their hash; the iterative arm's change.
+  SweepConfig it = c;
+  it.arms = {"self_model", "self_model_iterative", "model_free", "random"};
+  it.dyna.iterative.rounds = 2;
+  SweepConfig it3 = it;
+  it3.dyna.iterative.rounds = 3;
+  const auto it_cells = enumerate_cells(it);
+  for (const auto& cell : it_cells) {
+    if (cell.arm == "self_model_iterative")
+      EXPECT_NE(cell_config_hash(it, cell), cell_config_hash(it3, cell)) << cell.key();
+    else
+      EXPECT_EQ(cell_config_hash(it, cell), cell_config_hash(it3, cell)) << cell.key();
+    if (cell.arm == "self_model") {
+      SweepCell same = cell;
+      EXPECT_EQ(cell_config_hash(it, same), cell_config_hash(c, same)) << cell.key();
+    }
+  }
   // The code's revision is not part of the config hash (results.csv keeps its bytes across
   // changes that leave the results alone); cell_state checks it separately.
   EXPECT_FALSE(cell_config_json(c, cells[0]).contains("results_revision"));
@@ -266,6 +304,68 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
   merge_sweep(c, out);
   EXPECT_EQ(read_file(out / "summary.json"), summary_bytes);
   EXPECT_EQ(read_file(out / "results.csv"), csv);
+}
+
+TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
+  SweepConfig c = three_robots();
+  c.arms = {"self_model", "self_model_iterative", "model_free", "random"};
+  c.dyna.iterative.rounds = 2;
+  c.axes.same_body = {"walker2d", "ant"};
+  c.repro.arm = "self_model_iterative";
+  c.repro.axis = "same_body";
+  c.repro.metric = "diff_m";
+  c.repro.min_r2 = 0.0;
+  c.validate();
+  const fs::path out = temp_dir("merge_iter");
+  const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
+      {"hopper", {{"self_model", {2, 4}}, {"self_model_iterative", {3, 3}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
+      {"walker2d", {{"self_model", {3, 3}}, {"self_model_iterative", {2, 4}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
+      {"ant", {{"self_model", {1, 3}}, {"self_model_iterative", {5, 7}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
+  for (const auto& cell : enumerate_cells(c))
+    fake_result(c, cell, out, returns.at(cell.robot).at(cell.arm)[static_cast<std::size_t>(cell.seed)]);
+  const nlohmann::json s = merge_sweep(c, out);
+  const nlohmann::json& g = s["groups"][0];
+  // The paper's figures are those of self_model, as without the further arm.
+  EXPECT_DOUBLE_EQ(g["robots"][0]["improvement_pct"].get<double>(), 200.0);
+  // Iterative: hopper R = 3 against R_mf = 1 (R_ref 5.1, R_rand 0.1): diff 2, gain 2 / 5 = 0.4;
+  // walker2d 3 against 2: diff 1; ant 6 against −2: diff 8, gain 8 / 4 = 2.
+  const nlohmann::json& hb = g["robots"][0]["benefit_by_arm"]["self_model_iterative"];
+  EXPECT_DOUBLE_EQ(hb["diff_m"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(hb["normalised_gain"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(g["robots"][2]["benefit_by_arm"]["self_model_iterative"]["normalised_gain"].get<double>(), 2.0);
+  EXPECT_TRUE(g["robots"][1]["benefit_by_arm"]["self_model_iterative"]["normalised_gain"].is_null());
+  // Regressions, per arm in config order: self_model on same_body; self_model_iterative on all
+  // robots (x = 3, 6, 8; y = 2, 1, 8) and on same_body.
+  ASSERT_EQ(g["regressions"].size(), 3u);
+  const nlohmann::json& all = g["regressions"][1];
+  EXPECT_EQ(all["arm"], "self_model_iterative");
+  EXPECT_EQ(all["axis"], "all");
+  // Sxx = 38/3, Sxy = 3·2 + 6·1 + 8·8 − 17·11/3 = 76 − 187/3 = 41/3: slope 41/38.
+  EXPECT_NEAR(all["diff_m"]["slope"].get<double>(), 41.0 / 38.0, 1e-12);
+  const nlohmann::json& sb_plain = g["regressions"][0];
+  EXPECT_EQ(sb_plain["arm"], "self_model");
+  EXPECT_EQ(sb_plain["axis"], "same_body");
+  EXPECT_EQ(sb_plain["robots"], nlohmann::json({"walker2d", "ant"}));
+  // self_model on walker2d (6 DoF, diff 1) and ant (8 DoF, diff 4): slope 3/2, n 2.
+  EXPECT_NEAR(sb_plain["diff_m"]["slope"].get<double>(), 1.5, 1e-12);
+  EXPECT_EQ(sb_plain["diff_m"]["n"].get<int>(), 2);
+  const nlohmann::json& sb_it = g["regressions"][2];
+  EXPECT_EQ(sb_it["arm"], "self_model_iterative");
+  // iterative on walker2d (diff 1) and ant (diff 8): slope 7/2.
+  EXPECT_NEAR(sb_it["diff_m"]["slope"].get<double>(), 3.5, 1e-12);
+  // The repro check reads the arm and axis it names.
+  EXPECT_EQ(s["repro"]["arm"], "self_model_iterative");
+  EXPECT_EQ(s["repro"]["axis"], "same_body");
+  EXPECT_NEAR(s["repro"]["slope"].get<double>(), 3.5, 1e-12);
+  EXPECT_TRUE(s["repro"]["claim_met"].get<bool>());
+  // With slope_ci_above the claim also needs the slope's bootstrap CI above 0.
+  c.repro.slope_ci_above = true;
+  nlohmann::json strict = s;
+  strict["groups"][0]["regressions"][2]["diff_m"]["slope_ci95"] = {-0.5, 4.0};
+  EXPECT_FALSE(repro_check(c, strict)["claim_met"].get<bool>());
+  strict["groups"][0]["regressions"][2]["diff_m"]["slope_ci95"] = {0.5, 4.0};
+  EXPECT_TRUE(repro_check(c, strict)["claim_met"].get<bool>());
+  EXPECT_NE(read_file(out / "report.md").find("| self_model_iterative | same_body | diff_m | 2 |"), std::string::npos);
 }
 
 TEST(SweepMergeTest, StatusListsMissingStaleAndFailed) {

@@ -54,6 +54,14 @@ struct ReproOptions {
   double min_r2 = 0.8;     ///< the claim: R² of the benefit on DoF at least this
   double min_slope = 0.0;  ///< the claim: slope strictly above this
   std::string metric = "improvement_pct";  ///< improvement_pct, diff_m or normalised_gain
+  /// The self-model arm whose benefit over model_free is checked (self_model or
+  /// self_model_iterative; it must be in `arms`).
+  std::string arm = "self_model";
+  /// The robots of the regression: "" = every robot of the sweep, else an axis of `axes`
+  /// ("morphology" or "same_body").
+  std::string axis;
+  /// true: the claim also needs the slope's bootstrap 95 % CI to lie above min_slope.
+  bool slope_ci_above = false;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -61,7 +69,26 @@ struct ReproOptions {
     v("min_r2", min_r2, "R^2 threshold of the claim", Range::closed(0.0, 1.0));
     v("min_slope", min_slope, "the slope must be strictly above this");
     v("metric", metric, "benefit metric checked: improvement_pct, diff_m or normalised_gain");
+    v("arm", arm, "self-model arm whose benefit is checked: self_model or self_model_iterative");
+    v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body");
+    v("slope_ci_above", slope_ci_above, "the slope's bootstrap 95% CI must also lie above min_slope");
   }
+};
+
+/// Subsets of the sweep's robots with a regression of the benefit on DoF of their own (merge):
+/// `morphology`, robots of different bodies (the paper's axis), and `same_body`, one body with
+/// its DoF varied (quadruped4/8/12), which separates DoF from morphology. Empty: not reported.
+struct AxesOptions {
+  std::vector<std::string> morphology;  ///< robot names, at least 2 if given
+  std::vector<std::string> same_body;   ///< robot names, at least 2 if given
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
+  template <class V>
+  void visit(V& v) {
+    v("morphology", morphology, "robots of different bodies (the paper's DoF axis)");
+    v("same_body", same_body, "robots of one body with its DoF varied");
+  }
+  /// The axes that are set, as (name, robots) in the order morphology, same_body.
+  std::vector<std::pair<std::string, std::vector<std::string>>> named() const;
 };
 
 /// Model-free arm: PPO on BulletVecEnv with ppo_options_for_budget(|D|, num_envs).
@@ -84,19 +111,24 @@ struct SweepConfig {
   int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
   std::vector<int> data_sizes = {1000};  ///< |D| values (random-motion transitions)
   std::vector<std::string> tasks = {"walk"};  ///< task names (make_task)
+  /// self_model (the paper's Dyna), self_model_iterative (dyna.iterative with its rounds under
+  /// the same |D|), model_free, random.
   std::vector<std::string> arms = {"self_model", "model_free", "random"};
   int episode_steps = 100;  ///< steps per episode: collection, training and evaluation
   int eval_episodes = 10;   ///< deterministic real episodes per policy
   BulletEnvOptions env;     ///< real env (state, physics, reset); num_envs/threads set per use
   TaskOptions task;         ///< task options (name and episode_steps are set per cell)
   SelfModelOptions model;   ///< self-model fit (transitions is set to |D|)
-  DynaOptions dyna;         ///< self-model arm: PPO in the self-model
+  /// Self-model arms: PPO in the self-model. dyna.iterative is used by self_model_iterative
+  /// only (self_model is always plain Dyna).
+  DynaOptions dyna;
   ModelFreeOptions model_free;
   /// File holding a `reference:` section (relative to the config file; empty: none); loaded
   /// before the config's own `reference` values, which win.
   std::string reference_file;
   ReferenceReturns reference;
   ReproOptions repro;
+  AxesOptions axes;                ///< robot subsets with their own regression on DoF
   int bootstrap_resamples = 2000;  ///< bootstrap replicates of the regression CIs
   /// Throws ConfigError naming the bad field (unknown robot/arm/task, duplicates, |D| not a
   /// multiple of model_free.num_envs, ...).
@@ -109,7 +141,7 @@ struct SweepConfig {
     v("seeds", seeds, "seeds 0..n-1 per robot", Range::at_least(1));
     v("data_sizes", data_sizes, "|D| values: random-motion transitions", Range::at_least(1));
     v("tasks", tasks, "task names: walk, jump");
-    v("arms", arms, "arms: self_model, model_free, random");
+    v("arms", arms, "arms: self_model, self_model_iterative, model_free, random");
     v("episode_steps", episode_steps, "steps per episode (collection, training, evaluation)",
       Range::at_least(1));
     v("eval_episodes", eval_episodes, "deterministic real evaluation episodes per policy",
@@ -122,6 +154,7 @@ struct SweepConfig {
     v("reference_file", reference_file, "YAML file with a reference: section (relative to this file)");
     v.section("reference", reference, "R_ref per robot: model-free PPO at 1M real steps");
     v.section("repro", repro, "the CI reproduction check");
+    v.section("axes", axes, "robot subsets with their own regression on DoF");
     v("bootstrap_resamples", bootstrap_resamples, "bootstrap replicates of the regression CIs",
       Range::at_least(10));
   }
