@@ -10,6 +10,7 @@
 #include <set>
 #include <unistd.h>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -58,6 +59,24 @@ TEST(SweepConfigTest, ShippedConfigsLoad) {
   const SweepConfig paper = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/paper.yaml");
   EXPECT_EQ(paper.seeds, 10);
   EXPECT_EQ(paper.dyna.ppo.total_steps, 1000000);
+}
+
+TEST(SweepConfigTest, ProtocolV2ConfigsUseTheTransferChoice) {
+  // The iterative arm of protocol v2 is the configuration chosen in configs/transfer.yaml.
+  const Config transfer = Config::from_file(fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer.yaml");
+  const int rounds = std::stoi(transfer.scalar("dyna.iterative.rounds"));
+  for (const char* name : {"paper_v2.yaml", "ci_v2.yaml"}) {
+    SCOPED_TRACE(name);
+    const SweepConfig c = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs" / name);
+    EXPECT_EQ(c.robots.size(), 8u);
+    EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "self_model_iterative", "model_free", "random"}));
+    EXPECT_EQ(c.dyna.iterative.rounds, rounds);
+    EXPECT_EQ(c.axes.morphology.size(), 6u);
+    EXPECT_EQ(c.axes.same_body, (std::vector<std::string>{"quadruped4", "quadruped8", "quadruped12"}));
+    EXPECT_EQ(c.repro.metric, "normalised_gain");
+    EXPECT_EQ(c.repro.arm, "self_model_iterative");
+    EXPECT_TRUE(c.repro.slope_ci_above);
+  }
 }
 
 TEST(SweepConfigTest, UnknownKeyNamesFileLineAndKey) {
