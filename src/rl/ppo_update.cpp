@@ -11,6 +11,26 @@
 
 namespace selfmodel {
 
+// The buffers of ppo_update, one set per precision of the nets.
+struct PpoUpdateScratch::Impl {
+  template <typename S>
+  struct Part {
+    PpoBatchT<S> batch;     // the whole rollout in this epoch's shuffled order
+    PpoBatchT<S> unsorted;  // the rollout in sample order k = t·N + i, obs already in S
+    PpoLossWorkspaceT<S> loss;
+    PpoGradientsT<S> grads;
+  };
+  Part<double> d;
+  Part<float> f;
+  Mlp<float> actor_f, critic_f;  // the float update's copies of the policy's nets
+  std::vector<Eigen::Index> perm;
+};
+
+PpoUpdateScratch::PpoUpdateScratch() : impl_(std::make_unique<Impl>()) {}
+PpoUpdateScratch::~PpoUpdateScratch() = default;
+PpoUpdateScratch::PpoUpdateScratch(PpoUpdateScratch&&) noexcept = default;
+PpoUpdateScratch& PpoUpdateScratch::operator=(PpoUpdateScratch&&) noexcept = default;
+
 namespace {
 
 // The loss over one minibatch given as column views (a minibatch is a column range of the
@@ -202,7 +222,7 @@ PpoUpdateResult update_epochs(Mlp<S>& actor, Mlp<S>& critic, Eigen::VectorXd& lo
                               const RolloutBuffer& buf, const PpoOptions& options,
                               Adam<S>& adam_actor, Adam<S>& adam_critic, Adam<double>& adam_log_std,
                               Rng& rng, std::vector<Eigen::Index>& perm,
-                              PpoUpdateScratch::Part<S>& sc) {
+                              PpoUpdateScratch::Impl::Part<S>& sc) {
   PpoUpdateResult res;
   const Eigen::Index nb = buf.size();
   const int obs_dim = static_cast<int>(buf.obs.rows());
@@ -292,7 +312,8 @@ void copy_to_float(const Mlp<double>& src, Mlp<float>& dst) {
 }  // namespace
 
 PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
-                           PpoOptimizer& opt, Rng& rng, PpoUpdateScratch& sc) {
+                           PpoOptimizer& opt, Rng& rng, PpoUpdateScratch& scratch) {
+  PpoUpdateScratch::Impl& sc = scratch.impl();
   if (buf.size() < 1) return {};
   if (options.update_precision == PpoPrecision::kDouble)
     return update_epochs<double>(policy.actor(), policy.critic(), policy.log_std(), buf, options,

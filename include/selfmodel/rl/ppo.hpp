@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -219,20 +220,25 @@ struct PpoOptimizer {
 };
 
 /// Scratch of ppo_update (shuffled batch, loss workspace, gradients, permutation, and the
-/// float copies of the nets the float update trains), allocated on first use.
-struct PpoUpdateScratch {
-  template <typename S>
-  /// Scratch of one network part (actor or critic) in precision S.
-  struct Part {
-    PpoBatchT<S> batch;     // the whole rollout in this epoch's shuffled order
-    PpoBatchT<S> unsorted;  // the rollout in sample order k = t·N + i, obs already in S
-    PpoLossWorkspaceT<S> loss;
-    PpoGradientsT<S> grads;
-  };
-  Part<double> d;
-  Part<float> f;
-  Mlp<float> actor_f, critic_f;
-  std::vector<Eigen::Index> perm;
+/// float copies of the nets the float update trains). Opaque: its buffers are ppo_update's
+/// own (src/rl/ppo_update.cpp); they are sized on the first call and reused after it. Movable,
+/// not copyable.
+class PpoUpdateScratch {
+ public:
+  /// Empty scratch (no buffer sized yet).
+  PpoUpdateScratch();
+  ~PpoUpdateScratch();
+  /// Moves the buffers.
+  PpoUpdateScratch(PpoUpdateScratch&&) noexcept;
+  /// Moves the buffers.
+  PpoUpdateScratch& operator=(PpoUpdateScratch&&) noexcept;
+  /// The buffers (defined in the implementation).
+  struct Impl;
+  /// Internal: the buffers, for ppo_update.
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
 };
 
 /// What ppo_update did.
