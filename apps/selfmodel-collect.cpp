@@ -5,24 +5,6 @@
 #include "app_common.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/collect.hpp"
-#include "selfmodel/model/dataset.hpp"
-#include "selfmodel/sim/robot_model.hpp"
-
-namespace {
-
-struct CollectConfig {
-  std::uint64_t seed = 0;
-  std::string robot = "ant";
-  selfmodel::CollectOptions collect;
-  template <class V>
-  void visit(V& v) {
-    v("seed", seed, "root random seed");
-    v("robot", robot, "shipped robot name or path to a robot .yaml/.urdf");
-    v.section("collect", collect, "random-motion data collection");
-  }
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace selfmodel;
@@ -45,20 +27,14 @@ int main(int argc, char** argv) {
     a.override_if_given(config, "--robot", "robot", robot);
     a.override_if_given(config, "--steps", "collect.steps", std::to_string(steps));
     a.override_if_given(config, "--threads", "collect.threads", std::to_string(threads));
-    CollectConfig cfg;
+    CollectRunConfig cfg;
     load_options(config, "", cfg);
     if (std::filesystem::exists(out) && !force)
       throw IoError("'" + out + "' exists; pass --force to overwrite it");
-    auto model = load_robot(cfg.robot);
-    log_info("collecting " + std::to_string(cfg.collect.steps) + " random-motion steps of '" +
-             model->name() + "' (seed " + std::to_string(cfg.seed) + ")");
-    const Dataset data = collect_random_motion(model, cfg.collect, cfg.seed, a.progress());
-    nlohmann::json provenance = make_run_info(cfg.seed, a.command_line());
-    provenance["config"] = to_yaml(cfg);
-    save_dataset(out, data, provenance);
-    std::cout << "wrote " << out << ": " << data.num_transitions() << " transitions, "
-              << data.num_episodes() << " episodes, state " << data.state_dim() << ", action "
-              << data.action_dim() << "\n";
+    const CollectFileSummary data =
+        collect_to_file(cfg, out, make_run_info(cfg.seed, a.command_line()), a.progress());
+    std::cout << "wrote " << out << ": " << data.transitions << " transitions, " << data.episodes
+              << " episodes, state " << data.state_dim << ", action " << data.action_dim << "\n";
     return 0;
   });
 }

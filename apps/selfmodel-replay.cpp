@@ -4,7 +4,6 @@
 
 #include "app_common.hpp"
 #include "selfmodel/experiment/replay.hpp"
-#include "selfmodel/sim/robot_model.hpp"
 
 int main(int argc, char** argv) {
   using namespace selfmodel;
@@ -26,14 +25,11 @@ int main(int argc, char** argv) {
   return app::run_app(argc, argv, app, [&](app::App& a) {
     if (std::filesystem::exists(out) && !force)
       throw IoError("'" + out + "' exists; pass --force to overwrite it");
-    auto model = load_robot(robot);
-    const Eigen::MatrixXd acts = read_action_csv(actions, *model);
-    const Trajectory traj = replay_actions(model, acts, init == "zero" ? ResetMode::kZero : ResetMode::kNoisy,
-                                           a.flags().seed);
-    write_trajectory_csv(out, traj);
-    std::cout << "wrote " << out << ": " << traj.rows.rows() << " rows\n";
-    if (traj.rows.rows() < acts.rows() + 1)
-      std::cerr << "warning: the state became non-finite after step " << traj.rows.rows() - 1 << "\n";
+    const ReplayFileSummary r = replay_actions_file(
+        robot, actions, out, init == "zero" ? ResetMode::kZero : ResetMode::kNoisy, a.flags().seed);
+    std::cout << "wrote " << out << ": " << r.rows << " rows\n";
+    if (r.rows < r.steps + 1)
+      std::cerr << "warning: the state became non-finite after step " << r.rows - 1 << "\n";
     return 0;
   });
 }

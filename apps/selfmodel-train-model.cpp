@@ -8,23 +8,9 @@
 
 #include "app_common.hpp"
 #include "selfmodel/core/run_dir.hpp"
-#include "selfmodel/model/dataset.hpp"
-#include "selfmodel/model/model_metrics.hpp"
-#include "selfmodel/model/self_model.hpp"
+#include "selfmodel/experiment/train_model.hpp"
 
 namespace {
-
-struct TrainModelConfig {
-  std::uint64_t seed = 0;
-  selfmodel::SelfModelOptions model;
-  selfmodel::MetricsOptions metrics;
-  template <class V>
-  void visit(V& v) {
-    v("seed", seed, "root random seed (the fit uses Rng(seed).derive(\"model\"))");
-    v.section("model", model, "the self-model: size of |D|, architecture, ensemble, training");
-    v.section("metrics", metrics, "hold-out quality metrics");
-  }
-};
 
 std::string fmtnum(double x) {
   if (!std::isfinite(x)) return "n/a";
@@ -100,48 +86,21 @@ int main(int argc, char** argv) {
     if (!force && (std::filesystem::exists(model_path) || std::filesystem::exists(metrics_path)))
       throw IoError("'" + out + "' (or its .metrics.json) exists; pass --force to overwrite it");
 
-    const Dataset data = load_dataset(data_path);
-    const DatasetSplit split = split_for_fit(data, cfg.model, cfg.seed);
-    log_info("fitting a self-model of '" + data.robot + "': " +
-             std::to_string(split.train.num_transitions()) + " training and " +
-             std::to_string(split.holdout.num_transitions()) + " hold-out transitions (" +
-             std::to_string(split.holdout.num_episodes()) + " episodes), K = " +
-             std::to_string(cfg.model.ensemble) + ", seed " + std::to_string(cfg.seed));
-    FitSummary summary;
-    SelfModel model = fit_self_model(split, cfg.model, cfg.seed, a.progress(), &summary);
-    summary.transitions = split.train.num_transitions() + split.holdout.num_transitions();
+    TrainModelFiles files;
+    files.data = data_path;
+    files.model = model_path;
+    files.metrics = metrics_path;
+    files.eval_data = eval_path;
+    const TrainModelResult res =
+        train_model_file(cfg, files, make_run_info(cfg.seed, a.command_line()), a.progress());
+    const FitSummary& summary = res.fit;
 
-    const ModelMetrics holdout = evaluate_self_model(model, split.train, split.holdout, cfg.metrics);
-    nlohmann::json metrics = {{"robot", data.robot},
-                              {"data", data_path},
-                              {"seed", cfg.seed},
-                              {"fit", summary.to_json()},
-                              {"holdout", holdout.to_json()}};
-    std::optional<ModelMetrics> extra;
-    if (!eval_path.empty()) {
-      const Dataset eval = load_dataset(eval_path);
-      extra = evaluate_self_model(model, split.train, eval, cfg.metrics);
-      metrics["eval"] = extra->to_json();
-      metrics["eval_data"] = eval_path;
-    }
-
-    nlohmann::json provenance = make_run_info(cfg.seed, a.command_line());
-    provenance["config"] = to_yaml(cfg);
-    provenance["data"] = {{"path", data_path}, {"robot", data.robot}, {"seed", data.seed},
-                          {"transitions", data.num_transitions()}};
-    model.info()["provenance"] = provenance;
-    model.info()["fit"] = summary.to_json();
-    save_self_model(model_path, model);
-    metrics["provenance"] = provenance;
-    write_json(metrics_path, metrics);
-
-    std::cout << "wrote " << out << " (K = " << model.ensemble_size() << ", "
-              << model.spec().to_string() << ", fit " << fmtnum(summary.seconds) << " s wall, " << fmtnum(summary.cpu_seconds)
-              << " s CPU, epochs";
+    std::cout << "wrote " << out << " (K = " << res.ensemble_size << ", " << res.spec << ", fit "
+              << fmtnum(summary.seconds) << " s wall, " << fmtnum(summary.cpu_seconds) << " s CPU, epochs";
     for (int e : summary.epochs) std::cout << " " << e;
     std::cout << ") and " << metrics_path.string() << "\n";
-    print_table(std::cout, "hold-out", holdout);
-    if (extra) print_table(std::cout, "eval-data", *extra);
+    print_table(std::cout, "hold-out", res.holdout);
+    if (res.eval) print_table(std::cout, "eval-data", *res.eval);
     return 0;
   });
 }

@@ -1,7 +1,9 @@
 # The module layering (ctest module_layering, label unit). Checks, from the #include lines:
 #  1. a module includes only itself and the modules below it (docs/architecture.md):
 #     core <- sim, nn <- env <- model, rl <- experiment;
-#  2. the env interface (vec_env.hpp, task.hpp, state_layout.hpp) and every public header of
+#  2. the apps (apps/*.cpp, apps/*.hpp) include only core/ and experiment/ headers: flags,
+#     config, one library call, printing; the pipeline itself lives in experiment/;
+#  3. the env interface (vec_env.hpp, task.hpp, state_layout.hpp) and every public header of
 #     model/ and rl/ do not reach sim/world.hpp through public includes: PPO and the imagined env
 #     compile against the env layer only.
 # Usage: cmake -DSOURCE_DIR=<repo> -P check_layering.cmake
@@ -13,10 +15,15 @@ set(allowed_env core sim env)
 set(allowed_model core sim nn env model)
 set(allowed_rl core sim nn env rl)
 set(allowed_experiment core sim nn env model rl experiment)
+set(allowed_apps core experiment)
 set(problems "")
-foreach(module core sim nn env model rl experiment)
-  file(GLOB files ${SOURCE_DIR}/include/selfmodel/${module}/*.hpp ${SOURCE_DIR}/src/${module}/*.hpp
-                  ${SOURCE_DIR}/src/${module}/*.cpp)
+foreach(module core sim nn env model rl experiment apps)
+  if(module STREQUAL "apps")
+    file(GLOB files ${SOURCE_DIR}/apps/*.hpp ${SOURCE_DIR}/apps/*.cpp)
+  else()
+    file(GLOB files ${SOURCE_DIR}/include/selfmodel/${module}/*.hpp ${SOURCE_DIR}/src/${module}/*.hpp
+                    ${SOURCE_DIR}/src/${module}/*.cpp)
+  endif()
   foreach(f IN LISTS files)
     file(STRINGS ${f} includes REGEX "^#include \"selfmodel/[a-z_]+/")
     foreach(line IN LISTS includes)

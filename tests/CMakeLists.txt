@@ -40,8 +40,8 @@ foreach(d ${SELFMODEL_TEST_DIRS})
   endforeach()
 endforeach()
 
-# The modules include only the modules below them, and the env interface, model/ and rl/ do not
-# reach sim/world.hpp (cmake/check_layering.cmake).
+# The modules include only the modules below them, the apps only core/ and experiment/, and the
+# env interface, model/ and rl/ do not reach sim/world.hpp (cmake/check_layering.cmake).
 add_test(NAME module_layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(module_layering PROPERTIES LABELS unit TIMEOUT 60)

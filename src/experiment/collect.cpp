@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/log.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/state_observer.hpp"
 
@@ -120,6 +121,23 @@ Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const Col
   }
   data.validate("collected data");
   return data;
+}
+
+CollectFileSummary collect_to_file(const CollectRunConfig& cfg, const std::filesystem::path& out,
+                                   const nlohmann::json& run_info, const ProgressCallback& progress) {
+  auto model = load_robot(cfg.robot);
+  log_info("collecting " + std::to_string(cfg.collect.steps) + " random-motion steps of '" +
+           model->name() + "' (seed " + std::to_string(cfg.seed) + ")");
+  const Dataset data = collect_random_motion(model, cfg.collect, cfg.seed, progress);
+  nlohmann::json provenance = run_info;
+  provenance["config"] = to_yaml(cfg);
+  save_dataset(out, data, provenance);
+  CollectFileSummary summary;
+  summary.transitions = data.num_transitions();
+  summary.episodes = data.num_episodes();
+  summary.state_dim = data.state_dim();
+  summary.action_dim = data.action_dim();
+  return summary;
 }
 
 }  // namespace selfmodel

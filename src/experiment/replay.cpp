@@ -94,4 +94,17 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
   write_csv_table(path, trajectory);
 }
 
+ReplayFileSummary replay_actions_file(const std::string& robot, const std::filesystem::path& actions,
+                                      const std::filesystem::path& out, ResetMode mode,
+                                      std::uint64_t seed) {
+  auto model = load_robot(robot);
+  const Eigen::MatrixXd acts = read_action_csv(actions, *model);
+  const Trajectory traj = replay_actions(model, acts, mode, seed);
+  write_trajectory_csv(out, traj);
+  ReplayFileSummary summary;
+  summary.steps = acts.rows();
+  summary.rows = traj.rows.rows();
+  return summary;
+}
+
 }  // namespace selfmodel

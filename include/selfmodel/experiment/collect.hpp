@@ -3,7 +3,10 @@
 /// Random-motion data collection: the robot moves with uniform random actions, episode after
 /// episode, and every transition is recorded.
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "selfmodel/core/progress.hpp"
 #include "selfmodel/env/world_options.hpp"
@@ -34,5 +37,35 @@ struct CollectOptions : WorldOptions {
 /// there (the bad transition is dropped, the previous one is marked terminated).
 Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const CollectOptions& options,
                               std::uint64_t seed, const ProgressCallback& progress = {});
+
+/// The configuration of a collect run (the YAML file of selfmodel-collect).
+struct CollectRunConfig {
+  std::uint64_t seed = 0;       ///< root random seed
+  std::string robot = "ant";    ///< shipped robot name or path to a robot .yaml/.urdf
+  CollectOptions collect;       ///< random-motion data collection
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "root random seed");
+    v("robot", robot, "shipped robot name or path to a robot .yaml/.urdf");
+    v.section("collect", collect, "random-motion data collection");
+  }
+};
+
+/// Sizes of a dataset written by collect_to_file.
+struct CollectFileSummary {
+  std::int64_t transitions = 0;  ///< transitions recorded
+  std::int64_t episodes = 0;     ///< episodes they form
+  int state_dim = 0;             ///< state vector size
+  int action_dim = 0;            ///< action vector size (motors)
+};
+
+/// Loads config.robot, collects config.collect.steps random-motion transitions with
+/// config.seed (collect_random_motion) and saves them to `out` (.npz, overwritten), with
+/// `run_info` (make_run_info of the caller) plus the resolved config as provenance. Throws
+/// RobotError, ConfigError or IoError.
+CollectFileSummary collect_to_file(const CollectRunConfig& config, const std::filesystem::path& out,
+                                   const nlohmann::json& run_info,
+                                   const ProgressCallback& progress = {});
 
 }  // namespace selfmodel

@@ -39,4 +39,18 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
 /// Throws FormatError naming the file and line of the first malformed row.
 Trajectory read_trajectory_csv(const std::filesystem::path& path);
 
+/// Sizes of a replay written by replay_actions_file.
+struct ReplayFileSummary {
+  Eigen::Index steps = 0;  ///< control steps in the action file
+  Eigen::Index rows = 0;   ///< trajectory rows written (steps + 1 unless the state became non-finite)
+};
+
+/// Loads `robot` (name or .yaml/.urdf path), reads `actions` (read_action_csv), replays them
+/// from a reset in `mode` with `seed` (replay_actions, default physics) and writes the
+/// trajectory to `out` (write_trajectory_csv, overwritten). Throws RobotError, ConfigError
+/// (bad action file) or IoError.
+ReplayFileSummary replay_actions_file(const std::string& robot, const std::filesystem::path& actions,
+                                      const std::filesystem::path& out, ResetMode mode,
+                                      std::uint64_t seed);
+
 }  // namespace selfmodel

@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// One self-model fit, as selfmodel-train-model does it: split a random-motion dataset into
+/// training and hold-out episodes, fit the ensemble, measure it on the hold-out episodes (and
+/// optionally on a second dataset), and write the model file and its metrics JSON.
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "selfmodel/core/config.hpp"
+#include "selfmodel/core/progress.hpp"
+#include "selfmodel/model/model_metrics.hpp"
+#include "selfmodel/model/self_model.hpp"
+
+namespace selfmodel {
+
+/// The configuration of a train-model run (the YAML file of selfmodel-train-model).
+struct TrainModelConfig {
+  std::uint64_t seed = 0;   ///< root random seed (the fit uses Rng(seed).derive("model"))
+  SelfModelOptions model;   ///< the self-model: size of |D|, architecture, ensemble, training
+  MetricsOptions metrics;   ///< hold-out quality metrics
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "root random seed (the fit uses Rng(seed).derive(\"model\"))");
+    v.section("model", model, "the self-model: size of |D|, architecture, ensemble, training");
+    v.section("metrics", metrics, "hold-out quality metrics");
+  }
+};
+
+/// Where train_model_file reads and writes.
+struct TrainModelFiles {
+  std::filesystem::path data;       ///< the random-motion dataset (.npz from selfmodel-collect)
+  std::filesystem::path model;      ///< the model file to write (.smself)
+  std::filesystem::path metrics;    ///< the metrics JSON to write
+  std::filesystem::path eval_data;  ///< optional second dataset to evaluate on (empty: none)
+};
+
+/// What train_model_file did.
+struct TrainModelResult {
+  std::string robot;                   ///< the dataset's robot
+  FitSummary fit;                      ///< the fit; transitions = training + hold-out transitions
+  ModelMetrics holdout;                ///< the metrics on the hold-out episodes
+  std::optional<ModelMetrics> eval;    ///< the metrics on files.eval_data, if given
+  int ensemble_size = 0;               ///< K, the ensemble's members
+  std::string spec;                    ///< the member network, as MlpSpec::to_string
+};
+
+/// Fits a self-model on files.data with `config` (split_for_fit, fit_self_model,
+/// evaluate_self_model) and writes files.model and files.metrics (the metrics JSON: robot,
+/// data, seed, fit, holdout, optional eval/eval_data, provenance). `run_info`
+/// (make_run_info of the caller) becomes the provenance of both, with the resolved config and
+/// the dataset's path, robot, seed and size added. Overwrites existing files. Throws
+/// ConfigError, FormatError (bad dataset) or IoError.
+TrainModelResult train_model_file(const TrainModelConfig& config, const TrainModelFiles& files,
+                                  const nlohmann::json& run_info,
+                                  const ProgressCallback& progress = {});
+
+}  // namespace selfmodel

@@ -1,0 +1,53 @@
+// One self-model fit with its hold-out metrics (selfmodel-train-model).
+#include "selfmodel/experiment/train_model.hpp"
+
+#include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/core/log.hpp"
+#include "selfmodel/model/dataset.hpp"
+
+namespace selfmodel {
+
+TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelFiles& files,
+                                  const nlohmann::json& run_info, const ProgressCallback& progress) {
+  const std::string data_path = files.data.string();
+  const Dataset data = load_dataset(files.data);
+  const DatasetSplit split = split_for_fit(data, cfg.model, cfg.seed);
+  log_info("fitting a self-model of '" + data.robot + "': " +
+           std::to_string(split.train.num_transitions()) + " training and " +
+           std::to_string(split.holdout.num_transitions()) + " hold-out transitions (" +
+           std::to_string(split.holdout.num_episodes()) + " episodes), K = " +
+           std::to_string(cfg.model.ensemble) + ", seed " + std::to_string(cfg.seed));
+  TrainModelResult out;
+  out.robot = data.robot;
+  FitSummary& summary = out.fit;
+  SelfModel model = fit_self_model(split, cfg.model, cfg.seed, progress, &summary);
+  summary.transitions = split.train.num_transitions() + split.holdout.num_transitions();
+
+  out.holdout = evaluate_self_model(model, split.train, split.holdout, cfg.metrics);
+  nlohmann::json metrics = {{"robot", data.robot},
+                            {"data", data_path},
+                            {"seed", cfg.seed},
+                            {"fit", summary.to_json()},
+                            {"holdout", out.holdout.to_json()}};
+  if (!files.eval_data.empty()) {
+    const Dataset eval = load_dataset(files.eval_data);
+    out.eval = evaluate_self_model(model, split.train, eval, cfg.metrics);
+    metrics["eval"] = out.eval->to_json();
+    metrics["eval_data"] = files.eval_data.string();
+  }
+
+  nlohmann::json provenance = run_info;
+  provenance["config"] = to_yaml(cfg);
+  provenance["data"] = {{"path", data_path}, {"robot", data.robot}, {"seed", data.seed},
+                        {"transitions", data.num_transitions()}};
+  model.info()["provenance"] = provenance;
+  model.info()["fit"] = summary.to_json();
+  save_self_model(files.model, model);
+  metrics["provenance"] = provenance;
+  write_json(files.metrics, metrics);
+  out.ensemble_size = model.ensemble_size();
+  out.spec = model.spec().to_string();
+  return out;
+}
+
+}  // namespace selfmodel

@@ -1,0 +1,205 @@
+// One policy-training run (selfmodel-train-policy): PPO on the real robot, or Dyna inside a
+// self-model (loaded, fitted here, or fitted round by round), then the policy file, the
+// learning curve and summary.json.
+#include "selfmodel/experiment/train_policy.hpp"
+
+#include <memory>
+
+#include "selfmodel/core/csv_log.hpp"
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/io.hpp"
+#include "selfmodel/core/log.hpp"
+#include "selfmodel/core/svg_plot.hpp"
+#include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/experiment/dyna_iterative.hpp"
+#include "selfmodel/model/model_vec_env.hpp"
+#include "selfmodel/rl/evaluate.hpp"
+#include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/sim/robot_model.hpp"
+
+namespace selfmodel {
+
+TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) {
+  TrainPolicyConfig cfg;
+  if (budget > 0) {
+    // Budget mode: 4 envs unless given, and the budget presets underneath any --set.
+    if (!config.has("env.num_envs")) config.set("env.num_envs=4");
+    cfg.env.bullet.num_envs = std::stoi(config.scalar("env.num_envs"));
+    cfg.ppo = ppo_options_for_budget(budget, cfg.env.bullet.num_envs);
+  }
+  // PyBullet's reward needs PyBullet's observation.
+  if (config.has("task.name") && config.scalar("task.name") == "pybullet" && !config.has("env.state.kind"))
+    config.set("env.state.kind=pybullet");
+  load_options(config, "", cfg);
+  const bool imagined = cfg.env.kind == "model";
+  if (!imagined && cfg.env.kind != "real")
+    throw ConfigError("env.kind: expected 'real' or 'model', found '" + cfg.env.kind + "'");
+  cfg.env.bullet.validate();
+  if (imagined) {
+    if (budget > 0) throw ConfigError("--budget is for --env real (a real-data budget)");
+    if (cfg.env.data.empty())
+      throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
+                        "and clip box), and optionally --model M");
+    cfg.dyna.validate();
+    if (cfg.env.model_file.empty()) cfg.model.validate();
+    if (cfg.dyna.iterative.rounds > 0 && !cfg.env.model_file.empty())
+      throw ConfigError("dyna.iterative.rounds > 0 fits its own self-models round by round: "
+                        "give --data (random motion) and model.transitions (|D|), not --model");
+  } else {
+    cfg.ppo.validate();
+  }
+  return cfg;
+}
+
+TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& run,
+                                   const ProgressCallback& progress) {
+  const bool imagined = cfg.env.kind == "model";
+  TrainPolicyResult out;
+  auto model = load_robot(cfg.robot);
+  const StateLayout layout(*model, cfg.env.bullet.state);
+  auto task_obj = make_task(*model, layout, cfg.env.bullet.physics.control_dt, cfg.task);
+
+  nlohmann::json summary;
+  summary["robot"] = model->name();
+  summary["task"] = task_obj->name();
+  summary["policy"] = "policy.smpol";
+  summary["env"] = cfg.env.kind;
+  // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog replaces
+  // the file atomically at each row), so no reader ever sees a torn row, even mid-run.
+  CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
+  auto write_row = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
+  PpoResult res;
+  if (imagined) {
+    const Dataset data = load_dataset(cfg.env.data);
+    CsvAppendLog dcsv(run.file("dyna.csv"), dyna_csv_header());
+    DynaCallbacks cb;
+    cb.progress = progress;
+    cb.on_update = write_row;
+    cb.on_eval = [&](const DynaEvalPoint& p) {
+      dcsv.append(dyna_csv_row(p));
+      log_info("update " + std::to_string(p.update) + ": imagined return " +
+               std::to_string(p.imagined.ci.estimate) + ", real return " + std::to_string(p.real.ci.estimate));
+    };
+    DynaResult dr;
+    std::int64_t real_used = 0;
+    if (cfg.dyna.iterative.rounds > 0) {
+      const std::int64_t budget = cfg.model.transitions > 0 ? cfg.model.transitions : data.num_transitions();
+      log_info("iterative self-modelling on '" + model->name() + "' / " + task_obj->name() + ": " +
+               std::to_string(budget) + " real transitions, " +
+               std::to_string(cfg.dyna.iterative.rounds) + " policy rounds");
+      IterativeResult ir = train_dyna_iterative(model, cfg.env.bullet, task_obj, data, budget,
+                                                cfg.model, cfg.dyna, cfg.seed, cb);
+      save_self_model(run.file("model.smself"), *ir.model);
+      save_dataset(run.file("real_data.npz"), ir.real_data, {{"config", to_yaml(cfg)}});
+      write_atomic(run.file("rounds.csv"), iterative_rounds_csv(ir));
+      summary["rounds"] = iterative_rounds_json(ir);
+      real_used = ir.real_transitions();
+      dr = std::move(ir.final);
+      summary["model"] = std::string("model.smself");
+    } else {
+      std::int64_t transitions = cfg.model.transitions;
+      std::shared_ptr<const SelfModel> self_model;
+      if (!cfg.env.model_file.empty()) {
+        self_model = std::make_shared<const SelfModel>(load_self_model(cfg.env.model_file, &layout));
+        // The start states and clip box come from the model's own |D| when it recorded one.
+        const nlohmann::json& info = self_model->info();
+        if (info.contains("fit") && info["fit"].contains("transitions"))
+          transitions = info["fit"]["transitions"].get<std::int64_t>();
+      } else {
+        if (data.layout_signature != layout.signature())
+          throw ConfigError("dataset '" + cfg.env.data + "' has state layout '" +
+                            data.layout_signature + "', the robot and env.state give '" +
+                            layout.signature() + "'");
+        log_info("fitting a self-model on " + cfg.env.data + " (" +
+                 std::to_string(data.num_transitions()) + " transitions)");
+        FitSummary fit;
+        SelfModel m = fit_self_model(data, cfg.model, cfg.seed, progress, &fit);
+        m.info()["fit"] = fit.to_json();
+        save_self_model(run.file("model.smself"), m);
+        self_model = std::make_shared<const SelfModel>(std::move(m));
+        transitions = fit.transitions;
+      }
+      self_model->check_layout(data.layout_signature, "dataset '" + cfg.env.data + "'");
+      // The HALT threshold is relative to the model's disagreement on its own |D|.
+      ModelEnvData env_data = model_env_data(data, transitions);
+      if (cfg.dyna.model_env.halt_threshold > 0.0) {
+        const DisagreementStats st = measure_disagreement(*self_model, data, transitions);
+        env_data.disagreement_max = st.max;
+        summary["disagreement_on_data"] = {{"max", st.max}, {"mean", st.mean}, {"p50", st.p50},
+                                           {"p90", st.p90}, {"p99", st.p99}, {"count", st.count}};
+        log_info("HALT above " + std::to_string(cfg.dyna.model_env.halt_threshold) + " x " +
+                 std::to_string(st.max) + " (largest disagreement on the data; p50 " +
+                 std::to_string(st.p50) + ", p90 " + std::to_string(st.p90) + ", p99 " +
+                 std::to_string(st.p99) + ")");
+      }
+      log_info("training PPO inside the self-model of '" + model->name() + "' / " + task_obj->name() +
+               " for " + std::to_string(cfg.dyna.ppo.total_steps) + " imagined steps (" +
+               std::to_string(cfg.dyna.model_env.num_envs) + " envs" +
+               (cfg.dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(cfg.dyna.rollout_length) + " steps" : std::string()) +
+               "; start states and clip box from " + std::to_string(transitions == 0 ? data.num_transitions() : transitions) +
+               " transitions)");
+      dr = train_dyna(model, cfg.env.bullet, task_obj, self_model, env_data, cfg.dyna, cfg.seed, cb);
+      real_used = transitions == 0 ? data.num_transitions() : transitions;
+      summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
+    }
+    dcsv.close();
+    write_dyna_plot(run.file("dyna.svg"), dr.curve, model->name() + " / " + task_obj->name());
+    // The same policy in the imagined and in the real env: their gap is the model-exploitation
+    // signal.
+    summary["imagined_eval"] = dr.imagined_eval.to_json();
+    summary["real_eval"] = dr.real_eval.to_json();
+    summary["imagined_minus_real"] = dr.imagined_eval.ci.estimate - dr.real_eval.ci.estimate;
+    summary["model_transitions"] = real_used;
+    summary["real_transitions"] = real_used;
+    out.imagined_eval = dr.imagined_eval;
+    out.real_eval = dr.real_eval;
+    res = std::move(dr.ppo);
+  } else {
+    BulletVecEnv env(model, cfg.env.bullet, task_obj);
+    log_info("training PPO on '" + model->name() + "' / " + task_obj->name() + " for " +
+             std::to_string(cfg.ppo.total_steps) + " steps (" + std::to_string(env.num_envs()) +
+             " envs, obs " + std::to_string(env.obs_dim()) + ", actions " +
+             std::to_string(env.action_dim()) + ")");
+    PpoCallbacks cb;
+    cb.progress = progress;
+    cb.on_update = [&](const PpoUpdateStats& s) {
+      write_row(s);
+      return true;
+    };
+    res = train_ppo(env, cfg.ppo, cfg.seed, cb);
+  }
+  csv.close();
+
+  nlohmann::json& meta = res.policy.metadata();
+  meta["robot"] = model->name();
+  meta["task"] = task_obj->name();
+  meta["task_yaml"] = to_yaml(cfg.task, "task");
+  meta["state_yaml"] = to_yaml(cfg.env.bullet.state, "state");
+  meta["physics_yaml"] = to_yaml(cfg.env.bullet.physics, "physics");
+  meta["layout_signature"] = layout.signature();
+  meta["env_steps"] = res.summary.env_steps;
+  meta["seed"] = cfg.seed;
+  meta["trained_in"] = cfg.env.kind;
+  save_policy(run.file("policy.smpol"), res.policy);
+
+  SvgSeries curve{"training episodes (mean per update)", {}, {}, "", false};
+  for (const PpoUpdateStats& s : res.history) {
+    curve.x.push_back(static_cast<double>(s.env_steps));
+    curve.y.push_back(s.episode_return);
+  }
+  SvgPlotOptions po;
+  po.title = model->name() + " / " + task_obj->name() + ": PPO learning curve" +
+             (imagined ? " (imagined episodes)" : "");
+  po.x_label = imagined ? "imagined steps" : "environment steps";
+  po.y_label = "episode return";
+  write_svg_line_plot(run.file("learning_curve.svg"), {curve}, po);
+
+  const nlohmann::json ppo_summary = res.summary.to_json();
+  for (auto it = ppo_summary.begin(); it != ppo_summary.end(); ++it) summary[it.key()] = it.value();
+  run.write_summary(summary);
+  out.ppo = res.summary;
+  out.summary = std::move(summary);
+  return out;
+}
+
+}  // namespace selfmodel
