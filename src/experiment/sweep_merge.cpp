@@ -146,19 +146,15 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       missing.push_back(c.key());
       continue;
     }
-    const nlohmann::json r = read_json(cell_dir(out_dir, c) / "result.json");
-    const nlohmann::json& e = r.at("real_eval");
-    const double m = r.at("mean_return").is_number() ? r.at("mean_return").get<double>() : NAN;
-    auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
+    const CellResult r = CellResult::from_json(read_json(cell_dir(out_dir, c) / "result.json"));
+    const double m = r.mean_return;
     char line[1024];
     std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
                   c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, c.arm.c_str(), m,
-                  num(e.at("ci95")[0]), num(e.at("ci95")[1]), num(e.at("stddev")), e.at("episodes").get<int>(),
-                  static_cast<long long>(r.value("real_training_steps", std::int64_t{0})),
-                  r.at("config_hash").get<std::string>().c_str());
+                  r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
+                  static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
     csv << line;
-    if (r.contains("timing"))
-      timing << c.key() << "," << num(r["timing"]["wall_s"]) << "," << num(r["timing"]["cpu_s"]) << "\n";
+    if (r.timing) timing << c.key() << "," << r.timing->wall_s << "," << r.timing->cpu_s << "\n";
     for (auto& rr : groups[{c.task, c.data_size}])
       if (rr.robot == c.robot) {
         rr.dof = c.dof;

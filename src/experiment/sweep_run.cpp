@@ -74,17 +74,12 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   eval_options.threads = 1;
   eval_options.deterministic = true;
 
-  nlohmann::json r;
-  r["key"] = cell.key();
-  r["config_hash"] = cell_config_hash(config, cell);
-  r["robot"] = cell.robot;
-  r["dof"] = cell.dof;
-  r["task"] = cell.task;
-  r["data_size"] = cell.data_size;
-  r["seed"] = cell.seed;
-  r["arm"] = cell.arm;
+  CellResult result;
+  result.cell = cell;
+  result.config_hash = cell_config_hash(config, cell);
+  nlohmann::json& r = result.details;
   PolicyEvaluation evaluation;
-  std::int64_t real_steps = 0;
+  std::int64_t& real_steps = result.real_training_steps;
   if (cell.arm == "self_model") {
     CollectOptions co;
     co.steps = cell.data_size;
@@ -132,14 +127,13 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
                                                seeds.eval)
                      .evaluation;
   }
-  r["real_training_steps"] = real_steps;
-  r["mean_return"] = evaluation.ci.estimate;
-  r["real_eval"] = evaluation.to_json();
+  result.mean_return = evaluation.ci.estimate;
+  result.real_eval = CellEvaluation::of(evaluation);
   // Timing is kept apart from the results (it differs between runs).
-  r["timing"] = {
-      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
-      {"cpu_s", thread_cpu_seconds() - c0}};
-  r["config"] = cell_config_json(config, cell);
+  result.timing = CellTiming{std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                             thread_cpu_seconds() - c0};
+  result.config = cell_config_json(config, cell);
+  const nlohmann::json rj = result.to_json();
   const fs::path dir = cell_dir(out_dir, cell);
   fs::create_directories(dir);
   std::error_code ec;
@@ -147,8 +141,8 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   // Provenance (git revision, library versions, host, time) apart from result.json, whose bytes
   // must not depend on when or where the cell ran.
   write_json(dir / "run.json", make_run_info(config.seed, {cell.key()}));
-  write_json(dir / "result.json", r);  // last, atomically: its presence means "finished"
-  return r;
+  write_json(dir / "result.json", rj);  // last, atomically: its presence means "finished"
+  return rj;
 }
 
 CellState cell_state(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {

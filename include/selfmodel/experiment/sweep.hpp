@@ -9,6 +9,7 @@
 /// Determinism: every random stream of a cell is derived by name from the config seed and the
 /// cell's key parts (see cell_seeds), and a cell runs single-threaded, so results do not depend on
 /// --jobs, shards, MPI ranks or on a resume.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -178,9 +179,54 @@ nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell
 /// 16 hex digits: FNV-1a 64 of cell_config_json(...).dump().
 std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell);
 
+/// Wall and CPU time of one cell (differs between runs of the same cell; kept apart from the
+/// results).
+struct CellTiming {
+  double wall_s = NAN;  ///< wall-clock seconds
+  double cpu_s = NAN;   ///< CPU seconds of the cell's thread
+};
+
+/// A cell's evaluation on the real robot, with the figures result.json keeps (the JSON of
+/// PolicyEvaluation::to_json; non-finite numbers are null there, NaN here).
+struct CellEvaluation {
+  int episodes = 0;              ///< evaluation episodes
+  double mean_return = NAN;      ///< mean return
+  double ci95_lo = NAN;          ///< 95 % Student-t interval of the mean (NaN if < 2 episodes)
+  double ci95_hi = NAN;          ///< upper end of it
+  double stddev = NAN;           ///< sample standard deviation of the returns
+  std::vector<double> returns;   ///< one per episode (empty in files that carry none)
+  std::vector<int> lengths;      ///< steps per episode
+  /// The figures of `evaluation` (stddev = sample_stddev of its returns).
+  static CellEvaluation of(const PolicyEvaluation& evaluation);
+};
+
+/// The result of one cell, as cells/<key>/result.json holds it (run_cell writes it, merge_sweep
+/// reads it back).
+struct CellResult {
+  SweepCell cell;                        ///< robot, dof, task, |D|, seed index, arm (index unused)
+  std::string config_hash;               ///< cell_config_hash when it ran
+  double mean_return = NAN;              ///< mean real return of the evaluation episodes
+  CellEvaluation real_eval;              ///< the deterministic evaluation on the real robot
+  std::int64_t real_training_steps = 0;  ///< real env steps the arm trained on (|D|; 0 for random)
+  /// The arm's details as JSON: self_model: fit, ppo, imagined_eval; model_free: ppo (both
+  /// without timings).
+  nlohmann::json details = nlohmann::json::object();
+  std::optional<CellTiming> timing;      ///< absent in result files that carry none
+  nlohmann::json config;                 ///< cell_config_json when it ran
+  /// The result.json object: key, config_hash, robot, dof, task, data_size, seed, arm,
+  /// real_training_steps, mean_return, real_eval, timing, config and the details' keys.
+  nlohmann::json to_json() const;
+  /// Reads a result.json object: config_hash, mean_return and real_eval (episodes,
+  /// mean_return, ci95, stddev) are required; the cell's identity, returns, lengths,
+  /// real_training_steps, timing and config are read when present; other keys go to details.
+  /// Throws FormatError naming the missing or mistyped key.
+  static CellResult from_json(const nlohmann::json& j);
+};
+
 /// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). Returns the
-/// result JSON: {key, config_hash, robot, dof, task, data_size, seed, arm, mean_return,
-/// real_eval, wall_s, cpu_s, ...arm details}. Single-threaded. Throws on failure (no result.json).
+/// result JSON (CellResult::to_json): {key, config_hash, robot, dof, task, data_size, seed, arm,
+/// mean_return, real_eval, timing, config, ...arm details}. Single-threaded. Throws on failure
+/// (no result.json).
 nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell,
                         const std::filesystem::path& out_dir);
 
