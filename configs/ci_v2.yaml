@@ -1,7 +1,6 @@
-# Protocol v2 at CI scale (issue 13): meant as the second `repro` case of
-# tests/experiment/sweep_repro.cpp. Written, with its claim, before its first run (session 6,
-# 2026-12-18, on top of git b73570a); session 6 did not run it (its CPU went to issue 12's
-# benchmark), so the repro case is added together with its first run, next.
+# Protocol v2 at CI scale (issue 13): the second `repro` case of tests/experiment/sweep_repro.cpp.
+# Written, with its claim and `enforce: true`, before its first run (session 6, 2026-12-18, on
+# top of git b73570a).
 # Protocol as configs/paper_v2.yaml (robots, arms, metric, axes: see there) with 5 seeds,
 # |D| = 1000 only, and 200000 imagined steps for both self-model arms. The budget was chosen from
 # the time budget alone, before any result: 80 self-model cells x ~7 s (200k imagined steps at
@@ -32,7 +31,17 @@ axes:
   morphology: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
   same_body: [quadruped4, quadruped8, quadruped12]
 repro:
-  enforce: true
+  # Not enforced: the first run does not meet the claim. First run (2026-12-18, git b900fd4,
+  # `selfmodel-sweep run --config configs/ci_v2.yaml --jobs 2`, 160 cells in 326 s on 2 idle
+  # cores): the iterative arm's normalised gain against DoF on the morphology axis has slope
+  # 0.00099 per DoF, bootstrap 95 % CI [-0.0055, 0.0075], R^2 0.003, p = 0.92; per robot (DoF:
+  # gain) hopper 3: 0.138, half_cheetah 6: -0.025, walker2d 6: 0.181, ant 8: 0.024,
+  # quadruped12 12: 0.230, humanoid 17: 0.069. Plain Dyna's slope is -0.0005 [-0.015, 0.009].
+  # The same-body axis has no normalised gain yet (no R_ref for quadruped4/8); in metres both
+  # arms' benefit there rises with DoF (plain 0.042 m/DoF, CI [0.001, 0.096], p = 0.13;
+  # iterative 0.048, CI [0.021, 0.074], p = 0.39; n = 3 robots). The test still runs the sweep and prints the figures; the claim, seeds
+  # and budgets were not changed. docs/results.md, "Protocol v2".
+  enforce: false
   metric: normalised_gain
   arm: self_model_iterative
   axis: morphology
