@@ -47,6 +47,20 @@ struct OptionLoader::Impl {
     f.declared.emplace_back(key);
   }
 
+  // The node of `key` in the frame's mapping (nullptr if absent or the section is absent),
+  // marked as used; the last one wins if the key repeats.
+  static const Node* take(Frame& f, std::string_view key) {
+    const Node* found = nullptr;
+    if (f.node) {
+      for (std::size_t i = 0; i < f.node->keys.size(); ++i)
+        if (f.node->keys[i] == key) {
+          f.used[i] = true;
+          found = &f.node->values[i];
+        }
+    }
+    return found;
+  }
+
   void check_unknown(const Frame& f) const {
     if (!f.node) return;
     for (std::size_t i = 0; i < f.used.size(); ++i)
@@ -71,14 +85,7 @@ void OptionLoader::finish() {
 void OptionLoader::enter_section(std::string_view key, std::string_view /*doc*/) {
   auto& f = impl_->stack.back();
   impl_->declare(f, key);
-  const Node* child = nullptr;
-  if (f.node) {
-    for (std::size_t i = 0; i < f.node->keys.size(); ++i)
-      if (f.node->keys[i] == key) {
-        f.used[i] = true;
-        child = &f.node->values[i];
-      }
-  }
+  const Node* child = Impl::take(f, key);
   impl_->push(child, join_path(f.path, key));
 }
 
@@ -131,14 +138,7 @@ void OptionLoader::field(std::string_view key, FieldRef ref, std::string_view /*
   auto& f = impl_->stack.back();
   impl_->declare(f, key);
   const std::string path = join_path(f.path, key);
-  const Node* n = nullptr;
-  if (f.node) {
-    for (std::size_t i = 0; i < f.node->keys.size(); ++i)
-      if (f.node->keys[i] == key) {
-        f.used[i] = true;
-        n = &f.node->values[i];
-      }
-  }
+  const Node* n = Impl::take(f, key);
   if (!n) {
     // A default out of range is a bug in the option struct, but report it the same way.
     check_field(path, ref, range, " (the built-in default)");
