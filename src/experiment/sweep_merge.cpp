@@ -161,19 +161,20 @@ nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const Swe
     if (!is_self_model_arm(arm)) continue;
     for (const auto& [axis, members] : subsets) {
       if (arm == "self_model" && axis.empty()) continue;  // the paper's regression, reported above
+      const std::string axis_name = axis.empty() ? "all" : axis;
       std::vector<RobotRows> sub;
       for (const auto& r : rows)
         if (axis.empty() || std::find(members.begin(), members.end(), r.robot) != members.end()) sub.push_back(r);
       nlohmann::json e;
       e["arm"] = arm;
-      e["axis"] = axis.empty() ? "all" : axis;
+      e["axis"] = axis_name;
       nlohmann::json robots = nlohmann::json::array();
       for (const auto& r : sub) robots.push_back(r.robot);
       e["robots"] = robots;
       for (const char* metric : kMetrics) {
-        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + (axis.empty() ? "all" : axis)));
+        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + axis_name));
         e[metric] = g.to_json();
-        md << "| " << arm << " | " << (axis.empty() ? "all" : axis) << " | " << metric << " | " << g.fit.n << " | "
+        md << "| " << arm << " | " << axis_name << " | " << metric << " | " << g.fit.n << " | "
            << fmt(g.fit.slope) << " (" << fmt(g.slope_ci.lo) << ", " << fmt(g.slope_ci.hi) << ") | "
            << fmt(g.fit.r_squared) << " (" << fmt(g.r2_ci.lo) << ", " << fmt(g.r2_ci.hi) << ") | "
            << fmt(g.fit.p_value, 4) << " |\n";
