@@ -4,7 +4,9 @@
 //   world_bodies.cpp     fixed-link merging, the merged bodies' inertia and damping, the btMultiBody
 //   world_collision.cpp  self-collision table, collision shapes and colliders, their filtering
 //   world_limits.cpp     joint limits and the order in which the solver sees them
-// All four are compiled without FMA contraction (CMakeLists.txt), so that moving code between
+//   world_hull_plane.cpp convex hulls against the ground: Bullet's algorithm with an exact early exit
+//   world_ground_pair.cpp a link's compound against the ground's: Bullet's, minus tests that cannot fail
+// All of them are compiled without FMA contraction (CMakeLists.txt), so that moving code between
 // them changes no rounding.
 #include <Eigen/Core>
 #include <functional>
@@ -126,6 +128,117 @@ struct OverlapFilter : public btOverlapFilterCallback {
   }
 };
 
+// Bullet's convex-hull-against-plane algorithm, with one exact shortcut: a hull that keeps no
+// contact from earlier substeps and whose bounding box lies beyond the manifold's contact
+// breaking threshold above the plane is skipped, where Bullet would scan every vertex of the
+// hull (its support query) only to add no point. Every other case runs Bullet's own code, so
+// contacts, manifolds and their order are Bullet's, bit for bit. Mesh robots spend much of
+// their collision time there: every hull of every link is tested against the ground every
+// substep, since the plane's box is infinite and the broadphase culls nothing.
+class HullPlaneAlgorithm : public btConvexPlaneCollisionAlgorithm {
+ public:
+  HullPlaneAlgorithm(btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                     const btCollisionObjectWrapper* body1, bool swapped, int perturbation_iterations,
+                     int perturbation_threshold);
+  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                        const btDispatcherInfo& info, btManifoldResult* result) override;
+
+ private:
+  bool out_of_reach(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                    btScalar closest_distance) const;
+
+ public:
+  /// True while the manifold holds contact points from earlier substeps (then Bullet's code runs).
+  bool keeps_contacts() const { return !manifold_ || manifold_->getNumContacts() > 0; }
+  /// The distance (m) below which Bullet adds a contact: the manifold's breaking threshold.
+  btScalar contact_reach() const { return manifold_->getContactBreakingThreshold(); }
+
+ private:
+  bool swapped_;
+  btPersistentManifold* manifold_ = nullptr;  // the base's own manifold, or null
+  btVector3 center_;                            // bounding sphere of the hull's box, hull frame
+  btScalar radius_ = 0;
+};
+
+struct HullPlaneCreateFunc : public btCollisionAlgorithmCreateFunc {
+  int perturbation_iterations = 1;
+  int perturbation_threshold = 0;
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override;
+};
+
+// Registers the two create functions (hull-plane, plane-hull) with `dispatcher` in place of
+// `config`'s, copying their perturbation settings; leaves Bullet's in place and returns false
+// when perturbation is on. The create functions must outlive the dispatcher's use of them.
+bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
+                                  HullPlaneCreateFunc& hull_plane, HullPlaneCreateFunc& plane_hull);
+
+// Bullet's btCompoundCompoundCollisionAlgorithm for one pair only, a link's compound against the
+// ground's (one btStaticPlaneShape child), with the same child pairs, child algorithms,
+// manifolds and order: the child-pair cache is Bullet's btHashedSimplePairCache, the leaves are
+// visited in Bullet's stack order, the same refresh, box tests and removal apply. What it leaves
+// out is only what cannot change anything while both poses are finite and nearer than 1e15 m:
+// the plane's box is unbounded (+-1e30), so every node and child box test passes and no pair is
+// removed; the leaf order is then computed once, and a hull child whose bounding sphere is out
+// of contact reach and that keeps no contact is skipped before its transform is formed (as
+// HullPlaneAlgorithm would skip it after). Otherwise (non-finite or absurd poses, a distance
+// query) every test runs. Bullet's gCompoundCompoundChildShapePairCallback hook is not called
+// (this project never sets it).
+class GroundCompoundAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  GroundCompoundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                          const btCollisionObjectWrapper* body1);
+  ~GroundCompoundAlgorithm() override;
+  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                        const btDispatcherInfo& info, btManifoldResult* result) override;
+  /// Not used: the world steps with discrete collision detection only.
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return btScalar(1);
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override;
+  /// True for the ground's shape: a compound with a dynamic tree and one static-plane child.
+  static bool is_ground(const btCollisionShape* shape);
+
+ private:
+  struct HullChild {
+    HullPlaneAlgorithm* algo = nullptr;  // the child pair's algorithm when it is a hull-plane one
+    btVector3 center{0, 0, 0};           // bounding sphere of the hull's box, link compound frame
+    btScalar radius = 0;
+  };
+  // Leaf pairs (child of tree0, child of tree1) in Bullet's traversal order; with `xform` null
+  // every node pair counts as overlapping, else Bullet's node test with it applies.
+  static std::vector<std::pair<int, int>> traversal(const btDbvtNode* root0, const btDbvtNode* root1,
+                                                    const btTransform* xform, btScalar distance);
+  void process_leaf(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1, int i0, int i1,
+                    const btDispatcherInfo& info, btManifoldResult* result, bool test_boxes);
+  void remove_child_algorithms();
+
+  btHashedSimplePairCache cache_;
+  btPersistentManifold* shared_manifold_;
+  btManifoldArray scratch_;
+  std::vector<std::pair<int, int>> leaf_order_;
+  std::vector<HullChild> hulls_;  // per child of the link's compound
+  int revision0_ = 0, revision1_ = 0;
+  bool ground_is_0_ = false;
+  bool plane_box_unbounded_ = false;
+};
+
+// Creates GroundCompoundAlgorithm for a link-ground pair and Bullet's own compound-compound
+// algorithm (`fallback`) for every other pair of compounds.
+struct GroundCompoundCreateFunc : public btCollisionAlgorithmCreateFunc {
+  btCollisionAlgorithmCreateFunc* fallback = nullptr;
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override;
+};
+
+// Registers `create` for compound-compound pairs with `dispatcher`, keeping `config`'s as the
+// fallback; false (nothing registered) when `config` has none.
+bool install_ground_compound_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
+                                       GroundCompoundCreateFunc& create);
+
 // Joint limit with the row semantics of Bullet's btMultiBodyJointLimitConstraint (3.24, and the
 // snapshot PyBullet's reference runs came from): each substep a row (lower or upper) is created
 // only while that limit is reached or violated (distance <= 0); ERP m_erp within the
@@ -164,6 +277,8 @@ struct World::Impl {
   const RobotModel::Impl* model = nullptr;
 
   btDefaultCollisionConfiguration collision_config;
+  world_detail::HullPlaneCreateFunc hull_plane_cf, plane_hull_cf;  // before the dispatcher that uses them
+  world_detail::GroundCompoundCreateFunc ground_compound_cf;
   btCollisionDispatcher dispatcher{&collision_config};
   world_detail::OverlapFilter filter;
   btHashedOverlappingPairCache pair_cache;
