@@ -27,10 +27,16 @@ inline SweepConfig load_sweep_from_flags(const CommonFlags& flags) {
 inline void print_repro_line(const nlohmann::json& summary) {
   const nlohmann::json& r = summary.at("repro");
   auto num = [](const nlohmann::json& j) { return j.is_number() ? std::to_string(j.get<double>()) : std::string("n/a"); };
-  std::cout << "benefit (" << r.value("metric", std::string()) << ") vs DoF: slope " << num(r["slope"]) << ", R^2 "
-            << num(r["r2"]) << " (bootstrap 95% CI " << (r.contains("r2_ci95") ? r["r2_ci95"].dump() : "n/a")
-            << "), p " << num(r["p_value"]) << "; paper R^2 = 0.90; claim (slope > " << r["min_slope"].dump()
-            << ", R^2 >= " << r["min_r2"].dump() << ") " << (r["claim_met"].get<bool>() ? "met" : "NOT met")
+  auto ci = [&](const char* key) { return r.contains(key) && !r[key].is_null() ? r[key].dump() : std::string("n/a"); };
+  // Which regression is checked: the arm and robot axis when the config names them (protocol v2).
+  std::string which;
+  if (r.contains("arm")) which += ", arm " + r["arm"].get<std::string>();
+  if (r.contains("axis") && !r["axis"].get<std::string>().empty()) which += ", axis " + r["axis"].get<std::string>();
+  std::cout << "benefit (" << r.value("metric", std::string()) << which << ") vs DoF: slope " << num(r["slope"])
+            << " (bootstrap 95% CI " << ci("slope_ci95") << "), R^2 " << num(r["r2"]) << " (bootstrap 95% CI "
+            << ci("r2_ci95") << "), p " << num(r["p_value"]) << "; paper R^2 = 0.90; claim (slope > "
+            << r["min_slope"].dump() << ", R^2 >= " << r["min_r2"].dump() << ") "
+            << (r["claim_met"].get<bool>() ? "met" : "NOT met") << (r.value("enforce", true) ? "" : " (not enforced)")
             << "\n";
 }
 
