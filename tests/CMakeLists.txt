@@ -12,7 +12,11 @@ function(selfmodel_add_test_file src label)
   target_link_libraries(${target} PRIVATE selfmodel::selfmodel GTest::gtest GTest::gtest_main
                                           nlohmann_json::nlohmann_json yaml-cpp)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(${target} PRIVATE ${SELFMODEL_WARNINGS})
+  # Tests that include Bullet headers (sim internals) emit Bullet's inline functions; without
+  # this the executable exports its copies, which then replace the library's and Bullet's own
+  # copies for the whole process (ELF interposition), and a copy compiled with FMA contraction
+  # (btMatrix3x3::setRotation, seen in tests/sim/hull_plane_test) changed Laikago's trajectory.
+  target_compile_options(${target} PRIVATE ${SELFMODEL_WARNINGS} -fvisibility-inlines-hidden)
   target_compile_definitions(${target} PRIVATE
     SELFMODEL_TEST_DATA_DIR="${SELFMODEL_TEST_DATA_DIR}"
     SELFMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

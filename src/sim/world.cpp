@@ -45,7 +45,8 @@ void World::Impl::build() {
   static const bool dbvt_margin_set = (gDbvtMargin = btScalar(0), true);
   (void)dbvt_margin_set;
   install_hull_plane_algorithm(dispatcher, collision_config, hull_plane_cf, plane_hull_cf);
-  install_ground_compound_algorithm(dispatcher, collision_config, ground_compound_cf);
+  install_ground_compound_algorithm(dispatcher, collision_config, ground_compound_cf, ground_hull_cf, hull_ground_cf);
+  install_compound_plane_algorithm(dispatcher, collision_config, compound_plane_cf, plane_compound_cf);
   pair_cache.setOverlapFilterCallback(&filter);
   broadphase.setVelocityPrediction(0);
   world = std::make_unique<RobotWorld>(&dispatcher, &broadphase, &solver, &collision_config);

@@ -9,21 +9,6 @@ namespace world_detail {
 
 namespace {
 
-// Beyond this the fast path's "every box test passes" argument is not made (the plane's box
-// is +-1e30; see the constructor); such a state is already far outside any simulation.
-constexpr btScalar kFarOrigin = 1e15;
-constexpr btScalar kSafety = 1e-7;  // as in world_hull_plane.cpp
-
-bool finite_and_near(const btTransform& t) {
-  const btMatrix3x3& b = t.getBasis();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(b[r][c])) return false;
-  for (int i = 0; i < 3; ++i)
-    if (!(std::fabs(t.getOrigin()[i]) < kFarOrigin)) return false;
-  return true;
-}
-
 // Bullet's node test of the two trees: b's box moved into a's frame by `xform`, grown by the
 // distance threshold.
 bool nodes_overlap(const btDbvtAabbMm& a, const btDbvtAabbMm& b, const btTransform& xform, btScalar distance) {
@@ -53,10 +38,7 @@ GroundCompoundAlgorithm::GroundCompoundAlgorithm(const btCollisionAlgorithmConst
   revision1_ = c1->getUpdateRevision();
   // The fast path rests on the plane's box being unbounded, as Bullet makes it.
   const btCompoundShape* ground = ground_is_0_ ? c0 : c1;
-  btVector3 lo, hi;
-  ground->getChildShape(0)->getAabb(btTransform::getIdentity(), lo, hi);
-  plane_box_unbounded_ = lo.x() <= -1e25 && lo.y() <= -1e25 && lo.z() <= -1e25 && hi.x() >= 1e25 &&
-                         hi.y() >= 1e25 && hi.z() >= 1e25;
+  plane_box_unbounded_ = unbounded_box(ground->getChildShape(0));
   leaf_order_ = traversal(c0->getDynamicAabbTree()->m_root, c1->getDynamicAabbTree()->m_root, nullptr, 0);
   const btCompoundShape* link = ground_is_0_ ? c1 : c0;
   hulls_.assign(static_cast<std::size_t>(link->getNumChildShapes()), HullChild{});
@@ -162,7 +144,7 @@ void GroundCompoundAlgorithm::processCollision(const btCollisionObjectWrapper* b
       const HullChild& h = hulls_[static_cast<std::size_t>(link_child)];
       if (h.algo && !h.algo->keeps_contacts()) {
         const btScalar height = n_world.dot(link_wrap->getWorldTransform() * h.center) - plane_offset;
-        if (height - h.radius > h.algo->contact_reach() + kSafety) continue;  // Bullet would add nothing
+        if (height - h.radius > h.algo->contact_reach() + kReachSafety) continue;  // Bullet would add nothing
       }
     }
     process_leaf(body0, body1, i0, i1, info, result, !fast);
@@ -234,6 +216,133 @@ void GroundCompoundAlgorithm::process_leaf(const btCollisionObjectWrapper* body0
   result->setBody1Wrap(keep1);
 }
 
+// --------------------------------------------------------------------------------------------
+GroundConvexAlgorithm::GroundConvexAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
+                                             const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                                             bool swapped)
+    : btActivatingCollisionAlgorithm(ci, body0, body1), shared_manifold_(ci.m_manifold), swapped_(swapped) {
+  const auto* ground = static_cast<const btCompoundShape*>((swapped ? body1 : body0)->getCollisionShape());
+  revision_ = ground->getUpdateRevision();
+  plane_box_unbounded_ = unbounded_box(ground->getChildShape(0));
+}
+
+GroundConvexAlgorithm::~GroundConvexAlgorithm() { remove_child_algorithm(); }
+
+void GroundConvexAlgorithm::remove_child_algorithm() {
+  if (!child_) return;
+  child_->~btCollisionAlgorithm();
+  m_dispatcher->freeCollisionAlgorithm(child_);
+  child_ = nullptr;
+  hull_ = nullptr;
+}
+
+void GroundConvexAlgorithm::getAllContactManifolds(btManifoldArray& manifolds) {
+  if (child_) child_->getAllContactManifolds(manifolds);
+}
+
+void GroundConvexAlgorithm::processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                                             const btDispatcherInfo& info, btManifoldResult* result) {
+  const btCollisionObjectWrapper* ground_wrap = swapped_ ? body1 : body0;
+  const btCollisionObjectWrapper* other_wrap = swapped_ ? body0 : body1;
+  const auto* ground = static_cast<const btCompoundShape*>(ground_wrap->getCollisionShape());
+  if (ground->getUpdateRevision() != revision_) {
+    remove_child_algorithm();
+    revision_ = ground->getUpdateRevision();
+  }
+  if (child_) {  // refresh the contacts kept from the last substep
+    child_->getAllContactManifolds(scratch_);
+    for (int m = 0; m < scratch_.size(); ++m) {
+      if (!scratch_[m]->getNumContacts()) continue;
+      result->setPersistentManifold(scratch_[m]);
+      result->refreshContactPoints();
+      result->setPersistentManifold(nullptr);
+    }
+    scratch_.resize(0);
+  }
+  const btScalar distance = result->m_closestPointDistanceThreshold;
+  const btVector3 d(distance, distance, distance);
+  const bool fast = plane_box_unbounded_ && distance == 0 && finite_and_near(ground_wrap->getWorldTransform()) &&
+                    finite_and_near(other_wrap->getWorldTransform());
+  if (fast) {
+    // The other shape's box always meets the plane's unbounded leaf, and the child box test
+    // always passes; a far hull that keeps no contact is skipped (Bullet would add nothing).
+    if (hull_ && !hull_->keeps_contacts()) {
+      const btTransform plane_frame = ground_wrap->getWorldTransform() * ground->getChildTransform(0);
+      const auto* plane = static_cast<const btStaticPlaneShape*>(ground->getChildShape(0));
+      const btVector3 n = plane_frame.getBasis() * plane->getPlaneNormal();
+      const btScalar height = n.dot(other_wrap->getWorldTransform() * hull_center_) - n.dot(plane_frame.getOrigin()) -
+                              plane->getPlaneConstant();
+      if (height - hull_radius_ > hull_->contact_reach() + kReachSafety) return;
+    }
+    process_child(ground_wrap, other_wrap, info, result, false);
+    return;
+  }
+  // General path: the tree's one leaf against the other's box in the ground's frame, the child
+  // box test, then removal of a child pair whose boxes no longer meet (Bullet's rules).
+  const btTransform other_in_ground = ground_wrap->getWorldTransform().inverse() * other_wrap->getWorldTransform();
+  btVector3 lo, hi;
+  other_wrap->getCollisionShape()->getAabb(other_in_ground, lo, hi);
+  const btDbvtNode* root = ground->getDynamicAabbTree()->m_root;
+  if (root && Intersect(root->volume, btDbvtAabbMm::FromMM(lo - d, hi + d))) process_child(ground_wrap, other_wrap, info, result, true);
+  if (child_) {
+    btVector3 lo0, hi0, lo1, hi1;
+    ground->getChildShape(0)->getAabb(ground_wrap->getWorldTransform() * ground->getChildTransform(0), lo0, hi0);
+    other_wrap->getCollisionShape()->getAabb(other_wrap->getWorldTransform(), lo1, hi1);
+    if (!TestAabbAgainstAabb2(lo0, hi0, lo1, hi1)) remove_child_algorithm();
+  }
+}
+
+void GroundConvexAlgorithm::process_child(const btCollisionObjectWrapper* ground_wrap,
+                                          const btCollisionObjectWrapper* other_wrap, const btDispatcherInfo& info,
+                                          btManifoldResult* result, bool test_boxes) {
+  const auto* ground = static_cast<const btCompoundShape*>(ground_wrap->getCollisionShape());
+  const btCollisionShape* plane = ground->getChildShape(0);
+  const btTransform t = ground_wrap->getWorldTransform() * ground->getChildTransform(0);
+  if (test_boxes) {
+    const btScalar dd = result->m_closestPointDistanceThreshold;
+    btVector3 lo0, hi0, lo1, hi1;
+    plane->getAabb(t, lo0, hi0);
+    other_wrap->getCollisionShape()->getAabb(other_wrap->getWorldTransform(), lo1, hi1);
+    if (!TestAabbAgainstAabb2(lo0 - btVector3(dd, dd, dd), hi0 + btVector3(dd, dd, dd), lo1, hi1)) return;
+  }
+  btCollisionObjectWrapper child_wrap(ground_wrap, plane, ground_wrap->getCollisionObject(), t, -1, 0);
+  if (!child_) {
+    child_ = m_dispatcher->findAlgorithm(&child_wrap, other_wrap, shared_manifold_, BT_CONTACT_POINT_ALGORITHMS);
+    hull_ = dynamic_cast<HullPlaneAlgorithm*>(child_);
+    if (hull_) {  // the hull's bounding sphere in its own frame
+      btVector3 lo, hi;
+      other_wrap->getCollisionShape()->getAabb(btTransform::getIdentity(), lo, hi);
+      hull_center_ = 0.5 * (lo + hi);
+      hull_radius_ = (0.5 * (hi - lo)).length();
+    }
+  }
+  // The child takes the ground's side of the result, whichever side that is.
+  const bool ground_is_0 = result->getBody0Internal() == ground_wrap->getCollisionObject();
+  const btCollisionObjectWrapper* keep = ground_is_0 ? result->getBody0Wrap() : result->getBody1Wrap();
+  if (ground_is_0) {
+    result->setBody0Wrap(&child_wrap);
+    result->setShapeIdentifiersA(-1, 0);
+  } else {
+    result->setBody1Wrap(&child_wrap);
+    result->setShapeIdentifiersB(-1, 0);
+  }
+  child_->processCollision(&child_wrap, other_wrap, info, result);
+  if (ground_is_0)
+    result->setBody0Wrap(keep);
+  else
+    result->setBody1Wrap(keep);
+}
+
+btCollisionAlgorithm* GroundConvexCreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                                       const btCollisionObjectWrapper* body0,
+                                                                       const btCollisionObjectWrapper* body1) {
+  if (GroundCompoundAlgorithm::is_ground((m_swapped ? body1 : body0)->getCollisionShape())) {
+    void* mem = btAlignedAlloc(sizeof(GroundConvexAlgorithm), 16);
+    return new (mem) GroundConvexAlgorithm(ci, body0, body1, m_swapped);
+  }
+  return fallback->CreateCollisionAlgorithm(ci, body0, body1);
+}
+
 btCollisionAlgorithm* GroundCompoundCreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                                          const btCollisionObjectWrapper* body0,
                                                                          const btCollisionObjectWrapper* body1) {
@@ -250,10 +359,17 @@ btCollisionAlgorithm* GroundCompoundCreateFunc::CreateCollisionAlgorithm(btColli
 }
 
 bool install_ground_compound_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
-                                       GroundCompoundCreateFunc& create) {
+                                       GroundCompoundCreateFunc& create, GroundConvexCreateFunc& ground_hull,
+                                       GroundConvexCreateFunc& hull_ground) {
   create.fallback = config.getCollisionAlgorithmCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE);
-  if (!create.fallback) return false;
+  ground_hull.fallback = config.getCollisionAlgorithmCreateFunc(COMPOUND_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE);
+  hull_ground.fallback = config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE);
+  if (!create.fallback || !ground_hull.fallback || !hull_ground.fallback) return false;
+  ground_hull.m_swapped = false;
+  hull_ground.m_swapped = true;
   dispatcher.registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE, &create);
+  dispatcher.registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, &ground_hull);
+  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE, &hull_ground);
   return true;
 }
 

@@ -7,14 +7,6 @@
 namespace selfmodel {
 namespace world_detail {
 
-namespace {
-
-// Far above rounding (distances here are O(1) m, rounding O(1e-15) m) and far below any
-// distance that matters: a hull this close to the reach of a contact is handed to Bullet.
-constexpr btScalar kSafety = 1e-7;
-
-}  // namespace
-
 HullPlaneAlgorithm::HullPlaneAlgorithm(btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                                        const btCollisionObjectWrapper* body1, bool swapped, int perturbation_iterations,
                                        int perturbation_threshold)
@@ -49,7 +41,7 @@ bool HullPlaneAlgorithm::out_of_reach(const btCollisionObjectWrapper* body0, con
   const btCollisionObjectWrapper* hull = swapped_ ? body1 : body0;
   const btCollisionObjectWrapper* plane = swapped_ ? body0 : body1;
   const auto* plane_shape = static_cast<const btStaticPlaneShape*>(plane->getCollisionShape());
-  const btScalar reach = manifold_->getContactBreakingThreshold() + closest_distance + kSafety;
+  const btScalar reach = manifold_->getContactBreakingThreshold() + closest_distance + kReachSafety;
   const btVector3& n = plane_shape->getPlaneNormal();
   const btTransform& pw = plane->getWorldTransform();
   // Bullet measures the distance in the plane's frame: n . (P^-1 x) - constant. First the

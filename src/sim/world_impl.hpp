@@ -6,9 +6,11 @@
 //   world_limits.cpp     joint limits and the order in which the solver sees them
 //   world_hull_plane.cpp convex hulls against the ground: Bullet's algorithm with an exact early exit
 //   world_ground_pair.cpp a link's compound against the ground's: Bullet's, minus tests that cannot fail
+//   world_ground_nested.cpp a mesh's nested compound against the plane: the same
 // All of them are compiled without FMA contraction (CMakeLists.txt), so that moving code between
 // them changes no rounding.
 #include <Eigen/Core>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <new>
@@ -128,6 +130,33 @@ struct OverlapFilter : public btOverlapFilterCallback {
   }
 };
 
+// Shared by the ground-contact algorithms below (world_hull_plane.cpp, world_ground_*.cpp).
+// A margin far above rounding (distances here are O(1) m, rounding O(1e-15) m) and far below
+// any distance that matters: a hull this close to the reach of a contact is handed to Bullet.
+constexpr btScalar kReachSafety = 1e-7;
+// Beyond this the fast paths' "every box test against the plane's +-1e30 box passes" argument
+// is not made; such a pose is already far outside any simulation.
+constexpr btScalar kFarOrigin = 1e15;
+
+/// True when every entry of `t` is finite and its origin is within kFarOrigin of zero.
+inline bool finite_and_near(const btTransform& t) {
+  const btMatrix3x3& b = t.getBasis();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(b[r][c])) return false;
+  for (int i = 0; i < 3; ++i)
+    if (!(std::fabs(t.getOrigin()[i]) < kFarOrigin)) return false;
+  return true;
+}
+
+/// True when `shape`'s box is unbounded in every direction (+-1e25 or more), as Bullet makes a
+/// btStaticPlaneShape's.
+inline bool unbounded_box(const btCollisionShape* shape) {
+  btVector3 lo, hi;
+  shape->getAabb(btTransform::getIdentity(), lo, hi);
+  return lo.x() <= -1e25 && lo.y() <= -1e25 && lo.z() <= -1e25 && hi.x() >= 1e25 && hi.y() >= 1e25 && hi.z() >= 1e25;
+}
+
 // Bullet's convex-hull-against-plane algorithm, with one exact shortcut: a hull that keeps no
 // contact from earlier substeps and whose bounding box lies beyond the manifold's contact
 // breaking threshold above the plane is skipped, where Bullet would scan every vertex of the
@@ -234,10 +263,109 @@ struct GroundCompoundCreateFunc : public btCollisionAlgorithmCreateFunc {
                                                  const btCollisionObjectWrapper* body1) override;
 };
 
-// Registers `create` for compound-compound pairs with `dispatcher`, keeping `config`'s as the
-// fallback; false (nothing registered) when `config` has none.
+// Bullet's btCompoundCollisionAlgorithm for the ground's compound against one convex hull (a
+// link whose only collision shape is a hull), on the same terms as GroundCompoundAlgorithm: the
+// same child algorithm, refresh and side of the result; with finite, near poses the tree and box
+// tests (which cannot fail against the unbounded plane) are left out and a far hull that keeps
+// no contact is skipped; otherwise every test runs.
+class GroundConvexAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  GroundConvexAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                        const btCollisionObjectWrapper* body1, bool swapped);
+  ~GroundConvexAlgorithm() override;
+  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                        const btDispatcherInfo& info, btManifoldResult* result) override;
+  /// Not used: the world steps with discrete collision detection only.
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return btScalar(1);
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override;
+
+ private:
+  void process_child(const btCollisionObjectWrapper* ground_wrap, const btCollisionObjectWrapper* other_wrap,
+                     const btDispatcherInfo& info, btManifoldResult* result, bool test_boxes);
+  void remove_child_algorithm();
+
+  btCollisionAlgorithm* child_ = nullptr;  // the plane child's algorithm, made on first contact test
+  HullPlaneAlgorithm* hull_ = nullptr;     // child_ when it is a hull-plane one
+  btVector3 hull_center_{0, 0, 0};         // bounding sphere of the hull's box, hull frame
+  btScalar hull_radius_ = 0;
+  btPersistentManifold* shared_manifold_;
+  btManifoldArray scratch_;
+  int revision_ = 0;
+  bool swapped_;  // the ground is body1
+  bool plane_box_unbounded_ = false;
+};
+
+// Creates GroundConvexAlgorithm when the compound side is the ground, else Bullet's (`fallback`).
+struct GroundConvexCreateFunc : public btCollisionAlgorithmCreateFunc {
+  btCollisionAlgorithmCreateFunc* fallback = nullptr;
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override;
+};
+
+// Registers `create` for compound-compound pairs and `ground_hull` / `hull_ground` for
+// compound-hull / hull-compound pairs with `dispatcher`, keeping `config`'s as their fallbacks;
+// false (nothing registered) when `config` lacks one.
 bool install_ground_compound_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
-                                       GroundCompoundCreateFunc& create);
+                                       GroundCompoundCreateFunc& create, GroundConvexCreateFunc& ground_hull,
+                                       GroundConvexCreateFunc& hull_ground);
+
+// Bullet's btCompoundCollisionAlgorithm for a compound with a dynamic tree (a mesh's hulls, one
+// per OBJ object, nested in a link's compound) against the ground plane, on the same terms as
+// GroundCompoundAlgorithm: the same per-child algorithms, made when first reached, the same
+// refresh (child index order), leaf order and side of the result; with finite, near poses the
+// tree and box tests (which cannot fail against the plane's unbounded box) are left out and a
+// hull child that keeps no contact and is out of reach is skipped; otherwise every test runs.
+class CompoundPlaneAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  CompoundPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                         const btCollisionObjectWrapper* body1, bool swapped);
+  ~CompoundPlaneAlgorithm() override;
+  void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                        const btDispatcherInfo& info, btManifoldResult* result) override;
+  /// Not used: the world steps with discrete collision detection only.
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return btScalar(1);
+  }
+  void getAllContactManifolds(btManifoldArray& manifolds) override;
+
+ private:
+  struct Child {
+    btCollisionAlgorithm* algo = nullptr;
+    HullPlaneAlgorithm* hull = nullptr;  // algo when it is a hull-plane one
+    btVector3 center{0, 0, 0};           // bounding sphere of the hull's box, compound frame
+    btScalar radius = 0;
+  };
+  void reset_children(const btCompoundShape* compound);
+  void process_child(const btCollisionObjectWrapper* compound_wrap, const btCollisionObjectWrapper* plane_wrap, int k,
+                     const btDispatcherInfo& info, btManifoldResult* result, bool test_boxes);
+  void remove_child_algorithms();
+
+  std::vector<Child> children_;  // per child of the compound
+  std::vector<int> leaf_order_;  // the tree's leaves in Bullet's order
+  btPersistentManifold* shared_manifold_;
+  btManifoldArray scratch_;
+  int revision_ = 0;
+  bool swapped_;  // the compound is body1
+  bool plane_box_unbounded_ = false;
+};
+
+// Creates CompoundPlaneAlgorithm for a compound with a tree, else Bullet's (`fallback`).
+struct CompoundPlaneCreateFunc : public btCollisionAlgorithmCreateFunc {
+  btCollisionAlgorithmCreateFunc* fallback = nullptr;
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* body0,
+                                                 const btCollisionObjectWrapper* body1) override;
+};
+
+// Registers the two create functions (compound-plane, plane-compound) with `dispatcher`, with
+// `config`'s as their fallbacks; false (nothing registered) when `config` lacks one.
+bool install_compound_plane_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
+                                      CompoundPlaneCreateFunc& compound_plane, CompoundPlaneCreateFunc& plane_compound);
 
 // Joint limit with the row semantics of Bullet's btMultiBodyJointLimitConstraint (3.24, and the
 // snapshot PyBullet's reference runs came from): each substep a row (lower or upper) is created
@@ -279,6 +407,8 @@ struct World::Impl {
   btDefaultCollisionConfiguration collision_config;
   world_detail::HullPlaneCreateFunc hull_plane_cf, plane_hull_cf;  // before the dispatcher that uses them
   world_detail::GroundCompoundCreateFunc ground_compound_cf;
+  world_detail::GroundConvexCreateFunc ground_hull_cf, hull_ground_cf;
+  world_detail::CompoundPlaneCreateFunc compound_plane_cf, plane_compound_cf;
   btCollisionDispatcher dispatcher{&collision_config};
   world_detail::OverlapFilter filter;
   btHashedOverlappingPairCache pair_cache;

@@ -232,82 +232,107 @@ LinkShapes random_link(std::mt19937_64& rng) {
 
 }  // namespace
 
+namespace {
+
+// Bullet's algorithm and ours for one link shape moving over the ground compound (a plane child
+// at the identity, as World builds it), each with its own dispatcher (our algorithms installed
+// in ours only): the manifolds in order, every point bit for bit, every substep. Substeps with a
+// non-finite pose run the general path, which must drop and re-create child pairs as Bullet
+// does. Returns the number of (substep, manifold) with contacts.
+template <class Ours>
+int compare_ground_pair(btCollisionShape* link_shape, std::uint64_t seed, bool ground_first) {
+  std::mt19937_64 rng(seed * 7919);
+  std::uniform_real_distribution<double> u(-1, 1);
+  btStaticPlaneShape plane(btVector3(0, 0, 1), 0);
+  btCompoundShape ground;
+  ground.addChildShape(btTransform::getIdentity(), &plane);
+  EXPECT_TRUE(GroundCompoundAlgorithm::is_ground(&ground));
+  btDefaultCollisionConfiguration config_b, config_o;
+  btCollisionDispatcher dispatcher_b(&config_b), dispatcher_o(&config_o);
+  HullPlaneCreateFunc hp, ph;
+  GroundCompoundCreateFunc gc;
+  GroundConvexCreateFunc gh, hg;
+  CompoundPlaneCreateFunc cp, pc;
+  EXPECT_TRUE(install_hull_plane_algorithm(dispatcher_o, config_o, hp, ph));
+  EXPECT_TRUE(install_ground_compound_algorithm(dispatcher_o, config_o, gc, gh, hg));
+  EXPECT_TRUE(install_compound_plane_algorithm(dispatcher_o, config_o, cp, pc));
+  btCollisionObject link_obj, ground_obj;
+  link_obj.setCollisionShape(link_shape);
+  ground_obj.setCollisionShape(&ground);
+  btQuaternion rot = random_rotation(rng);
+  link_obj.setWorldTransform(btTransform(rot, btVector3(0, 0, 0.4)));
+  auto wraps = [&](btCollisionObjectWrapper& l, btCollisionObjectWrapper& g) {
+    return ground_first ? std::make_pair(&g, &l) : std::make_pair(&l, &g);
+  };
+  btCollisionObjectWrapper l0(nullptr, link_shape, &link_obj, link_obj.getWorldTransform(), -1, -1);
+  btCollisionObjectWrapper g0(nullptr, &ground, &ground_obj, ground_obj.getWorldTransform(), -1, -1);
+  auto [a0, b0] = wraps(l0, g0);
+  btCollisionAlgorithm* bullet = dispatcher_b.findAlgorithm(a0, b0, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  btCollisionAlgorithm* ours = dispatcher_o.findAlgorithm(a0, b0, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+  EXPECT_NE(dynamic_cast<Ours*>(ours), nullptr);
+  EXPECT_EQ(dynamic_cast<Ours*>(bullet), nullptr);
+  btDispatcherInfo info;
+  int with_contacts = 0;
+  for (int t = 0; t < 300; ++t) {
+    const double height = 0.05 + 0.3 * std::sin(0.02 * t + double(seed));
+    rot = (rot * btQuaternion(btVector3(u(rng), u(rng), u(rng)).normalized(), 0.03 * u(rng))).normalized();
+    btVector3 origin(0.1 * std::sin(0.01 * t), 0.1 * std::cos(0.013 * t), height);
+    if (t % 97 == 50) origin.setZ(std::numeric_limits<double>::quiet_NaN());  // a blown-up substep
+    link_obj.setWorldTransform(btTransform(rot, origin));
+    btCollisionObjectWrapper l(nullptr, link_shape, &link_obj, link_obj.getWorldTransform(), -1, -1);
+    btCollisionObjectWrapper g(nullptr, &ground, &ground_obj, ground_obj.getWorldTransform(), -1, -1);
+    auto [a, b] = wraps(l, g);
+    btManifoldResult rb(a, b), ro(a, b);
+    bullet->processCollision(a, b, info, &rb);
+    ours->processCollision(a, b, info, &ro);
+    btManifoldArray mb, mo;
+    bullet->getAllContactManifolds(mb);
+    ours->getAllContactManifolds(mo);
+    EXPECT_EQ(mb.size(), mo.size()) << "seed " << seed << " substep " << t;
+    if (mb.size() != mo.size()) break;
+    for (int m = 0; m < mb.size(); ++m) {
+      EXPECT_EQ(mb[m]->getNumContacts(), mo[m]->getNumContacts()) << "seed " << seed << " substep " << t << " manifold " << m;
+      if (mb[m]->getNumContacts() != mo[m]->getNumContacts()) break;
+      for (int i = 0; i < mb[m]->getNumContacts(); ++i) {
+        const btManifoldPoint& p = mb[m]->getContactPoint(i);
+        const btManifoldPoint& q = mo[m]->getContactPoint(i);
+        if (std::isnan(p.getDistance())) {
+          EXPECT_TRUE(std::isnan(q.getDistance()));
+          continue;
+        }
+        EXPECT_TRUE(p.m_positionWorldOnB == q.m_positionWorldOnB && p.m_normalWorldOnB == q.m_normalWorldOnB &&
+                    p.getDistance() == q.getDistance() && p.m_index0 == q.m_index0 && p.m_index1 == q.m_index1 &&
+                    p.m_partId0 == q.m_partId0 && p.m_partId1 == q.m_partId1)
+            << "seed " << seed << " substep " << t << " manifold " << m << " point " << i;
+      }
+      if (mb[m]->getNumContacts() > 0) ++with_contacts;
+    }
+  }
+  bullet->~btCollisionAlgorithm();
+  dispatcher_b.freeCollisionAlgorithm(bullet);
+  ours->~btCollisionAlgorithm();
+  dispatcher_o.freeCollisionAlgorithm(ours);
+  return with_contacts;
+}
+
+}  // namespace
+
 TEST(GroundCompoundAlgorithm, SameManifoldsAsBulletsCompoundCompound) {
-  // Bullet's compound-compound algorithm and ours on one link compound moving over the ground
-  // compound (a plane child at the identity, as World builds it), each with its own dispatcher
-  // (the hull-plane shortcut installed in ours only): the manifolds in order, every point bit
-  // for bit, every substep. Substeps with a non-finite pose run the general path, which must
-  // drop and re-create child pairs as Bullet does.
   int with_contacts = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-1, 1);
     LinkShapes link = random_link(rng);
-    btStaticPlaneShape plane(btVector3(0, 0, 1), 0);
-    btCompoundShape ground;
-    ground.addChildShape(btTransform::getIdentity(), &plane);
-    ASSERT_TRUE(GroundCompoundAlgorithm::is_ground(&ground));
-    btDefaultCollisionConfiguration config_b, config_o;
-    btCollisionDispatcher dispatcher_b(&config_b), dispatcher_o(&config_o);
-    HullPlaneCreateFunc hp, ph;
-    GroundCompoundCreateFunc gc;
-    ASSERT_TRUE(install_hull_plane_algorithm(dispatcher_o, config_o, hp, ph));
-    ASSERT_TRUE(install_ground_compound_algorithm(dispatcher_o, config_o, gc));
-    btCollisionObject link_obj, ground_obj;
-    link_obj.setCollisionShape(link.compound.get());
-    ground_obj.setCollisionShape(&ground);
-    const bool ground_first = seed % 2 == 1;  // World's pairs have the ground first; test both
-    btTransform pose(random_rotation(rng), btVector3(0, 0, 0.4));
-    link_obj.setWorldTransform(pose);
-    auto wraps = [&](btCollisionObjectWrapper& l, btCollisionObjectWrapper& g) {
-      return ground_first ? std::make_pair(&g, &l) : std::make_pair(&l, &g);
-    };
-    btCollisionObjectWrapper l0(nullptr, link.compound.get(), &link_obj, link_obj.getWorldTransform(), -1, -1);
-    btCollisionObjectWrapper g0(nullptr, &ground, &ground_obj, ground_obj.getWorldTransform(), -1, -1);
-    auto [a0, b0] = wraps(l0, g0);
-    btCollisionAlgorithmConstructionInfo ci_b(&dispatcher_b, 1), ci_o(&dispatcher_o, 1);
-    btCollisionAlgorithm* bullet = dispatcher_b.findAlgorithm(a0, b0, nullptr, BT_CONTACT_POINT_ALGORITHMS);
-    btCollisionAlgorithm* ours = dispatcher_o.findAlgorithm(a0, b0, nullptr, BT_CONTACT_POINT_ALGORITHMS);
-    ASSERT_NE(dynamic_cast<GroundCompoundAlgorithm*>(ours), nullptr);
-    ASSERT_EQ(dynamic_cast<GroundCompoundAlgorithm*>(bullet), nullptr);
-    btDispatcherInfo info;
-    btQuaternion rot = pose.getRotation();
-    for (int t = 0; t < 300; ++t) {
-      const double height = 0.05 + 0.3 * std::sin(0.02 * t + seed);
-      rot = (rot * btQuaternion(btVector3(u(rng), u(rng), u(rng)).normalized(), 0.03 * u(rng))).normalized();
-      btVector3 origin(0.1 * std::sin(0.01 * t), 0.1 * std::cos(0.013 * t), height);
-      if (t % 97 == 50) origin.setZ(std::numeric_limits<double>::quiet_NaN());  // a blown-up substep
-      link_obj.setWorldTransform(btTransform(rot, origin));
-      btCollisionObjectWrapper l(nullptr, link.compound.get(), &link_obj, link_obj.getWorldTransform(), -1, -1);
-      btCollisionObjectWrapper g(nullptr, &ground, &ground_obj, ground_obj.getWorldTransform(), -1, -1);
-      auto [a, b] = wraps(l, g);
-      btManifoldResult rb(a, b), ro(a, b);
-      bullet->processCollision(a, b, info, &rb);
-      ours->processCollision(a, b, info, &ro);
-      btManifoldArray mb, mo;
-      bullet->getAllContactManifolds(mb);
-      ours->getAllContactManifolds(mo);
-      ASSERT_EQ(mb.size(), mo.size()) << "seed " << seed << " substep " << t;
-      for (int m = 0; m < mb.size(); ++m) {
-        ASSERT_EQ(mb[m]->getNumContacts(), mo[m]->getNumContacts()) << "seed " << seed << " substep " << t << " manifold " << m;
-        for (int i = 0; i < mb[m]->getNumContacts(); ++i) {
-          const btManifoldPoint& p = mb[m]->getContactPoint(i);
-          const btManifoldPoint& q = mo[m]->getContactPoint(i);
-          if (std::isnan(p.getDistance())) {
-            EXPECT_TRUE(std::isnan(q.getDistance()));
-            continue;
-          }
-          EXPECT_TRUE(p.m_positionWorldOnB == q.m_positionWorldOnB && p.m_normalWorldOnB == q.m_normalWorldOnB &&
-                      p.getDistance() == q.getDistance() && p.m_index0 == q.m_index0 && p.m_index1 == q.m_index1)
-              << "seed " << seed << " substep " << t << " manifold " << m << " point " << i;
-        }
-        if (mb[m]->getNumContacts() > 0) ++with_contacts;
-      }
-    }
-    bullet->~btCollisionAlgorithm();
-    dispatcher_b.freeCollisionAlgorithm(bullet);
-    ours->~btCollisionAlgorithm();
-    dispatcher_o.freeCollisionAlgorithm(ours);
+    with_contacts += compare_ground_pair<GroundCompoundAlgorithm>(link.compound.get(), seed, seed % 2 == 1);
   }
   EXPECT_GT(with_contacts, 1000);
+}
+
+TEST(GroundConvexAlgorithm, SameManifoldsAsBulletsCompoundConvex) {
+  int with_contacts = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    auto hull = random_hull(rng, seed % 3 == 0);
+    with_contacts += compare_ground_pair<GroundConvexAlgorithm>(hull.get(), seed, seed % 2 == 1);
+  }
+  EXPECT_GT(with_contacts, 500);
 }
