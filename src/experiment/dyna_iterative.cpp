@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "selfmodel/core/error.hpp"
@@ -102,7 +103,7 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
                                      const DynaOptions& options, std::uint64_t seed,
                                      const DynaCallbacks& callbacks) {
   options.validate();
-  if (!robot || !task) throw ConfigError("train_dyna_iterative: robot or task is null");
+  if (!robot || !task) throw std::invalid_argument("train_dyna_iterative: robot or task is null");
   const RealBudget split = split_real_budget(budget, options.iterative);
   if (random_data.num_transitions() < split.random)
     throw ConfigError("dyna.iterative: the random-motion data hold " +
@@ -184,9 +185,9 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
   return result;
 }
 
-nlohmann::json iterative_rounds_json(const IterativeResult& result) {
+nlohmann::json iterative_rounds_json(const std::vector<IterativeRound>& rounds) {
   nlohmann::json out = nlohmann::json::array();
-  for (const IterativeRound& r : result.rounds) {
+  for (const IterativeRound& r : rounds) {
     GuardStats g;
     for (const DynaEvalPoint& p : r.dyna.curve) {
       g.steps += p.guards.steps;
@@ -206,12 +207,12 @@ nlohmann::json iterative_rounds_json(const IterativeResult& result) {
   return out;
 }
 
-std::string iterative_rounds_csv(const IterativeResult& result) {
+std::string iterative_rounds_csv(const std::vector<IterativeRound>& rounds) {
   std::ostringstream o;
   o.precision(9);
   o << "round,added,real_transitions,episodes,collected_return,fit_holdout_loss,imagined_steps,"
        "imagined_return,real_return,halt_rate\n";
-  for (const nlohmann::json& r : iterative_rounds_json(result)) {
+  for (const nlohmann::json& r : iterative_rounds_json(rounds)) {
     o << r["round"].get<int>() << ',' << r["added"].get<std::int64_t>() << ','
       << r["real_transitions"].get<std::int64_t>() << ',' << r["episodes"].get<int>() << ',';
     if (r["collected_return"].is_null()) o << "nan"; else o << r["collected_return"].get<double>();

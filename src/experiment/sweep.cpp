@@ -144,9 +144,7 @@ void SweepConfig::validate() const {
   for (const auto& t : tasks)
     if (t != "walk" && t != "jump")
       throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" + t + "'");
-  for (const auto& a : arms)
-    if (std::find(std::begin(sweep_detail::kArms), std::end(sweep_detail::kArms), a) == std::end(sweep_detail::kArms))
-      throw ConfigError("arms: expected self_model, self_model_iterative, model_free or random, found '" + a + "'");
+  for (const auto& a : arms) sweep_detail::config_arm(a);
   const bool iterative_arm = std::find(arms.begin(), arms.end(), "self_model_iterative") != arms.end();
   if (iterative_arm && dyna.iterative.rounds < 1)
     throw ConfigError("dyna.iterative.rounds: the arm self_model_iterative needs at least 1 round, found " +
@@ -215,7 +213,7 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
 // Cells
 
 std::string SweepCell::key() const {
-  return robot + "/" + task + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + arm;
+  return robot + "/" + task + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + arm_name(arm);
 }
 
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
@@ -233,7 +231,7 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
             c.task = task;
             c.data_size = d;
             c.seed = s;
-            c.arm = arm;
+            c.arm = sweep_detail::config_arm(arm);
             cells.push_back(c);
           }
   }
@@ -270,7 +268,7 @@ nlohmann::json CellResult::to_json() const {
   r["task"] = cell.task;
   r["data_size"] = cell.data_size;
   r["seed"] = cell.seed;
-  r["arm"] = cell.arm;
+  r["arm"] = arm_name(cell.arm);
   r["real_training_steps"] = real_training_steps;
   r["mean_return"] = mean_return;
   r["real_eval"] = {{"episodes", real_eval.episodes},
@@ -295,7 +293,13 @@ CellResult CellResult::from_json(const nlohmann::json& j) {
     c.cell.task = j.value("task", std::string());
     c.cell.data_size = j.value("data_size", 0);
     c.cell.seed = j.value("seed", 0);
-    c.cell.arm = j.value("arm", std::string());
+    if (j.contains("arm")) {
+      const std::string name = j["arm"].get<std::string>();
+      const std::optional<Arm> arm = sweep_detail::arm_of(name);
+      if (!arm)
+        throw FormatError("cell result: arm: " + sweep_detail::bad_arm_message(name));
+      c.cell.arm = *arm;
+    }
     c.config_hash = j.at("config_hash").get<std::string>();
     c.mean_return = number_or_nan(j.at("mean_return"));
     const nlohmann::json& e = j.at("real_eval");
@@ -337,20 +341,20 @@ nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell
   j["task"] = to_json(cell_task_options(config, cell));
   j["data_size"] = cell.data_size;
   j["seed"] = cell.seed;
-  j["arm"] = cell.arm;
+  j["arm"] = arm_name(cell.arm);
   j["config_seed"] = config.seed;
   j["seeds"] = {{"data", s.data}, {"train", s.train}, {"eval", s.eval}};
   j["episode_steps"] = config.episode_steps;
   j["eval_episodes"] = config.eval_episodes;
   j["env"] = to_json(cell_env_options(config, config.eval_episodes));
-  if (cell.arm == "self_model" || cell.arm == "self_model_iterative") {
+  if (is_self_model_arm(cell.arm)) {
     SelfModelOptions m = config.model;
     m.transitions = 0;
     j["model"] = to_json(m);
     DynaOptions dyna = config.dyna;
-    if (cell.arm == "self_model") dyna.iterative = IterativeOptions();  // plain Dyna ignores it
+    if (cell.arm == Arm::kSelfModel) dyna.iterative = IterativeOptions();  // plain Dyna ignores it
     j["dyna"] = to_json(dyna);
-  } else if (cell.arm == "model_free") {
+  } else if (cell.arm == Arm::kModelFree) {
     j["model_free_num_envs"] = config.model_free.num_envs;
     j["ppo"] = to_json(ppo_options_for_budget(cell.data_size, config.model_free.num_envs));
   }

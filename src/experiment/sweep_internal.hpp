@@ -5,19 +5,44 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "selfmodel/core/error.hpp"
 #include "selfmodel/experiment/sweep.hpp"
 
 namespace selfmodel::sweep_detail {
 
 inline constexpr double kPaperR2 = 0.90;  // Kwiatkowski et al. 2022, benefit vs DoF at |D| = 1000
-inline const char* const kArms[] = {"self_model", "self_model_iterative", "model_free", "random"};
-/// True for the arms that train in a self-model (their benefit over model_free is reported).
-inline bool is_self_model_arm(const std::string& arm) {
-  return arm == "self_model" || arm == "self_model_iterative";
+/// The arm named `name` (arm_name), or nullopt if no arm has that name.
+inline std::optional<Arm> arm_of(std::string_view name) {
+  for (const auto& [arm, n] : enum_names(Arm{}))
+    if (n == name) return arm;
+  return std::nullopt;
+}
+/// "expected self_model, self_model_iterative, model_free or random, found '<name>'" (the
+/// names of enum_names(Arm)), for the messages about a bad arm name.
+inline std::string bad_arm_message(std::string_view name) {
+  const EnumNames<Arm>& names = enum_names(Arm{});
+  std::string m = "expected ";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    m += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i].second;
+  return m + ", found '" + std::string(name) + "'";
+}
+/// The arm named `name`; throws ConfigError "arms: expected …, found '<name>'" otherwise.
+inline Arm config_arm(std::string_view name) {
+  const std::optional<Arm> arm = arm_of(name);
+  if (!arm) throw ConfigError("arms: " + bad_arm_message(name));
+  return *arm;
+}
+/// True for the names of the arms that train in a self-model (their benefit over model_free is
+/// reported).
+inline bool is_self_model_arm(const std::string& name) {
+  const std::optional<Arm> arm = arm_of(name);
+  return arm && selfmodel::is_self_model_arm(*arm);
 }
 inline const char* const kMetrics[] = {"improvement_pct", "diff_m", "normalised_gain"};
 

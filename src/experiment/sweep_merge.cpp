@@ -221,7 +221,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     const double m = r.mean_return;
     char line[1024];
     std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
-                  c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, c.arm.c_str(), m,
+                  c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
                   r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
                   static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
     csv << line;
@@ -229,7 +229,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     for (auto& rr : groups[{c.task, c.data_size}])
       if (rr.robot == c.robot) {
         rr.dof = c.dof;
-        rr.per_seed[c.arm][static_cast<std::size_t>(c.seed)] = m;
+        rr.per_seed[arm_name(c.arm)][static_cast<std::size_t>(c.seed)] = m;
       }
   }
   for (auto& [k, rows] : groups)
@@ -411,14 +411,14 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       write_svg_line_plot(out_dir / (name + suffix + ".svg"), series, po);
     }
     std::vector<SvgSeries> rs;
-    // One colour per arm of kArms, whichever arms the sweep has.
+    // One colour per arm (in enum_names order), whichever arms the sweep has.
     const char* colors[] = {"#1f77b4", "#9467bd", "#ff7f0e", "#2ca02c"};
-    static_assert(std::size(colors) == std::size(kArms), "a colour per arm");
-    for (std::size_t ai = 0; ai < std::size(kArms); ++ai) {
-      const char* arm = kArms[ai];
+    const EnumNames<Arm>& arms = enum_names(Arm{});
+    for (std::size_t ai = 0; ai < arms.size(); ++ai) {
+      const std::string& arm = arms[ai].second;
       if (!arm_pts.count(arm)) continue;
       SvgSeries p = arm_pts[arm], b = arm_bars[arm];
-      p.color = b.color = colors[ai];
+      p.color = b.color = colors[ai % std::size(colors)];
       rs.push_back(p);
       rs.push_back(b);
     }

@@ -29,11 +29,8 @@
 #include "selfmodel/core/stats.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/core/version.hpp"
+#include "selfmodel/experiment/arms.hpp"
 #include "selfmodel/experiment/collect.hpp"
-#include "selfmodel/experiment/dyna_iterative.hpp"
-#include "selfmodel/experiment/policy_eval.hpp"
-#include "selfmodel/model/model_vec_env.hpp"
-#include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -65,6 +62,44 @@ CollectOptions random_motion_options(const SweepConfig& config, const SweepCell&
   return co;
 }
 
+// The cell's arm with the cell's seeds, checked to have used exactly |D| real steps.
+ArmResult run_arm(const SweepConfig& config, const SweepCell& cell, const ArmContext& context,
+                  const CellSeeds& seeds) {
+  const BulletEnvOptions& eval_env = context.evaluation->env;
+  SelfModelOptions mo = config.model;
+  mo.transitions = 0;  // the cell's collection is exactly |D|
+  switch (cell.arm) {
+    case Arm::kSelfModel: {
+      const Dataset data = collect_random_motion(context.robot, random_motion_options(config, cell, eval_env), seeds.data);
+      return run_self_model_arm(context, eval_env, data, mo, config.dyna, seeds.train);
+    }
+    case Arm::kSelfModelIterative: {
+      // The same |D| random-motion data as the self_model arm (seeds.data); the iterative mode
+      // uses its first share and spends the rest on real episodes of its policy.
+      const Dataset data = collect_random_motion(context.robot, random_motion_options(config, cell, eval_env), seeds.data);
+      ArmResult r = run_iterative_arm(context, cell_env_options(config, 1), data, cell.data_size, mo, config.dyna,
+                                      seeds.train);
+      if (r.real_transitions != cell.data_size)
+        throw Error("self_model_iterative arm of " + cell.key() + " used " + std::to_string(r.real_transitions) +
+                    " real transitions, expected exactly |D| = " + std::to_string(cell.data_size));
+      return r;
+    }
+    case Arm::kModelFree: {
+      const int n = config.model_free.num_envs;
+      ArmResult r = run_model_free_arm(context, cell_env_options(config, n), ppo_options_for_budget(cell.data_size, n),
+                                       seeds.train);
+      if (r.real_transitions != cell.data_size)
+        throw Error("model-free arm of " + cell.key() + " took " + std::to_string(r.real_transitions) +
+                    " real steps, expected exactly |D| = " + std::to_string(cell.data_size));
+      return r;
+    }
+    case Arm::kRandom:
+      // Uniform random actions, on the same evaluation episodes (reset seeds) as the policies.
+      return run_random_arm(context);
+  }
+  throw std::invalid_argument("run_cell: the cell's arm is not an Arm value");
+}
+
 }  // namespace
 
 nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
@@ -83,80 +118,42 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   const BulletEnvOptions eval_env = cell_env_options(config, config.eval_episodes);
   const StateLayout layout(*robot, eval_env.state);
   const TaskOptions task_options = cell_task_options(config, cell);
-  auto task = make_task(*robot, layout, eval_env.physics.control_dt, task_options);
-  RealEvalOptions eval_options;
-  eval_options.episodes = config.eval_episodes;
-  eval_options.num_envs = config.eval_episodes;
-  eval_options.threads = 1;
-  eval_options.deterministic = true;
+  ArmContext context;
+  context.robot = robot;
+  context.task = make_task(*robot, layout, eval_env.physics.control_dt, task_options);
+  ArmEvaluation& ev = context.evaluation.emplace();
+  ev.env = eval_env;
+  ev.task = task_options;
+  ev.options.episodes = config.eval_episodes;
+  ev.options.num_envs = config.eval_episodes;
+  ev.options.threads = 1;
+  ev.options.deterministic = true;
+  ev.seed = seeds.eval;
+  const ArmResult arm = run_arm(config, cell, context, seeds);
 
   CellResult result;
   result.cell = cell;
   result.config_hash = cell_config_hash(config, cell);
+  result.real_training_steps = arm.real_transitions;
   nlohmann::json& r = result.details;
   // The code that computed it (core/version.hpp): kept out of config_hash, so results.csv
   // stays byte-identical across changes that leave the results alone, yet checked on resume.
   r["results_revision"] = results_revision();
-  PolicyEvaluation evaluation;
-  std::int64_t& real_steps = result.real_training_steps;
-  if (cell.arm == "self_model") {
-    const Dataset data = collect_random_motion(robot, random_motion_options(config, cell, eval_env), seeds.data);
-    SelfModelOptions mo = config.model;
-    mo.transitions = 0;
-    FitSummary fit;
-    SelfModel fitted = fit_self_model(data, mo, seeds.train, {}, &fit);
-    auto model = std::make_shared<const SelfModel>(std::move(fitted));
-    DynaResult dyna = train_dyna(robot, eval_env, task, model, model_env_data(data), config.dyna, seeds.train);
-    evaluation = evaluate_in_real_env(robot, eval_env, task_options, dyna.ppo.policy, eval_options,
-                                      seeds.eval)
-                     .evaluation;
-    real_steps = data.num_transitions();
-    nlohmann::json fj = fit.to_json();
+  // The arm's own figures, without timings (they differ between runs of the same cell).
+  if (arm.fit) {
+    nlohmann::json fj = arm.fit->to_json();
     fj.erase("seconds");
     fj.erase("cpu_seconds");
     r["fit"] = fj;
-    nlohmann::json pj = dyna.ppo.summary.to_json();
-    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
-    r["ppo"] = pj;
-    r["imagined_eval"] = dyna.imagined_eval.to_json();
-  } else if (cell.arm == "self_model_iterative") {
-    // The same |D| random-motion data as the self_model arm (seeds.data); the iterative mode
-    // uses its first share and spends the rest on real episodes of its policy.
-    const Dataset data = collect_random_motion(robot, random_motion_options(config, cell, eval_env), seeds.data);
-    SelfModelOptions mo = config.model;
-    mo.transitions = 0;
-    IterativeResult it = train_dyna_iterative(robot, cell_env_options(config, 1), task, data,
-                                              cell.data_size, mo, config.dyna, seeds.train);
-    if (it.real_transitions() != cell.data_size)
-      throw Error("self_model_iterative arm of " + cell.key() + " used " + std::to_string(it.real_transitions()) +
-                  " real transitions, expected exactly |D| = " + std::to_string(cell.data_size));
-    evaluation = evaluate_in_real_env(robot, eval_env, task_options, it.final.ppo.policy, eval_options,
-                                      seeds.eval)
-                     .evaluation;
-    real_steps = it.real_transitions();
-    nlohmann::json rounds = iterative_rounds_json(it);
-    r["rounds"] = rounds;
-    r["imagined_eval"] = it.final.imagined_eval.to_json();
-  } else if (cell.arm == "model_free") {
-    const BulletEnvOptions train_env = cell_env_options(config, config.model_free.num_envs);
-    BulletVecEnv env(robot, train_env, task);
-    const PpoOptions ppo = ppo_options_for_budget(cell.data_size, config.model_free.num_envs);
-    PpoResult res = train_ppo(env, ppo, seeds.train);
-    if (res.summary.env_steps != cell.data_size)
-      throw Error("model-free arm of " + cell.key() + " took " + std::to_string(res.summary.env_steps) +
-                  " real steps, expected exactly |D| = " + std::to_string(cell.data_size));
-    evaluation = evaluate_in_real_env(robot, eval_env, task_options, res.policy, eval_options, seeds.eval)
-                     .evaluation;
-    real_steps = res.summary.env_steps;
-    nlohmann::json pj = res.summary.to_json();
-    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
-    r["ppo"] = pj;
-  } else {
-    // Uniform random actions, on the same evaluation episodes (reset seeds) as the policies.
-    evaluation = evaluate_baseline_in_real_env(robot, eval_env, task_options, Baseline::kRandom, eval_options,
-                                               seeds.eval)
-                     .evaluation;
   }
+  if (arm.ppo && cell.arm != Arm::kSelfModelIterative) {
+    nlohmann::json pj = arm.ppo->summary.to_json();
+    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
+    r["ppo"] = pj;
+  }
+  if (cell.arm == Arm::kSelfModelIterative) r["rounds"] = iterative_rounds_json(arm.rounds);
+  if (arm.imagined_eval) r["imagined_eval"] = arm.imagined_eval->to_json();
+  const PolicyEvaluation& evaluation = *arm.real_eval;
   result.mean_return = evaluation.ci.estimate;
   result.real_eval = CellEvaluation::of(evaluation);
   // Timing is kept apart from the results (it differs between runs).
@@ -198,7 +195,7 @@ std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shar
   std::vector<SweepCell> out;
   for (const auto& c : cells)
     if (static_cast<int>(c.index % static_cast<std::size_t>(shard_count)) == shard_index) out.push_back(c);
-  auto rank = [](const std::string& arm) { return is_self_model_arm(arm) ? 0 : arm == "model_free" ? 1 : 2; };
+  auto rank = [](Arm arm) { return is_self_model_arm(arm) ? 0 : arm == Arm::kModelFree ? 1 : 2; };
   std::stable_sort(out.begin(), out.end(), [&](const SweepCell& a, const SweepCell& b) {
     if (rank(a.arm) != rank(b.arm)) return rank(a.arm) < rank(b.arm);
     if (a.data_size != b.data_size) return a.data_size > b.data_size;

@@ -10,10 +10,8 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/log.hpp"
 #include "selfmodel/core/svg_plot.hpp"
-#include "selfmodel/env/bullet_vec_env.hpp"
-#include "selfmodel/experiment/dyna_iterative.hpp"
+#include "selfmodel/experiment/arms.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
-#include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -67,34 +65,28 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog replaces
   // the file atomically at each row), so no reader ever sees a torn row, even mid-run.
   CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
-  auto write_row = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
-  PpoResult res;
+  ArmContext context;
+  context.robot = model;
+  context.task = task_obj;
+  context.callbacks.progress = progress;
+  context.callbacks.on_update = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
+  context.verbose = true;
+  ArmResult arm;
   if (imagined) {
     const Dataset data = load_dataset(cfg.env.data);
     CsvAppendLog dcsv(run.file("dyna.csv"), dyna_csv_header());
-    DynaCallbacks cb;
-    cb.progress = progress;
-    cb.on_update = write_row;
-    cb.on_eval = [&](const DynaEvalPoint& p) {
+    context.callbacks.on_eval = [&](const DynaEvalPoint& p) {
       dcsv.append(dyna_csv_row(p));
       log_info("update " + std::to_string(p.update) + ": imagined return " +
                std::to_string(p.imagined.ci.estimate) + ", real return " + std::to_string(p.real.ci.estimate));
     };
-    DynaResult dr;
-    std::int64_t real_used = 0;
     if (cfg.dyna.iterative.rounds > 0) {
       const std::int64_t budget = cfg.model.transitions > 0 ? cfg.model.transitions : data.num_transitions();
-      log_info("iterative self-modelling on '" + model->name() + "' / " + task_obj->name() + ": " +
-               std::to_string(budget) + " real transitions, " +
-               std::to_string(cfg.dyna.iterative.rounds) + " policy rounds");
-      IterativeResult ir = train_dyna_iterative(model, cfg.env.bullet, task_obj, data, budget,
-                                                cfg.model, cfg.dyna, cfg.seed, cb);
-      save_self_model(run.file("model.smself"), *ir.model);
-      save_dataset(run.file("real_data.npz"), ir.real_data, {{"config", to_yaml(cfg)}});
-      write_atomic(run.file("rounds.csv"), iterative_rounds_csv(ir));
-      summary["rounds"] = iterative_rounds_json(ir);
-      real_used = ir.real_transitions();
-      dr = std::move(ir.final);
+      arm = run_iterative_arm(context, cfg.env.bullet, data, budget, cfg.model, cfg.dyna, cfg.seed);
+      save_self_model(run.file("model.smself"), *arm.model);
+      save_dataset(run.file("real_data.npz"), *arm.real_data, {{"config", to_yaml(cfg)}});
+      write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
+      summary["rounds"] = iterative_rounds_json(arm.rounds);
       summary["model"] = std::string("model.smself");
     } else {
       std::int64_t transitions = cfg.model.transitions;
@@ -112,63 +104,36 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
                             layout.signature() + "'");
         log_info("fitting a self-model on " + cfg.env.data + " (" +
                  std::to_string(data.num_transitions()) + " transitions)");
-        FitSummary fit;
-        SelfModel m = fit_self_model(data, cfg.model, cfg.seed, progress, &fit);
-        m.info()["fit"] = fit.to_json();
-        save_self_model(run.file("model.smself"), m);
-        self_model = std::make_shared<const SelfModel>(std::move(m));
-        transitions = fit.transitions;
+        FittedSelfModel fitted = fit_arm_self_model(data, cfg.model, cfg.seed, progress);
+        save_self_model(run.file("model.smself"), *fitted.model);
+        self_model = std::move(fitted.model);
+        transitions = fitted.fit.transitions;
       }
       self_model->check_layout(data.layout_signature, "dataset '" + cfg.env.data + "'");
-      // The HALT threshold is relative to the model's disagreement on its own |D|.
-      ModelEnvData env_data = model_env_data(data, transitions);
-      if (cfg.dyna.model_env.halt_threshold > 0.0) {
-        const DisagreementStats st = measure_disagreement(*self_model, data, transitions);
-        env_data.disagreement_max = st.max;
+      arm = run_dyna_arm(context, cfg.env.bullet, self_model, data, transitions, cfg.dyna, cfg.seed);
+      if (arm.disagreement) {
+        const DisagreementStats& st = *arm.disagreement;
         summary["disagreement_on_data"] = {{"max", st.max}, {"mean", st.mean}, {"p50", st.p50},
                                            {"p90", st.p90}, {"p99", st.p99}, {"count", st.count}};
-        log_info("HALT above " + std::to_string(cfg.dyna.model_env.halt_threshold) + " x " +
-                 std::to_string(st.max) + " (largest disagreement on the data; p50 " +
-                 std::to_string(st.p50) + ", p90 " + std::to_string(st.p90) + ", p99 " +
-                 std::to_string(st.p99) + ")");
       }
-      log_info("training PPO inside the self-model of '" + model->name() + "' / " + task_obj->name() +
-               " for " + std::to_string(cfg.dyna.ppo.total_steps) + " imagined steps (" +
-               std::to_string(cfg.dyna.model_env.num_envs) + " envs" +
-               (cfg.dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(cfg.dyna.rollout_length) + " steps" : std::string()) +
-               "; start states and clip box from " + std::to_string(transitions == 0 ? data.num_transitions() : transitions) +
-               " transitions)");
-      dr = train_dyna(model, cfg.env.bullet, task_obj, self_model, env_data, cfg.dyna, cfg.seed, cb);
-      real_used = transitions == 0 ? data.num_transitions() : transitions;
       summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
     }
     dcsv.close();
-    write_dyna_plot(run.file("dyna.svg"), dr.curve, model->name() + " / " + task_obj->name());
+    write_dyna_plot(run.file("dyna.svg"), arm.curve, model->name() + " / " + task_obj->name());
     // The same policy in the imagined and in the real env: their gap is the model-exploitation
     // signal.
-    summary["imagined_eval"] = dr.imagined_eval.to_json();
-    summary["real_eval"] = dr.real_eval.to_json();
-    summary["imagined_minus_real"] = dr.imagined_eval.ci.estimate - dr.real_eval.ci.estimate;
-    summary["model_transitions"] = real_used;
-    summary["real_transitions"] = real_used;
-    out.imagined_eval = dr.imagined_eval;
-    out.real_eval = dr.real_eval;
-    res = std::move(dr.ppo);
+    summary["imagined_eval"] = arm.imagined_eval->to_json();
+    summary["real_eval"] = arm.dyna_real_eval->to_json();
+    summary["imagined_minus_real"] = arm.imagined_eval->ci.estimate - arm.dyna_real_eval->ci.estimate;
+    summary["model_transitions"] = arm.real_transitions;
+    summary["real_transitions"] = arm.real_transitions;
+    out.imagined_eval = arm.imagined_eval;
+    out.real_eval = arm.dyna_real_eval;
   } else {
-    BulletVecEnv env(model, cfg.env.bullet, task_obj);
-    log_info("training PPO on '" + model->name() + "' / " + task_obj->name() + " for " +
-             std::to_string(cfg.ppo.total_steps) + " steps (" + std::to_string(env.num_envs()) +
-             " envs, obs " + std::to_string(env.obs_dim()) + ", actions " +
-             std::to_string(env.action_dim()) + ")");
-    PpoCallbacks cb;
-    cb.progress = progress;
-    cb.on_update = [&](const PpoUpdateStats& s) {
-      write_row(s);
-      return true;
-    };
-    res = train_ppo(env, cfg.ppo, cfg.seed, cb);
+    arm = run_model_free_arm(context, cfg.env.bullet, cfg.ppo, cfg.seed);
   }
   csv.close();
+  PpoResult& res = *arm.ppo;
 
   nlohmann::json& meta = res.policy.metadata();
   meta["robot"] = model->name();

@@ -59,10 +59,10 @@ TEST_F(SweepItest, EveryCellFinishedWithSaneFigures) {
     const nlohmann::json r = read_json(*reference_dir_ / "cells" / cell.key() / "result.json");
     EXPECT_TRUE(r["mean_return"].is_number()) << cell.key();
     EXPECT_EQ(r["real_eval"]["episodes"].get<int>(), 2);
-    if (cell.arm == "model_free") {
+    if (cell.arm == Arm::kModelFree) {
       EXPECT_EQ(r["real_training_steps"].get<int>(), 200);
     }
-    if (cell.arm == "self_model") {
+    if (cell.arm == Arm::kSelfModel) {
       EXPECT_EQ(r["ppo"]["env_steps"].get<int>(), 1024);
     }
     // Provenance sits beside the result, never inside it (result bytes are run-independent).

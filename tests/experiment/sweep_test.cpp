@@ -104,7 +104,9 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   };
   bad("robots: [hopper, octopus]\n", "octopus");
   bad("robots: [hopper, hopper]\n", "twice");
-  bad("arms: [self_model, oracle]\n", "oracle");
+  // The key, the expected names and what was found.
+  bad("arms: [self_model, oracle]\n",
+      "arms: expected self_model, self_model_iterative, model_free or random, found 'oracle'");
   bad("tasks: [pybullet]\n", "pybullet");
   bad("data_sizes: [1002]\n", "multiple of model_free.num_envs");
   bad("data_sizes: [100]\n", "hold-out");
@@ -212,11 +214,11 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   it3.dyna.iterative.rounds = 3;
   const auto it_cells = enumerate_cells(it);
   for (const auto& cell : it_cells) {
-    if (cell.arm == "self_model_iterative")
+    if (cell.arm == Arm::kSelfModelIterative)
       EXPECT_NE(cell_config_hash(it, cell), cell_config_hash(it3, cell)) << cell.key();
     else
       EXPECT_EQ(cell_config_hash(it, cell), cell_config_hash(it3, cell)) << cell.key();
-    if (cell.arm == "self_model") {
+    if (cell.arm == Arm::kSelfModel) {
       SweepCell same = cell;
       EXPECT_EQ(cell_config_hash(it, same), cell_config_hash(c, same)) << cell.key();
     }
@@ -245,10 +247,35 @@ TEST(SweepCellsTest, ShardsPartitionTheCells) {
   EXPECT_EQ(seen.size(), cells.size());
   for (const auto& cell : cells) EXPECT_EQ(seen.count(cell.key()), 1u);
   const auto all = shard_cells(cells, 0, 1);
-  EXPECT_EQ(all.front().arm, "self_model");
+  EXPECT_EQ(all.front().arm, Arm::kSelfModel);
   EXPECT_EQ(all.front().robot, "ant");  // the costliest cells first
   EXPECT_THROW(shard_cells(cells, 4, 4), ConfigError);
   EXPECT_THROW(shard_cells(cells, 0, 0), ConfigError);
+}
+
+TEST(SweepCellsTest, CellResultKeepsTheArmAndRefusesAnUnknownOne) {
+  const SweepConfig c = three_robots();
+  for (const auto& cell : enumerate_cells(c)) {
+    CellResult r;
+    r.cell = cell;
+    r.config_hash = "0123456789abcdef";
+    const nlohmann::json j = r.to_json();
+    EXPECT_EQ(j.at("arm"), arm_name(cell.arm));
+    EXPECT_EQ(CellResult::from_json(j).cell.arm, cell.arm) << cell.key();
+  }
+  CellResult r;
+  r.config_hash = "0123456789abcdef";
+  nlohmann::json j = r.to_json();
+  j["arm"] = "oracle";
+  try {
+    CellResult::from_json(j);
+    ADD_FAILURE() << "expected FormatError";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("arm: expected self_model, self_model_iterative, model_free or random, "
+                                         "found 'oracle'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SweepMergeTest, BenefitFiguresByHand) {
@@ -275,7 +302,7 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   r["config_hash"] = cell_config_hash(c, cell);
   r["results_revision"] = results_revision();
   r["mean_return"] = ret;
-  r["real_training_steps"] = cell.arm == "random" ? 0 : cell.data_size;
+  r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.data_size;
   r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};
   write_json(out / "cells" / cell.key() / "result.json", r);
 }
@@ -289,7 +316,7 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
       {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
       {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
-    fake_result(c, cell, out, returns.at(cell.robot).at(cell.arm)[static_cast<std::size_t>(cell.seed)]);
+    fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
   const nlohmann::json s = merge_sweep(c, out);
   ASSERT_EQ(s["groups"].size(), 1u);
   const nlohmann::json& g = s["groups"][0];
@@ -341,7 +368,7 @@ TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
       {"walker2d", {{"self_model", {3, 3}}, {"self_model_iterative", {2, 4}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
       {"ant", {{"self_model", {1, 3}}, {"self_model_iterative", {5, 7}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
-    fake_result(c, cell, out, returns.at(cell.robot).at(cell.arm)[static_cast<std::size_t>(cell.seed)]);
+    fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
   const nlohmann::json s = merge_sweep(c, out);
   const nlohmann::json& g = s["groups"][0];
   // The paper's figures are those of self_model, as without the further arm.

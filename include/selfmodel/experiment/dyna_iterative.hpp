@@ -37,8 +37,8 @@ RealBudget split_real_budget(std::int64_t budget, const IterativeOptions& option
 /// task ends it (termination or time limit), the last one is cut at `steps`. The result is a
 /// Dataset of the env's state layout (terminated marks task terminations and numerical
 /// failures). The policy's normaliser is used frozen. If `episode_returns` is non-null, the
-/// task return of every episode that ended within the steps is appended to it. ConfigError if
-/// steps < 1.
+/// task return of every episode that ended within the steps is appended to it. Throws
+/// ConfigError if steps < 1 or the policy does not fit the env.
 Dataset collect_policy_transitions(std::shared_ptr<const RobotModel> robot,
                                    const BulletEnvOptions& env, std::shared_ptr<const Task> task,
                                    const GaussianPolicy& policy, std::int64_t steps,
@@ -74,7 +74,8 @@ struct IterativeResult {
 /// real data so far and continues PPO from the current policy (train_dyna's `initial`). Seeds:
 /// fit r with Rng(seed).derive("iterative").derive(r).derive("fit"), PPO phase r with
 /// …derive("ppo"), collection with …derive("collect"). Exactly budget real transitions are used.
-/// ConfigError on bad options or too little random data.
+/// Throws ConfigError on bad options or too little random data, std::invalid_argument for a
+/// null robot or task.
 IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
                                      const BulletEnvOptions& real_env,
                                      std::shared_ptr<const Task> task, const Dataset& random_data,
@@ -85,8 +86,12 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
 /// The rounds as CSV (header + one row per round): round, added, real_transitions, episodes,
 /// collected_return, fit_holdout_loss (ensemble, normalised Δs), imagined_steps (of the phase),
 /// imagined_return, real_return (final evaluation of the phase), halt_rate of the phase.
-std::string iterative_rounds_csv(const IterativeResult& result);
+std::string iterative_rounds_csv(const std::vector<IterativeRound>& rounds);
+/// iterative_rounds_csv of result.rounds.
+inline std::string iterative_rounds_csv(const IterativeResult& result) { return iterative_rounds_csv(result.rounds); }
 /// The same as a JSON array of objects (for summary.json).
-nlohmann::json iterative_rounds_json(const IterativeResult& result);
+nlohmann::json iterative_rounds_json(const std::vector<IterativeRound>& rounds);
+/// iterative_rounds_json of result.rounds.
+inline nlohmann::json iterative_rounds_json(const IterativeResult& result) { return iterative_rounds_json(result.rounds); }
 
 }  // namespace selfmodel

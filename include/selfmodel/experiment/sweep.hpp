@@ -21,6 +21,7 @@
 #include "selfmodel/core/config.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/env/task.hpp"
+#include "selfmodel/experiment/arms.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/model/self_model.hpp"
 
@@ -163,12 +164,12 @@ struct SweepConfig {
 
 /// Loads a sweep config: the YAML file (empty path: defaults), then `overrides` (--set). The
 /// `reference_file` (relative to the config file) is read first into the `reference` section;
-/// values in the config and overrides win. ConfigError with file:line and
-/// key on bad input; the result is validated.
+/// values in the config and overrides win. Throws ConfigError with file:line and key on bad
+/// input (the result is validated), IoError if a file cannot be read.
 SweepConfig load_sweep_config(const std::filesystem::path& path,
                               const std::vector<std::string>& overrides = {});
 /// As load_sweep_config for YAML text (`source_name` in messages); `reference_yaml` (may be
-/// empty) stands in for the reference file.
+/// empty) stands in for the reference file. Throws ConfigError as load_sweep_config.
 SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view source_name,
                                    std::string_view reference_yaml,
                                    const std::vector<std::string>& overrides = {});
@@ -181,13 +182,14 @@ struct SweepCell {
   std::string task;
   int data_size = 0;      ///< |D|
   int seed = 0;           ///< seed index 0..n−1
-  std::string arm;        ///< self_model, model_free or random
+  Arm arm = Arm::kSelfModel;  ///< which arm (its name in files: arm_name)
   /// "robot/task/d<|D|>/s<seed>/arm", e.g. "ant/walk/d1000/s3/self_model".
   std::string key() const;
 };
 
 /// All cells in a fixed order: robots × tasks × data sizes × seeds × arms, as listed in the
-/// config. Loads each robot once for its DoF (RobotError if unknown).
+/// config. Loads each robot once for its DoF. Throws RobotError if a robot cannot be loaded;
+/// the config must be valid (SweepConfig::validate).
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config);
 
 /// The seeds a cell uses, all derived by name from config.seed:
@@ -251,10 +253,13 @@ struct CellResult {
   static CellResult from_json(const nlohmann::json& j);
 };
 
-/// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). Returns the
-/// result JSON (CellResult::to_json): {key, config_hash, robot, dof, task, data_size, seed, arm,
-/// mean_return, real_eval, timing, config, ...arm details}. Single-threaded. Throws on failure
-/// (no result.json).
+/// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). The arm runs
+/// through the steps of experiment/arms.hpp with the cell's seeds; its ArmResult becomes the
+/// CellResult. Returns the result JSON (CellResult::to_json): {key, config_hash, robot, dof,
+/// task, data_size, seed, arm, mean_return, real_eval, timing, config, ...arm details}.
+/// Single-threaded. On failure nothing but possibly run.json is written and it throws:
+/// ConfigError or RobotError for a bad config or robot, IoError if a file cannot be written,
+/// Error if an arm used other than exactly |D| real steps.
 nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell,
                         const std::filesystem::path& out_dir);
 
@@ -283,29 +288,34 @@ struct SweepRunSummary {
 };
 
 /// Writes out_dir/sweep.yaml (the resolved config) and runs every missing or stale (other
-/// config hash) cell of this shard, `jobs` at a time. Finished cells are skipped (resume). A failing cell writes cells/<key>/error.txt
-/// and the others go on.
+/// config hash) cell of this shard, `jobs` at a time. Finished cells are skipped (resume). A
+/// failing cell writes cells/<key>/error.txt and the others go on. Throws ConfigError for
+/// jobs < 1, a bad shard or an invalid config, IoError if out_dir cannot be written.
 SweepRunSummary run_sweep(const SweepConfig& config, const std::filesystem::path& out_dir,
                           const SweepRunOptions& options = {});
 
 /// Creates out_dir/cells, writes out_dir/sweep.yaml (the resolved config, reference values
 /// inlined) and returns the cells of shard i of n that are missing, stale or failed, in run order.
+/// Throws ConfigError for an invalid config or shard, IoError if out_dir cannot be written.
 std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const std::filesystem::path& out_dir,
                                      int shard_index = 0, int shard_count = 1, int* skipped = nullptr);
 
 /// run_cell, but a failure is recorded (cells/<key>/error.txt, `message`) instead of thrown.
-/// Returns kFinished or kFailed.
+/// Returns kFinished or kFailed; does not throw.
 CellState run_cell_recorded(const SweepConfig& config, const SweepCell& cell,
                             const std::filesystem::path& out_dir, std::string* message = nullptr);
 
 /// The cells of shard i of n (cell.index mod n == i), in the order run_sweep runs them
-/// (the costly self-model cells of the largest robots first).
+/// (the costly self-model cells of the largest robots first). Throws ConfigError unless
+/// 0 <= shard_index < shard_count.
 std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shard_index,
                                    int shard_count);
 
 /// Merges the finished cells into out_dir/results.csv, summary.json, report.md and the plots
 /// (benefit_vs_dof_<task>_d<|D|>.svg, returns_<task>_d<|D|>.svg). Missing cells are left out
-/// (and listed in summary.json "missing"). Returns summary.json's content.
+/// (and listed in summary.json "missing"). Returns summary.json's content. Throws ConfigError
+/// for an invalid config, FormatError for a finished cell's unreadable result.json, IoError if
+/// a file cannot be written.
 nlohmann::json merge_sweep(const SweepConfig& config, const std::filesystem::path& out_dir);
 
 /// Per-robot benefit figures from the seeds' mean returns (index = seed; NaN = missing).
@@ -321,7 +331,7 @@ BenefitFigures benefit_figures(const std::vector<double>& sm, const std::vector<
                                const std::vector<double>& rand, std::optional<double> r_ref);
 
 /// One line per cell of `config`: "state key" (state = missing, finished, stale, failed), and a
-/// final count line.
+/// final count line. Throws IoError if a failed cell's error.txt cannot be read.
 std::string sweep_status(const SweepConfig& config, const std::filesystem::path& out_dir);
 
 /// The repro check on summary.json (merge_sweep's result) for the first task and |D|: the
