@@ -1,6 +1,7 @@
 #include "selfmodel/experiment/collect.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include "selfmodel/core/error.hpp"
@@ -62,7 +63,7 @@ void run_episode(World& world, StateObserver& observer, const CollectOptions& op
 
 Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const CollectOptions& options,
                               std::uint64_t seed, const ProgressCallback& progress) {
-  if (!robot) throw ConfigError("collect_random_motion: robot is null");
+  if (!robot) throw std::invalid_argument("collect_random_motion: robot is null");
   options.validate();
   const StateLayout layout(*robot, options.state);
   const int dim = layout.dim(), m = robot->num_motors();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -56,9 +57,9 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
                       const DynaCallbacks& callbacks, const GaussianPolicy* initial) {
   options.validate();
   real_env.validate();
-  if (!robot) throw ConfigError("train_dyna: robot is null");
-  if (!model) throw ConfigError("train_dyna: model is null");
-  if (!task) throw ConfigError("train_dyna: task is null");
+  if (!robot) throw std::invalid_argument("train_dyna: robot is null");
+  if (!model) throw std::invalid_argument("train_dyna: model is null");
+  if (!task) throw std::invalid_argument("train_dyna: task is null");
   model->check_layout(StateLayout(*robot, real_env.state).signature(),
                       "the real env (robot '" + robot->name() + "' with env.state)");
 

@@ -1,6 +1,7 @@
 #include "selfmodel/experiment/replay.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "selfmodel/core/csv.hpp"
 #include "selfmodel/core/error.hpp"
@@ -10,7 +11,7 @@ namespace selfmodel {
 
 Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::MatrixXd& actions,
                           ResetMode mode, std::uint64_t seed, const PhysicsOptions& physics) {
-  if (!robot) throw ConfigError("replay_actions: robot is null");
+  if (!robot) throw std::invalid_argument("replay_actions: robot is null");
   const int m = robot->num_motors(), f = robot->num_feet();
   if (actions.cols() != m)
     throw ConfigError("replay_actions: expected " + std::to_string(m) + " action columns for robot '" +

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
@@ -122,7 +123,7 @@ TransferDiagnosis diagnose_transfer(std::shared_ptr<const RobotModel> robot,
                                     int episodes, std::uint64_t seed) {
   if (episodes < 1)
     throw ConfigError("diagnose_transfer: expected episodes >= 1, found " + std::to_string(episodes));
-  if (!robot || !task || !model) throw ConfigError("diagnose_transfer: robot, task or model is null");
+  if (!robot || !task || !model) throw std::invalid_argument("diagnose_transfer: robot, task or model is null");
   BulletEnvOptions eo = env;
   eo.num_envs = episodes;
   BulletVecEnv real(robot, eo, task);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 
@@ -245,11 +246,12 @@ TEST(Dyna, RefusesBadOptionsNamingTheKey) {
   BulletEnvOptions with_z;
   with_z.state.torso_height = true;
   EXPECT_THROW(train_dyna(f.robot, with_z, task("walk", 20), f.model, d, tiny(), 0), ConfigError);
-  EXPECT_THROW(train_dyna(f.robot, BulletEnvOptions{}, nullptr, f.model, d, tiny(), 0), ConfigError);
+  // Null pointers are the caller's mistake, not bad input.
+  EXPECT_THROW(train_dyna(f.robot, BulletEnvOptions{}, nullptr, f.model, d, tiny(), 0), std::invalid_argument);
   EXPECT_THROW(train_dyna(f.robot, BulletEnvOptions{}, task("walk", 20), nullptr, d, tiny(), 0),
-               ConfigError);
+               std::invalid_argument);
   EXPECT_THROW(train_dyna(nullptr, BulletEnvOptions{}, task("walk", 20), f.model, d, tiny(), 0),
-               ConfigError);
+               std::invalid_argument);
 }
 
 TEST(Dyna, CallbacksCsvAndPlot) {

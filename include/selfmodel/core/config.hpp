@@ -113,7 +113,8 @@ class Range {
 template <class E>
 using EnumNames = std::vector<std::pair<E, std::string>>;
 
-/// The YAML name of an enum value (through enum_names); throws ConfigError if not in the table.
+/// The YAML name of an enum value (through enum_names). Throws ConfigError if the value is not
+/// in the table (a table missing a value).
 template <class E>
 std::string enum_to_string(E value) {
   for (const auto& [v, name] : enum_names(value))
@@ -281,9 +282,11 @@ class Config {
   /// "file:line:col" on syntax errors, duplicate keys or a non-mapping root; IoError if the
   /// file cannot be read.
   static Config from_file(const std::filesystem::path& path);
-  /// Parses YAML text; `source_name` is used in messages in place of a file name.
+  /// Parses YAML text; `source_name` is used in messages in place of a file name. Throws
+  /// ConfigError as from_file.
   static Config from_string(std::string_view yaml, std::string_view source_name = "<string>");
-  /// A file (empty path: none) then each override in order (later wins).
+  /// A file (empty path: none) then each override in order (later wins). Throws ConfigError
+  /// and IoError as from_file and set.
   static Config from_file_and_overrides(const std::filesystem::path& path,
                                         const std::vector<std::string>& overrides);
 
@@ -293,18 +296,20 @@ class Config {
   /// YAML, or a parent key holds a non-mapping value. `origin` names where the value came from
   /// in later messages (e.g. "--steps 0" for a program's own flag); empty: "--set <assignment>".
   void set(std::string_view assignment, std::string_view origin = {});
-  /// Applies overrides in order.
+  /// Applies overrides in order. Throws ConfigError as set.
   void set_all(const std::vector<std::string>& assignments);
 
   /// Whether the dotted path (e.g. "ppo.adam.beta1"; "" is the root) exists.
   bool has(std::string_view path) const;
   /// Whether the dotted path exists and is a mapping (the root always is).
   bool is_section(std::string_view path) const;
-  /// Keys of the mapping at `path` in file order; empty if absent. Throws if not a mapping.
+  /// Keys of the mapping at `path` in file order; empty if absent. Throws ConfigError if the
+  /// value at `path` is not a mapping.
   std::vector<std::string> keys(std::string_view path = {}) const;
   /// Where the key at `path` was defined. Throws ConfigError if absent.
   Origin origin(std::string_view path) const;
-  /// The scalar text at `path` (as written, without quotes); throws if absent or not scalar.
+  /// The scalar text at `path` (as written, without quotes). Throws ConfigError if absent or
+  /// not a scalar.
   std::string scalar(std::string_view path) const;
   /// Throws ConfigError for the first key of the mapping at `path` not in `allowed`, naming
   /// its origin and the valid keys. Useful when an app loads several sections separately.
@@ -341,7 +346,8 @@ class OptionLoader final : public OptionVisitor {
   /// Loads from the node at `section_path` (dotted; empty: the root) of `config`.
   OptionLoader(const Config& config, std::string_view section_path);
   ~OptionLoader() override;
-  /// Checks for unknown keys at the section root; call after visit().
+  /// Checks for unknown keys at the section root; call after visit(). Throws ConfigError
+  /// naming the first unknown key.
   void finish();
 
  protected:

@@ -34,7 +34,9 @@ struct CollectOptions : WorldOptions {
 /// Collects `options.steps` random-motion transitions. Episode e draws its reset noise and its
 /// actions from Rng(seed).derive("collect").derive(e), so the data depend only on the seed and
 /// options, not on the number of threads. An episode whose physics becomes non-finite ends
-/// there (the bad transition is dropped, the previous one is marked terminated).
+/// there (the bad transition is dropped, the previous one is marked terminated). Throws
+/// ConfigError for bad options (steps or episode_steps < 1, bad world options) and
+/// std::invalid_argument for a null robot.
 Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const CollectOptions& options,
                               std::uint64_t seed, const ProgressCallback& progress = {});
 

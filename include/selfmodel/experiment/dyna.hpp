@@ -116,8 +116,9 @@ struct DynaCallbacks {
 /// uses the seed Rng(seed).derive("dyna").derive("eval").next_u64() (the same episodes each
 /// time) on a copy of the policy, so evaluating never changes the training trajectory: the
 /// final policy's bytes do not depend on eval_every. `task` must be built for the model's
-/// layout, which must be the real env's (robot, real_env.state). ConfigError on bad options, a
-/// layout mismatch or a task that needs RealInfo. With options.model_env.halt_threshold > 0,
+/// layout, which must be the real env's (robot, real_env.state). Throws ConfigError on bad
+/// options, a layout mismatch or a task that needs RealInfo, std::invalid_argument for a null
+/// robot, task or model. With options.model_env.halt_threshold > 0,
 /// data.disagreement_max must be calibrated (model_env_data(data, |D|, model)). If `initial` is
 /// non-null PPO continues from a copy of it (train_ppo's `initial`).
 DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& real_env,
@@ -134,7 +135,7 @@ std::string dyna_csv_header();
 /// One CSV line of an evaluation point, with a trailing newline.
 std::string dyna_csv_row(const DynaEvalPoint& point);
 /// Writes the imagined and real return curves (mean and 95 % CI band edges) against imagined
-/// steps as an SVG line plot, atomically.
+/// steps as an SVG line plot, atomically. Throws IoError if the file cannot be written.
 void write_dyna_plot(const std::filesystem::path& path, const std::vector<DynaEvalPoint>& curve,
                      const std::string& title);
 

@@ -49,7 +49,8 @@ struct PolicyEvalRun {
 PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& request);
 
 /// Writes `run_result` into `run`: trajectories.csv, the trajectory plots, the transfer
-/// diagnosis (if any) and summary.json (run.json is the caller's).
+/// diagnosis (if any) and summary.json (run.json is the caller's). Throws IoError if a file
+/// cannot be written.
 void write_policy_eval(const RunDir& run, const PolicyEvalRun& run_result);
 
 }  // namespace selfmodel

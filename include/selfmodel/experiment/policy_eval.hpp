@@ -41,8 +41,8 @@ struct RealEvalResult {
 };
 
 /// Runs the policy on `robot` with a BulletVecEnv built from `env` (num_envs and threads taken
-/// from `options`) and the task from `task`. Seeds as evaluate_policy. ConfigError if the
-/// policy's dimensions do not match the env.
+/// from `options`) and the task from `task`. Seeds as evaluate_policy. Throws ConfigError if
+/// the policy's dimensions do not match the env or the options are bad (episodes < 1).
 RealEvalResult evaluate_in_real_env(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
                                     const TaskOptions& task, GaussianPolicy& policy,
                                     const RealEvalOptions& options, std::uint64_t seed);
@@ -62,7 +62,8 @@ inline const EnumNames<Baseline>& enum_names(Baseline) {
 ActionFunction baseline_actions(Baseline baseline, std::uint64_t seed);
 
 /// As evaluate_in_real_env with a baseline controller instead of a policy (options.deterministic
-/// is ignored). Same episodes and reset seeds as a policy evaluated with the same seed.
+/// is ignored). Same episodes and reset seeds as a policy evaluated with the same seed. Throws
+/// ConfigError on bad options.
 RealEvalResult evaluate_baseline_in_real_env(std::shared_ptr<const RobotModel> robot,
                                              const BulletEnvOptions& env, const TaskOptions& task,
                                              Baseline baseline, const RealEvalOptions& options,
@@ -72,6 +73,7 @@ RealEvalResult evaluate_baseline_in_real_env(std::shared_ptr<const RobotModel> r
 void write_trajectories_csv(const std::filesystem::path& path,
                             const std::vector<TorsoTrajectory>& trajectories);
 /// Writes `dir`/path.svg (x–y path from above, equal axes) and `dir`/height.svg (z over time).
+/// Throws IoError if a file cannot be written.
 void write_trajectory_plots(const std::filesystem::path& dir,
                             const std::vector<TorsoTrajectory>& trajectories, const std::string& title);
 

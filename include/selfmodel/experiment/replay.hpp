@@ -23,6 +23,8 @@ using Trajectory = CsvTable;
 /// records T+1 rows: step, x, y, z (torso COM, m), roll, pitch, yaw (rad), vx, vy, vz (torso COM
 /// world velocity, m/s), q_<motor>, qd_<motor>, contact_<foot>, tau_<motor> (torque applied in
 /// the step ending at that row). A non-finite state stops the replay early (fewer rows).
+/// Throws ConfigError if `actions` has not one column per motor, std::invalid_argument for a
+/// null robot.
 Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::MatrixXd& actions,
                           ResetMode mode, std::uint64_t seed, const PhysicsOptions& physics = {});
 
@@ -32,7 +34,7 @@ Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::
 Eigen::MatrixXd read_action_csv(const std::filesystem::path& path, const RobotModel& robot);
 
 /// Writes a trajectory as CSV (header, then rows with 9 significant digits), atomically
-/// (write_csv_table).
+/// (write_csv_table). Throws IoError if the file cannot be written.
 void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& trajectory);
 
 /// Reads a numeric CSV with a header row (e.g. a reference trajectory) with read_csv_table.

@@ -50,8 +50,8 @@ struct TransferDiagnosis {
 /// task), resets drawn with `seed`; for each, the same policy closed-loop in ModelVecEnv(model,
 /// task) from the same start state (member_mode and guards from `model_env`, num_envs and start
 /// overridden; the clip box from `data`, whose start states are replaced), and the model's
-/// one-step and open-loop errors along the real trajectory. ConfigError on layout mismatches
-/// or episodes < 1.
+/// one-step and open-loop errors along the real trajectory. Throws ConfigError on layout
+/// mismatches or episodes < 1, std::invalid_argument for a null robot, task or model.
 TransferDiagnosis diagnose_transfer(std::shared_ptr<const RobotModel> robot,
                                     const BulletEnvOptions& env, std::shared_ptr<const Task> task,
                                     std::shared_ptr<const SelfModel> model, const ModelEnvData& data,
@@ -61,7 +61,8 @@ TransferDiagnosis diagnose_transfer(std::shared_ptr<const RobotModel> robot,
 /// Writes diagnostics.csv (step, one_step_error, open_loop_error, episodes reaching the step),
 /// paired_trajectories.csv (episode, source real|imagined, step, reward, return so far, every
 /// state value), errors.svg (both errors against the step) and returns.svg (return so far,
-/// real and imagined, per episode) into `dir` (which must exist), atomically.
+/// real and imagined, per episode) into `dir` (which must exist), atomically. Throws IoError
+/// if a file cannot be written.
 void write_transfer_diagnosis(const std::filesystem::path& dir, const TransferDiagnosis& d,
                               const std::string& title);
 
