@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,11 +42,12 @@ inline const EnumNames<Arm>& enum_names(Arm) {
                                     {Arm::kRandom, "random"}};
   return names;
 }
-/// The arm's name as files write it ("self_model", ...).
+/// The arm's name as files write it ("self_model", ...). Throws std::invalid_argument for a
+/// value outside the enum (a cast from a bad integer).
 inline const std::string& arm_name(Arm arm) {
   for (const auto& [value, name] : enum_names(arm))
     if (value == arm) return name;
-  return enum_names(arm).back().second;  // unreachable for a valid Arm
+  throw std::invalid_argument("arm_name: " + std::to_string(static_cast<int>(arm)) + " is not an Arm");
 }
 /// True for the arms that train in a self-model (their benefit over model_free is reported).
 inline bool is_self_model_arm(Arm arm) { return arm == Arm::kSelfModel || arm == Arm::kSelfModelIterative; }
