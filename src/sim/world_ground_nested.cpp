@@ -9,10 +9,8 @@ namespace world_detail {
 CompoundPlaneAlgorithm::CompoundPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                                const btCollisionObjectWrapper* body0,
                                                const btCollisionObjectWrapper* body1, bool swapped)
-    : btActivatingCollisionAlgorithm(ci, body0, body1), shared_manifold_(ci.m_manifold), swapped_(swapped) {
-  const auto* compound = static_cast<const btCompoundShape*>((swapped ? body1 : body0)->getCollisionShape());
-  plane_box_unbounded_ = unbounded_box((swapped ? body0 : body1)->getCollisionShape());
-  reset_children(compound);
+    : GroundPassAlgorithm(ci, body0, body1, (swapped ? body0 : body1)->getCollisionShape()), swapped_(swapped) {
+  reset_children(static_cast<const btCompoundShape*>((swapped ? body1 : body0)->getCollisionShape()));
 }
 
 CompoundPlaneAlgorithm::~CompoundPlaneAlgorithm() { remove_child_algorithms(); }
@@ -65,14 +63,7 @@ void CompoundPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* bo
   // Contacts kept from the last substep are refreshed first, child by child in index order.
   for (Child& c : children_) {
     if (!c.algo) continue;
-    c.algo->getAllContactManifolds(scratch_);
-    for (int m = 0; m < scratch_.size(); ++m) {
-      if (!scratch_[m]->getNumContacts()) continue;
-      result->setPersistentManifold(scratch_[m]);
-      result->refreshContactPoints();
-      result->setPersistentManifold(nullptr);
-    }
-    scratch_.resize(0);
+    refresh_child_contacts(*c.algo, scratch_, result);
   }
   const btScalar distance = result->m_closestPointDistanceThreshold;
   const bool fast = plane_box_unbounded_ && distance == 0 && compound->getDynamicAabbTree() &&
@@ -158,21 +149,7 @@ void CompoundPlaneAlgorithm::process_child(const btCollisionObjectWrapper* compo
       c.radius = (0.5 * (hi - lo)).length();
     }
   }
-  // The child takes the compound's side of the result, whichever side that is.
-  const bool compound_is_0 = result->getBody0Internal() == compound_wrap->getCollisionObject();
-  const btCollisionObjectWrapper* keep = compound_is_0 ? result->getBody0Wrap() : result->getBody1Wrap();
-  if (compound_is_0) {
-    result->setBody0Wrap(&child_wrap);
-    result->setShapeIdentifiersA(-1, k);
-  } else {
-    result->setBody1Wrap(&child_wrap);
-    result->setShapeIdentifiersB(-1, k);
-  }
-  c.algo->processCollision(&child_wrap, plane_wrap, info, result);
-  if (compound_is_0)
-    result->setBody0Wrap(keep);
-  else
-    result->setBody1Wrap(keep);
+  process_on_compound_side(*c.algo, compound_wrap, &child_wrap, k, plane_wrap, info, result);
 }
 
 btCollisionAlgorithm* CompoundPlaneCreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,

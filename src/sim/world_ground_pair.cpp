@@ -27,18 +27,22 @@ bool GroundCompoundAlgorithm::is_ground(const btCollisionShape* shape) {
          c->getDynamicAabbTree() != nullptr;
 }
 
+const btCollisionShape* GroundPassAlgorithm::ground_plane(const btCollisionObjectWrapper* body0,
+                                                         const btCollisionObjectWrapper* body1) {
+  const btCollisionShape* g = GroundCompoundAlgorithm::is_ground(body0->getCollisionShape()) ? body0->getCollisionShape()
+                                                                                             : body1->getCollisionShape();
+  return static_cast<const btCompoundShape*>(g)->getChildShape(0);
+}
+
 GroundCompoundAlgorithm::GroundCompoundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper* body0,
                                                  const btCollisionObjectWrapper* body1)
-    : btActivatingCollisionAlgorithm(ci, body0, body1), shared_manifold_(ci.m_manifold) {
+    : GroundPassAlgorithm(ci, body0, body1, ground_plane(body0, body1)) {
   ground_is_0_ = is_ground(body0->getCollisionShape());
   const auto* c0 = static_cast<const btCompoundShape*>(body0->getCollisionShape());
   const auto* c1 = static_cast<const btCompoundShape*>(body1->getCollisionShape());
   revision0_ = c0->getUpdateRevision();
   revision1_ = c1->getUpdateRevision();
-  // The fast path rests on the plane's box being unbounded, as Bullet makes it.
-  const btCompoundShape* ground = ground_is_0_ ? c0 : c1;
-  plane_box_unbounded_ = unbounded_box(ground->getChildShape(0));
   leaf_order_ = traversal(c0->getDynamicAabbTree()->m_root, c1->getDynamicAabbTree()->m_root, nullptr, 0);
   const btCompoundShape* link = ground_is_0_ ? c1 : c0;
   hulls_.assign(static_cast<std::size_t>(link->getNumChildShapes()), HullChild{});
@@ -109,14 +113,7 @@ void GroundCompoundAlgorithm::processCollision(const btCollisionObjectWrapper* b
   btSimplePairArray& pairs = cache_.getOverlappingPairArray();
   for (int i = 0; i < pairs.size(); ++i) {
     if (!pairs[i].m_userPointer) continue;
-    static_cast<btCollisionAlgorithm*>(pairs[i].m_userPointer)->getAllContactManifolds(scratch_);
-    for (int m = 0; m < scratch_.size(); ++m) {
-      if (!scratch_[m]->getNumContacts()) continue;
-      result->setPersistentManifold(scratch_[m]);
-      result->refreshContactPoints();
-      result->setPersistentManifold(nullptr);
-    }
-    scratch_.resize(0);
+    refresh_child_contacts(*static_cast<btCollisionAlgorithm*>(pairs[i].m_userPointer), scratch_, result);
   }
 
   const btScalar distance = result->m_closestPointDistanceThreshold;
@@ -220,10 +217,8 @@ void GroundCompoundAlgorithm::process_leaf(const btCollisionObjectWrapper* body0
 GroundConvexAlgorithm::GroundConvexAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
                                              const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                                              bool swapped)
-    : btActivatingCollisionAlgorithm(ci, body0, body1), shared_manifold_(ci.m_manifold), swapped_(swapped) {
-  const auto* ground = static_cast<const btCompoundShape*>((swapped ? body1 : body0)->getCollisionShape());
-  revision_ = ground->getUpdateRevision();
-  plane_box_unbounded_ = unbounded_box(ground->getChildShape(0));
+    : GroundPassAlgorithm(ci, body0, body1, ground_plane(body0, body1)), swapped_(swapped) {
+  revision_ = static_cast<const btCompoundShape*>((swapped ? body1 : body0)->getCollisionShape())->getUpdateRevision();
 }
 
 GroundConvexAlgorithm::~GroundConvexAlgorithm() { remove_child_algorithm(); }
@@ -249,16 +244,7 @@ void GroundConvexAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     remove_child_algorithm();
     revision_ = ground->getUpdateRevision();
   }
-  if (child_) {  // refresh the contacts kept from the last substep
-    child_->getAllContactManifolds(scratch_);
-    for (int m = 0; m < scratch_.size(); ++m) {
-      if (!scratch_[m]->getNumContacts()) continue;
-      result->setPersistentManifold(scratch_[m]);
-      result->refreshContactPoints();
-      result->setPersistentManifold(nullptr);
-    }
-    scratch_.resize(0);
-  }
+  if (child_) refresh_child_contacts(*child_, scratch_, result);  // contacts kept from the last substep
   const btScalar distance = result->m_closestPointDistanceThreshold;
   const btVector3 d(distance, distance, distance);
   const bool fast = plane_box_unbounded_ && distance == 0 && finite_and_near(ground_wrap->getWorldTransform()) &&
@@ -316,21 +302,7 @@ void GroundConvexAlgorithm::process_child(const btCollisionObjectWrapper* ground
       hull_radius_ = (0.5 * (hi - lo)).length();
     }
   }
-  // The child takes the ground's side of the result, whichever side that is.
-  const bool ground_is_0 = result->getBody0Internal() == ground_wrap->getCollisionObject();
-  const btCollisionObjectWrapper* keep = ground_is_0 ? result->getBody0Wrap() : result->getBody1Wrap();
-  if (ground_is_0) {
-    result->setBody0Wrap(&child_wrap);
-    result->setShapeIdentifiersA(-1, 0);
-  } else {
-    result->setBody1Wrap(&child_wrap);
-    result->setShapeIdentifiersB(-1, 0);
-  }
-  child_->processCollision(&child_wrap, other_wrap, info, result);
-  if (ground_is_0)
-    result->setBody0Wrap(keep);
-  else
-    result->setBody1Wrap(keep);
+  process_on_compound_side(*child_, ground_wrap, &child_wrap, 0, other_wrap, info, result);
 }
 
 btCollisionAlgorithm* GroundConvexCreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,

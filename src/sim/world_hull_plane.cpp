@@ -7,6 +7,36 @@
 namespace selfmodel {
 namespace world_detail {
 
+void refresh_child_contacts(btCollisionAlgorithm& child, btManifoldArray& scratch, btManifoldResult* result) {
+  child.getAllContactManifolds(scratch);
+  for (int m = 0; m < scratch.size(); ++m) {
+    if (!scratch[m]->getNumContacts()) continue;
+    result->setPersistentManifold(scratch[m]);
+    result->refreshContactPoints();
+    result->setPersistentManifold(nullptr);
+  }
+  scratch.resize(0);
+}
+
+void process_on_compound_side(btCollisionAlgorithm& child, const btCollisionObjectWrapper* compound_wrap,
+                              const btCollisionObjectWrapper* child_wrap, int k, const btCollisionObjectWrapper* other,
+                              const btDispatcherInfo& info, btManifoldResult* result) {
+  const bool side0 = result->getBody0Internal() == compound_wrap->getCollisionObject();
+  const btCollisionObjectWrapper* keep = side0 ? result->getBody0Wrap() : result->getBody1Wrap();
+  if (side0) {
+    result->setBody0Wrap(child_wrap);
+    result->setShapeIdentifiersA(-1, k);
+  } else {
+    result->setBody1Wrap(child_wrap);
+    result->setShapeIdentifiersB(-1, k);
+  }
+  child.processCollision(child_wrap, other, info, result);
+  if (side0)
+    result->setBody0Wrap(keep);
+  else
+    result->setBody1Wrap(keep);
+}
+
 HullPlaneAlgorithm::HullPlaneAlgorithm(btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                                        const btCollisionObjectWrapper* body1, bool swapped, int perturbation_iterations,
                                        int perturbation_threshold)

@@ -157,6 +157,17 @@ inline bool unbounded_box(const btCollisionShape* shape) {
   return lo.x() <= -1e25 && lo.y() <= -1e25 && lo.z() <= -1e25 && hi.x() >= 1e25 && hi.y() >= 1e25 && hi.z() >= 1e25;
 }
 
+/// Bullet's refresh of the contact points a child algorithm keeps from the last substep: every
+/// manifold of `child` with contacts is refreshed through `result`. `scratch` is emptied after.
+void refresh_child_contacts(btCollisionAlgorithm& child, btManifoldArray& scratch, btManifoldResult* result);
+
+/// Runs `child` on `child_wrap` (a child of the compound `compound_wrap`, index `k`) against
+/// `other`, with `result` pointing at the child on the compound's side (whichever body that is)
+/// and the child's index as that side's shape identifier, as Bullet's compound algorithms do.
+void process_on_compound_side(btCollisionAlgorithm& child, const btCollisionObjectWrapper* compound_wrap,
+                              const btCollisionObjectWrapper* child_wrap, int k, const btCollisionObjectWrapper* other,
+                              const btDispatcherInfo& info, btManifoldResult* result);
+
 // Bullet's convex-hull-against-plane algorithm, with one exact shortcut: a hull that keeps no
 // contact from earlier substeps and whose bounding box lies beyond the manifold's contact
 // breaking threshold above the plane is skipped, where Bullet would scan every vertex of the
@@ -203,6 +214,30 @@ struct HullPlaneCreateFunc : public btCollisionAlgorithmCreateFunc {
 bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
                                   HullPlaneCreateFunc& hull_plane, HullPlaneCreateFunc& plane_hull);
 
+// What the three compound passes below share: discrete collision only (no time of impact), the
+// manifold Bullet hands down to child algorithms, a reusable manifold list, and whether the
+// plane's box is unbounded (the premise of their fast paths).
+class GroundPassAlgorithm : public btActivatingCollisionAlgorithm {
+ public:
+  /// Not used: the world steps with discrete collision detection only.
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return btScalar(1);
+  }
+
+ protected:
+  GroundPassAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+                      const btCollisionObjectWrapper* body1, const btCollisionShape* plane)
+      : btActivatingCollisionAlgorithm(ci, body0, body1),
+        shared_manifold_(ci.m_manifold),
+        plane_box_unbounded_(unbounded_box(plane)) {}
+  /// The plane child of the ground's compound, which is `body0` or `body1` (is_ground).
+  static const btCollisionShape* ground_plane(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1);
+  btPersistentManifold* shared_manifold_;
+  btManifoldArray scratch_;
+  bool plane_box_unbounded_;
+};
+
 // Bullet's btCompoundCompoundCollisionAlgorithm for one pair only, a link's compound against the
 // ground's (one btStaticPlaneShape child), with the same child pairs, child algorithms,
 // manifolds and order: the child-pair cache is Bullet's btHashedSimplePairCache, the leaves are
@@ -214,18 +249,13 @@ bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollision
 // HullPlaneAlgorithm would skip it after). Otherwise (non-finite or absurd poses, a distance
 // query) every test runs. Bullet's gCompoundCompoundChildShapePairCallback hook is not called
 // (this project never sets it).
-class GroundCompoundAlgorithm : public btActivatingCollisionAlgorithm {
+class GroundCompoundAlgorithm : public GroundPassAlgorithm {
  public:
   GroundCompoundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                           const btCollisionObjectWrapper* body1);
   ~GroundCompoundAlgorithm() override;
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* result) override;
-  /// Not used: the world steps with discrete collision detection only.
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return btScalar(1);
-  }
   void getAllContactManifolds(btManifoldArray& manifolds) override;
   /// True for the ground's shape: a compound with a dynamic tree and one static-plane child.
   static bool is_ground(const btCollisionShape* shape);
@@ -245,13 +275,10 @@ class GroundCompoundAlgorithm : public btActivatingCollisionAlgorithm {
   void remove_child_algorithms();
 
   btHashedSimplePairCache cache_;
-  btPersistentManifold* shared_manifold_;
-  btManifoldArray scratch_;
   std::vector<std::pair<int, int>> leaf_order_;
   std::vector<HullChild> hulls_;  // per child of the link's compound
   int revision0_ = 0, revision1_ = 0;
   bool ground_is_0_ = false;
-  bool plane_box_unbounded_ = false;
 };
 
 // Creates GroundCompoundAlgorithm for a link-ground pair and Bullet's own compound-compound
@@ -268,18 +295,13 @@ struct GroundCompoundCreateFunc : public btCollisionAlgorithmCreateFunc {
 // same child algorithm, refresh and side of the result; with finite, near poses the tree and box
 // tests (which cannot fail against the unbounded plane) are left out and a far hull that keeps
 // no contact is skipped; otherwise every test runs.
-class GroundConvexAlgorithm : public btActivatingCollisionAlgorithm {
+class GroundConvexAlgorithm : public GroundPassAlgorithm {
  public:
   GroundConvexAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                         const btCollisionObjectWrapper* body1, bool swapped);
   ~GroundConvexAlgorithm() override;
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* result) override;
-  /// Not used: the world steps with discrete collision detection only.
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return btScalar(1);
-  }
   void getAllContactManifolds(btManifoldArray& manifolds) override;
 
  private:
@@ -291,11 +313,8 @@ class GroundConvexAlgorithm : public btActivatingCollisionAlgorithm {
   HullPlaneAlgorithm* hull_ = nullptr;     // child_ when it is a hull-plane one
   btVector3 hull_center_{0, 0, 0};         // bounding sphere of the hull's box, hull frame
   btScalar hull_radius_ = 0;
-  btPersistentManifold* shared_manifold_;
-  btManifoldArray scratch_;
   int revision_ = 0;
   bool swapped_;  // the ground is body1
-  bool plane_box_unbounded_ = false;
 };
 
 // Creates GroundConvexAlgorithm when the compound side is the ground, else Bullet's (`fallback`).
@@ -319,18 +338,13 @@ bool install_ground_compound_algorithm(btCollisionDispatcher& dispatcher, btColl
 // refresh (child index order), leaf order and side of the result; with finite, near poses the
 // tree and box tests (which cannot fail against the plane's unbounded box) are left out and a
 // hull child that keeps no contact and is out of reach is skipped; otherwise every test runs.
-class CompoundPlaneAlgorithm : public btActivatingCollisionAlgorithm {
+class CompoundPlaneAlgorithm : public GroundPassAlgorithm {
  public:
   CompoundPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
                          const btCollisionObjectWrapper* body1, bool swapped);
   ~CompoundPlaneAlgorithm() override;
   void processCollision(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
                         const btDispatcherInfo& info, btManifoldResult* result) override;
-  /// Not used: the world steps with discrete collision detection only.
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return btScalar(1);
-  }
   void getAllContactManifolds(btManifoldArray& manifolds) override;
 
  private:
@@ -347,11 +361,8 @@ class CompoundPlaneAlgorithm : public btActivatingCollisionAlgorithm {
 
   std::vector<Child> children_;  // per child of the compound
   std::vector<int> leaf_order_;  // the tree's leaves in Bullet's order
-  btPersistentManifold* shared_manifold_;
-  btManifoldArray scratch_;
   int revision_ = 0;
   bool swapped_;  // the compound is body1
-  bool plane_box_unbounded_ = false;
 };
 
 // Creates CompoundPlaneAlgorithm for a compound with a tree, else Bullet's (`fallback`).
