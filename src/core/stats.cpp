@@ -209,6 +209,16 @@ ConfidenceInterval t_confidence_interval(const std::vector<double>& xs, double l
   return ci;
 }
 
+void for_each_bootstrap_resample(std::size_t n, Rng& rng, int resamples,
+                                 const std::function<void(const std::vector<std::size_t>&)>& visit) {
+  if (resamples < 1) throw std::invalid_argument("for_each_bootstrap_resample: expected resamples >= 1");
+  std::vector<std::size_t> idx(n);
+  for (int r = 0; r < resamples && n > 0; ++r) {
+    for (auto& i : idx) i = static_cast<std::size_t>(rng.uniform_int(n));
+    visit(idx);
+  }
+}
+
 ConfidenceInterval bootstrap_ci(std::size_t n,
                                 const std::function<double(const std::vector<std::size_t>&)>& statistic,
                                 Rng& rng, int resamples, double level) {
@@ -221,11 +231,10 @@ ConfidenceInterval bootstrap_ci(std::size_t n,
   ci.estimate = n > 0 ? statistic(idx) : kNaN;
   std::vector<double> reps;
   reps.reserve(static_cast<std::size_t>(resamples));
-  for (int r = 0; r < resamples && n > 0; ++r) {
-    for (auto& i : idx) i = static_cast<std::size_t>(rng.uniform_int(n));
-    const double s = statistic(idx);
+  for_each_bootstrap_resample(n, rng, resamples, [&](const std::vector<std::size_t>& resample) {
+    const double s = statistic(resample);
     if (std::isfinite(s)) reps.push_back(s);
-  }
+  });
   if (reps.size() < 2) {
     ci.lo = ci.hi = kNaN;
     return ci;

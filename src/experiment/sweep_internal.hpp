@@ -1,17 +1,23 @@
 #pragma once
-// Private: what the sweep's three files share. sweep.cpp: config, cells (enumerate, seeds,
-// resolved config and hash); sweep_run.cpp: one cell's run, the parallel/sharded driver, status;
-// sweep_merge.cpp: merge (statistics on the rows), report (markdown, CSV, SVG), repro check.
+// Private: what the sweep's files share. sweep.cpp: config, cells (enumerate, seeds, resolved
+// config and hash); sweep_run.cpp: one cell's run, the parallel/sharded driver, status;
+// sweep_merge.cpp: merge (statistics on the rows), report (markdown, CSV), repro check;
+// sweep_plots.cpp: the report's SVG figures, drawn from a PlotGroup the merge fills.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/stats.hpp"
 #include "selfmodel/experiment/sweep.hpp"
 
 namespace selfmodel::sweep_detail {
@@ -61,6 +67,43 @@ inline std::string fmt(double x, int digits = 3) {
 inline std::filesystem::path cell_dir(const std::filesystem::path& out, const SweepCell& cell) {
   return out / "cells" / cell.key();
 }
+
+/// One robot's figures in the plots of one (task, |D|) group.
+struct PlotRobot {
+  std::string robot;
+  int dof = 0;  ///< from the robot's results (0: no finished cell, not drawn)
+  /// arm → mean real return over seeds with its 95 % Student-t CI (NaN: none)
+  std::map<std::string, ConfidenceInterval> returns;
+  /// self-model arm → metric (kMetrics) → benefit over model_free, 95 % bootstrap CI over seeds
+  std::map<std::string, std::map<std::string, ConfidenceInterval>> benefit;
+};
+
+/// One regression of a benefit metric on DoF as the plots draw it: the fit, its bootstrap
+/// figures (as in summary.json) and the (intercept, slope) of each bootstrap replicate with a
+/// finite fit, from the same resamples of the seeds as slope_ci.
+struct PlotFit {
+  LinearFit fit;
+  ConfidenceInterval slope_ci, r2_ci;
+  std::vector<std::pair<double, double>> replicates;
+};
+
+/// What the figures of one (task, |D|) group show.
+struct PlotGroup {
+  std::string task;
+  int data_size = 0;
+  std::vector<PlotRobot> robots;  ///< ordered by DoF, then name; robots without results last
+  /// (arm, axis, metric) → the regression; axis "all" (every robot) or a name of config.axes.
+  std::map<std::tuple<std::string, std::string, std::string>, PlotFit> fits;
+};
+
+/// Writes the figures of `group` into out_dir, for each axis ("all", then config.axes.named()):
+/// benefit of every self-model arm against DoF per metric (labelled points, CI bars, the fitted
+/// line with its pointwise bootstrap band) and the real returns per arm per robot (grouped
+/// points). A benefit figure without a finite value is not written (and one of that name left by
+/// an earlier merge is removed). Returns the report's paragraph naming the files. IoError if a
+/// file cannot be written.
+std::string write_sweep_plots(const SweepConfig& config, const PlotGroup& group,
+                              const std::filesystem::path& out_dir);
 
 /// The task options of a cell (its task name, the sweep's episode length).
 TaskOptions cell_task_options(const SweepConfig& c, const SweepCell& cell);

@@ -1,5 +1,6 @@
 // The sweep's merge: the finished cells' rows, per-robot benefit with bootstrap CIs, the
-// regression on DoF, and the report (results.csv, summary.json, report.md, SVG plots).
+// regression on DoF, and the report (results.csv, summary.json, report.md; the SVG figures are
+// drawn by sweep_plots.cpp from the PlotGroup filled here).
 #include "selfmodel/experiment/sweep.hpp"
 #include "experiment/sweep_internal.hpp"
 
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -27,13 +29,6 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/stats.hpp"
-#include "selfmodel/core/svg_plot.hpp"
-#include "selfmodel/experiment/collect.hpp"
-#include "selfmodel/experiment/policy_eval.hpp"
-#include "selfmodel/model/model_vec_env.hpp"
-#include "selfmodel/rl/evaluate.hpp"
-#include "selfmodel/rl/ppo.hpp"
-#include "selfmodel/sim/robot_model.hpp"
 
 namespace selfmodel {
 
@@ -133,27 +128,42 @@ struct Regression {
   }
 };
 
+// With `plot`, also the fit, its CIs and the (intercept, slope) of each replicate of the slope's
+// bootstrap (the same resamples, replayed from the same stream) for the figure's band.
 Regression regress(const std::vector<RobotRows>& robots, const SweepConfig& c, const std::string& metric,
-                   const std::string& sm_arm, Rng rng) {
+                   const std::string& sm_arm, Rng rng, PlotFit* plot = nullptr) {
   const std::size_t n_seeds = static_cast<std::size_t>(c.seeds);
   std::vector<std::size_t> identity(n_seeds);
   for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
   Regression out;
   out.fit = fit_metric(robots, c, identity, metric, sm_arm);
   Rng r2 = rng;  // the same resamples for R² and slope
+  if (plot) {
+    Rng r3 = rng;
+    for_each_bootstrap_resample(n_seeds, r3, c.bootstrap_resamples, [&](const std::vector<std::size_t>& idx) {
+      const LinearFit f = fit_metric(robots, c, idx, metric, sm_arm);
+      if (std::isfinite(f.slope) && std::isfinite(f.intercept)) plot->replicates.emplace_back(f.intercept, f.slope);
+    });
+  }
   out.r2_ci = bootstrap_ci(
       n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).r_squared; },
       rng, c.bootstrap_resamples);
   out.slope_ci = bootstrap_ci(
       n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).slope; },
       r2, c.bootstrap_resamples);
+  if (plot) {
+    plot->fit = out.fit;
+    plot->slope_ci = out.slope_ci;
+    plot->r2_ci = out.r2_ci;
+  }
   return out;
 }
 
 // The regressions beyond the paper's (self_model on every robot): each further self-model arm
 // on every robot, and every self-model arm on each axis of c.axes. Empty if there are none.
+// Each regression's fit and replicates also go to plots.fits.
 nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const SweepConfig& c,
-                                   const Rng& group_rng, std::ostringstream& md) {
+                                   const Rng& group_rng, std::ostringstream& md, PlotGroup& plots) {
   std::vector<std::pair<std::string, std::vector<std::string>>> subsets{{"", {}}};
   for (const auto& a : c.axes.named()) subsets.push_back(a);
   nlohmann::json out = nlohmann::json::array();
@@ -172,7 +182,8 @@ nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const Swe
       for (const auto& r : sub) robots.push_back(r.robot);
       e["robots"] = robots;
       for (const char* metric : kMetrics) {
-        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + axis_name));
+        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + axis_name),
+                                     &plots.fits[{arm, axis_name, metric}]);
         e[metric] = g.to_json();
         md << "| " << arm << " | " << axis_name << " | " << metric << " | " << g.fit.n << " | "
            << fmt(g.fit.slope) << " (" << fmt(g.slope_ci.lo) << ", " << fmt(g.slope_ci.hi) << ") | "
@@ -185,10 +196,19 @@ nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const Swe
   return out;
 }
 
-void error_bars(SvgSeries& s, double x, double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return;
-  s.x.insert(s.x.end(), {x, x, NAN});
-  s.y.insert(s.y.end(), {lo, hi, NAN});
+// A finished cell's result.json, whose `dof` (the robot's motor count, which the report takes
+// from the results only) must be a positive integer: else FormatError naming the file and key.
+CellResult read_cell_result(const fs::path& file) {
+  const nlohmann::json j = read_json(file);
+  const nlohmann::json* dof = j.is_object() && j.contains("dof") ? &j["dof"] : nullptr;
+  if (!dof || !dof->is_number_integer() || dof->get<long long>() < 1 || dof->get<long long>() > std::numeric_limits<int>::max())
+    throw FormatError(file.string() + ": key 'dof': expected a positive integer (the robot's motor count), found " +
+                      (dof ? dof->dump() : std::string("no such key")));
+  try {
+    return CellResult::from_json(j);
+  } catch (const FormatError& e) {
+    throw FormatError(file.string() + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -212,29 +232,36 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       }
   std::ostringstream timing;
   timing << "key,wall_s,cpu_s\n";
+  std::map<std::string, std::pair<int, fs::path>> dof_source;  // robot → (DoF, the first result giving it)
   for (const auto& c : cells) {
     if (cell_state(config, c, out_dir) != CellState::kFinished) {
       missing.push_back(c.key());
       continue;
     }
-    const CellResult r = CellResult::from_json(read_json(cell_dir(out_dir, c) / "result.json"));
+    const fs::path file = cell_dir(out_dir, c) / "result.json";
+    const CellResult r = read_cell_result(file);
     const double m = r.mean_return;
     char line[1024];
     std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
-                  c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
+                  c.robot.c_str(), r.cell.dof, c.task.c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
                   r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
                   static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
     csv << line;
     if (r.timing) timing << c.key() << "," << r.timing->wall_s << "," << r.timing->cpu_s << "\n";
+    auto known = dof_source.emplace(c.robot, std::make_pair(r.cell.dof, file));
+    if (known.first->second.first != r.cell.dof)
+      throw FormatError(file.string() + ": key 'dof': " + std::to_string(r.cell.dof) + ", but " +
+                        known.first->second.second.string() + " has " + std::to_string(known.first->second.first) +
+                        " for robot " + c.robot);
     for (auto& rr : groups[{c.task, c.data_size}])
-      if (rr.robot == c.robot) {
-        rr.dof = c.dof;
-        rr.per_seed[arm_name(c.arm)][static_cast<std::size_t>(c.seed)] = m;
-      }
+      if (rr.robot == c.robot) rr.per_seed[arm_name(c.arm)][static_cast<std::size_t>(c.seed)] = m;
   }
+  // Each robot's DoF from its results (every group: the robot is the same body in each).
   for (auto& [k, rows] : groups)
-    for (auto& rr : rows)
-      if (rr.dof == 0) rr.dof = load_robot(rr.robot)->num_motors();
+    for (auto& rr : rows) {
+      auto it = dof_source.find(rr.robot);
+      if (it != dof_source.end()) rr.dof = it->second.first;
+    }
 
   std::vector<std::size_t> identity(n_seeds);
   for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
@@ -263,8 +290,12 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     const std::string& task = gk.first;
     const int d = gk.second;
     std::sort(rows.begin(), rows.end(), [](const RobotRows& a, const RobotRows& b) {
+      if ((a.dof == 0) != (b.dof == 0)) return b.dof == 0;  // robots without results last
       return a.dof != b.dof ? a.dof < b.dof : a.robot < b.robot;
     });
+    PlotGroup plots;
+    plots.task = task;
+    plots.data_size = d;
     nlohmann::json g;
     g["task"] = task;
     g["data_size"] = d;
@@ -272,11 +303,13 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     md << "## " << task << ", |D| = " << d << "\n\n"
        << "| robot | DoF | R_sm (95% CI) | R_mf (95% CI) | R_rand (95% CI) | R_ref | improvement % (95% CI) | R_sm − R_mf (m) | normalised gain |\n"
        << "|---|---|---|---|---|---|---|---|---|\n";
-    std::map<std::string, SvgSeries> metric_pts, metric_bars, arm_pts, arm_bars;
     for (const auto& rr : rows) {
       nlohmann::json rj;
       rj["robot"] = rr.robot;
-      rj["dof"] = rr.dof;
+      rj["dof"] = rr.dof > 0 ? nlohmann::json(rr.dof) : nlohmann::json();  // null: no result gave it
+      PlotRobot& pr = plots.robots.emplace_back();
+      pr.robot = rr.robot;
+      pr.dof = rr.dof;
       nlohmann::json arms = nlohmann::json::object();
       std::map<std::string, ConfidenceInterval> cis;
       for (const auto& [arm, xs] : rr.per_seed) {
@@ -285,6 +318,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
           if (std::isfinite(x)) f.push_back(x);
         ConfidenceInterval ci = f.empty() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : t_confidence_interval(f);
         cis[arm] = ci;
+        pr.returns[arm] = ci;
         nlohmann::json per = nlohmann::json::array();
         for (double x : xs) per.push_back(num_or_null(x));
         arms[arm] = {{"mean", num_or_null(ci.estimate)}, {"ci95", ci_json(ci)}, {"seeds", f.size()}, {"per_seed", per}};
@@ -306,13 +340,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
             r, config.bootstrap_resamples);
         metric_ci[metric] = mci;
         rj[std::string(metric) + "_ci95"] = ci_json(mci);
-        const double v = metric_of(b, metric);
-        if (std::isfinite(v)) {
-          SvgSeries& ps = metric_pts[metric];
-          ps.x.insert(ps.x.end(), {static_cast<double>(rr.dof), NAN});
-          ps.y.insert(ps.y.end(), {v, NAN});
-          error_bars(metric_bars[metric], rr.dof, mci.lo, mci.hi);
-        }
+        pr.benefit["self_model"][metric] = {metric_of(b, metric), mci.lo, mci.hi, 0.95};
       }
       const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
       // The benefit of each further self-model arm (the same seed resamples as above).
@@ -328,6 +356,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
               r, config.bootstrap_resamples);
           fj[metric] = num_or_null(metric_of(fb, metric));
           fj[std::string(metric) + "_ci95"] = ci_json(mci);
+          pr.benefit[arm][metric] = {metric_of(fb, metric), mci.lo, mci.hi, 0.95};
         }
         further[arm] = fj;
       }
@@ -338,40 +367,31 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
         if (it == cis.end()) return std::string("—");
         return fmt(it->second.estimate) + " (" + fmt(it->second.lo) + ", " + fmt(it->second.hi) + ")";
       };
-      md << "| " << rr.robot << " | " << rr.dof << " | " << cell_txt("self_model") << " | " << cell_txt("model_free")
+      md << "| " << rr.robot << " | " << (rr.dof > 0 ? std::to_string(rr.dof) : std::string("n/a")) << " | "
+         << cell_txt("self_model") << " | " << cell_txt("model_free")
          << " | " << cell_txt("random") << " | " << (ref ? fmt(*ref) : std::string("n/a")) << " | "
          << fmt(b.improvement_pct, 1) << " (" << fmt(imp_ci.lo, 1) << ", " << fmt(imp_ci.hi, 1) << ") | "
          << fmt(b.diff_m) << " | " << fmt(b.normalised_gain) << " |\n";
-      for (const auto& [arm, ci] : cis) {
-        if (!std::isfinite(ci.estimate)) continue;
-        SvgSeries& s = arm_pts[arm];
-        s.label = arm;
-        s.markers = true;
-        s.x.push_back(rr.dof);
-        s.y.push_back(ci.estimate);
-        error_bars(arm_bars[arm], rr.dof, ci.lo, ci.hi);
-      }
     }
     // Regression of each metric on DoF, with bootstrap CIs over seeds.
     nlohmann::json reg = nlohmann::json::object();
     md << "\nRegression of the benefit on DoF (bootstrap 95% CIs resampling seeds, " << config.bootstrap_resamples
        << " replicates):\n\n| metric | n | slope (95% CI) | intercept | R² (95% CI) | p-value | paper R² |\n|---|---|---|---|---|---|---|\n";
-    std::map<std::string, LinearFit> fits;
     const Rng group_rng = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
     for (const char* metric : kMetrics) {
-      const Regression rg = regress(rows, config, metric, "self_model", group_rng);
+      const Regression rg = regress(rows, config, metric, "self_model", group_rng,
+                                    &plots.fits[{"self_model", "all", metric}]);
       const LinearFit& f = rg.fit;
       reg[metric] = rg.to_json();
       md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(rg.slope_ci.lo) << ", "
          << fmt(rg.slope_ci.hi) << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(rg.r2_ci.lo)
          << ", " << fmt(rg.r2_ci.hi) << ") | " << fmt(f.p_value, 4) << " | "
          << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
-      fits[metric] = f;
     }
     g["regression"] = reg;
     {
       std::ostringstream further_md;
-      const nlohmann::json further = further_regressions(rows, config, group_rng, further_md);
+      const nlohmann::json further = further_regressions(rows, config, group_rng, further_md, plots);
       if (!further.empty()) {
         g["regressions"] = further;
         md << "\nFurther regressions on DoF (each self-model arm against model_free; axes of `axes`):\n\n"
@@ -382,53 +402,7 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     summary["groups"].push_back(g);
     md << "\n";
 
-    const std::string suffix = task + "_d" + std::to_string(d);
-    for (const char* metric : kMetrics) {
-      if (!metric_pts.count(metric)) continue;
-      const std::string m = metric;
-      SvgSeries pts = metric_pts[m], bars = metric_bars[m];
-      pts.label = m == "improvement_pct" ? "improvement % (95% bootstrap CI over seeds)" : m + " (95% bootstrap CI over seeds)";
-      pts.color = bars.color = "#1f77b4";
-      pts.markers = true;
-      std::vector<SvgSeries> series{pts, bars};
-      const LinearFit& f = fits[m];
-      if (std::isfinite(f.slope) && !rows.empty()) {
-        const double x0 = rows.front().dof, x1 = rows.back().dof;
-        series.push_back({"fit: R² = " + fmt(f.r_squared, 2) + (m == "improvement_pct" ? " (paper 0.90)" : ""),
-                          {x0, x1},
-                          {f.intercept + f.slope * x0, f.intercept + f.slope * x1},
-                          "#d62728",
-                          false});
-      }
-      SvgPlotOptions po;
-      po.title = "Benefit of the self-model vs DoF (" + task + ", |D| = " + std::to_string(d) + ")";
-      po.x_label = "degrees of freedom";
-      po.y_label = m == "improvement_pct" ? "improvement over model-free PPO (%)"
-                   : m == "diff_m"        ? "R_sm - R_mf (m)"
-                                          : "(R_sm - R_mf) / (R_ref - R_rand)";
-      po.hlines = {{0.0, "no benefit"}};
-      const std::string name = m == "improvement_pct" ? "benefit_vs_dof_" : "benefit_" + m + "_vs_dof_";
-      write_svg_line_plot(out_dir / (name + suffix + ".svg"), series, po);
-    }
-    std::vector<SvgSeries> rs;
-    // One colour per arm (in enum_names order), whichever arms the sweep has.
-    const char* colors[] = {"#1f77b4", "#9467bd", "#ff7f0e", "#2ca02c"};
-    const EnumNames<Arm>& arms = enum_names(Arm{});
-    for (std::size_t ai = 0; ai < arms.size(); ++ai) {
-      const std::string& arm = arms[ai].second;
-      if (!arm_pts.count(arm)) continue;
-      SvgSeries p = arm_pts[arm], b = arm_bars[arm];
-      p.color = b.color = colors[ai % std::size(colors)];
-      rs.push_back(p);
-      rs.push_back(b);
-    }
-    SvgPlotOptions ro;
-    ro.title = "Real return per arm (" + task + ", |D| = " + std::to_string(d) + "), mean over seeds, 95% CI";
-    ro.x_label = "degrees of freedom";
-    ro.y_label = "return (m walked)";
-    write_svg_line_plot(out_dir / ("returns_" + suffix + ".svg"), rs, ro);
-    md << "Plots: `benefit_vs_dof_" << suffix << ".svg` (improvement %), `benefit_diff_m_vs_dof_" << suffix
-       << ".svg`, `returns_" << suffix << ".svg`.\n\n";
+    md << write_sweep_plots(config, plots, out_dir);
   }
   const nlohmann::json repro = repro_check(config, summary);
   summary["repro"] = repro;

@@ -301,6 +301,7 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   r["key"] = cell.key();
   r["config_hash"] = cell_config_hash(c, cell);
   r["results_revision"] = results_revision();
+  r["dof"] = cell.dof;  // the report's DoF comes from here
   r["mean_return"] = ret;
   r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.data_size;
   r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};

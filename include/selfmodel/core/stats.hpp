@@ -62,6 +62,13 @@ ConfidenceInterval t_confidence_interval(const std::vector<double>& xs, double l
 ConfidenceInterval bootstrap_ci(std::size_t n,
                                 const std::function<double(const std::vector<std::size_t>&)>& statistic,
                                 Rng& rng, int resamples = 2000, double level = 0.95);
+/// The resamples bootstrap_ci(n, statistic, rng, resamples) draws, in the same order and from
+/// the same stream: `visit` receives each of the `resamples` index vectors (size n, drawn with
+/// replacement from [0, n); none if n == 0), so that further statistics can be computed on the
+/// very replicates of a bootstrap CI (e.g. a regression line's band beside its slope's CI).
+/// Advances `rng` exactly as bootstrap_ci does. std::invalid_argument if resamples < 1.
+void for_each_bootstrap_resample(std::size_t n, Rng& rng, int resamples,
+                                 const std::function<void(const std::vector<std::size_t>&)>& visit);
 /// Percentile bootstrap CI of `statistic` over resamples of `xs`.
 ConfidenceInterval bootstrap_ci(const std::vector<double>& xs,
                                 const std::function<double(const std::vector<double>&)>& statistic,

@@ -311,11 +311,17 @@ CellState run_cell_recorded(const SweepConfig& config, const SweepCell& cell,
 std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shard_index,
                                    int shard_count);
 
-/// Merges the finished cells into out_dir/results.csv, summary.json, report.md and the plots
-/// (benefit_vs_dof_<task>_d<|D|>.svg, returns_<task>_d<|D|>.svg). Missing cells are left out
-/// (and listed in summary.json "missing"). Returns summary.json's content. Throws ConfigError
-/// for an invalid config, FormatError for a finished cell's unreadable result.json, IoError if
-/// a file cannot be written.
+/// Merges the finished cells into out_dir/results.csv, summary.json, report.md and the plots:
+/// for every robot, then for each axis of config.axes (suffix _<axis>),
+/// benefit_vs_dof_<task>_d<|D|>.svg (improvement %), benefit_diff_m_vs_dof_…,
+/// benefit_normalised_gain_vs_dof_… (each self-model arm against DoF: labelled points, bootstrap
+/// CI bars, the fitted line with its pointwise bootstrap band; left out without a finite
+/// value) and returns_<task>_d<|D|>.svg (returns per arm per robot). Each robot's DoF is the
+/// `dof` its results record (URDFs are not read for it). Missing cells are left out (and listed
+/// in summary.json "missing"; a robot without any has DoF null). Returns summary.json's
+/// content. Throws ConfigError for an invalid config, FormatError naming the file for a
+/// finished cell's unreadable result.json, one without a positive integer `dof`, or two results
+/// of a robot that disagree on it, IoError if a file cannot be written.
 nlohmann::json merge_sweep(const SweepConfig& config, const std::filesystem::path& out_dir);
 
 /// Per-robot benefit figures from the seeds' mean returns (index = seed; NaN = missing).
