@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <system_error>
 
@@ -20,6 +21,15 @@ constexpr int kBandPoints = 41;        // x samples of a fitted line's band
 constexpr double kPadding = 0.06;      // of the data range at each end: no bar or label at the edge
 constexpr double kBenefitDodge = 0.025;  // x offset between the points at one DoF, of the DoF span
 constexpr double kReturnsDodge = 0.16;   // x offset between the arms of one robot (categories 1 apart)
+
+// A slope or CI bound for the legend: 3 decimals from 1 up, else 3 significant digits (a
+// normalised gain's slope is often ~1e-4, which 3 decimals would show as 0.000).
+std::string legend_num(double x) {
+  if (!std::isfinite(x) || x == 0 || std::abs(x) >= 1) return fmt(x);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 std::string arm_color(const std::string& arm) {
   const EnumNames<Arm>& names = enum_names(Arm{});
@@ -131,8 +141,9 @@ bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
     for (int k = 0; k < kBandPoints; ++k) xs[k] = xa + (xb - xa) * k / (kBandPoints - 1);
     fit_band(pf.fit, pf.replicates, xs, lo, hi);
     po.bands.push_back({"", xs, lo, hi, s.color, 0.15});
-    series.push_back({arms[a] + " fit: slope " + fmt(pf.fit.slope) + " per DoF (95% CI " + fmt(pf.slope_ci.lo) + ", " +
-                          fmt(pf.slope_ci.hi) + "), R² " + fmt(pf.fit.r_squared, 2) +
+    series.push_back({arms[a] + " fit: slope " + legend_num(pf.fit.slope) + " per DoF (95% CI " +
+                          legend_num(pf.slope_ci.lo) + ", " + legend_num(pf.slope_ci.hi) + "), R² " +
+                          fmt(pf.fit.r_squared, 2) +
                           (metric == "improvement_pct" ? " (paper 0.90)" : ""),
                       {xa, xb},
                       {pf.fit.intercept + pf.fit.slope * xa, pf.fit.intercept + pf.fit.slope * xb},

@@ -184,3 +184,29 @@ TEST(Stats, BootstrapOfPairedStatisticDropsNonFinite) {
   EXPECT_GT(ci.hi, ci.estimate);
   EXPECT_TRUE(std::isfinite(ci.lo) && std::isfinite(ci.hi));
 }
+
+TEST(Stats, ForEachBootstrapResampleReplaysBootstrapCi) {
+  // The resamples are those bootstrap_ci draws: the same statistic over them gives its interval,
+  // and the stream ends in the same state (what the sweep's fitted-line band relies on).
+  const std::vector<double> xs{0.3, -1.2, 2.5, 0.7, 1.1};
+  const auto stat = [&](const std::vector<std::size_t>& idx) {
+    double s = 0;
+    for (auto i : idx) s += xs[i];
+    return s / static_cast<double>(idx.size());
+  };
+  Rng a(9), b(9);
+  const ConfidenceInterval ci = bootstrap_ci(xs.size(), stat, a, 300);
+  std::vector<double> reps;
+  for_each_bootstrap_resample(xs.size(), b, 300, [&](const std::vector<std::size_t>& idx) {
+    EXPECT_EQ(idx.size(), xs.size());
+    reps.push_back(stat(idx));
+  });
+  ASSERT_EQ(reps.size(), 300u);
+  EXPECT_EQ(quantile(reps, 0.5 * (1 - 0.95)), ci.lo);  // (bootstrap_ci's arithmetic, to the last bit)
+  EXPECT_EQ(quantile(reps, 1 - 0.5 * (1 - 0.95)), ci.hi);
+  EXPECT_EQ(a.next_u64(), b.next_u64());
+  int calls = 0;
+  for_each_bootstrap_resample(0, b, 10, [&](const std::vector<std::size_t>&) { ++calls; });
+  EXPECT_EQ(calls, 0);
+  EXPECT_THROW(for_each_bootstrap_resample(3, b, 0, [](const std::vector<std::size_t>&) {}), std::invalid_argument);
+}
