@@ -196,14 +196,30 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
   bool rotate = false;
   double cat_lines = 1;
   if (categorical) {
-    double widest = 0;
+    double widest = 0;                 // a line of a name
+    std::vector<double> joined_width;  // each whole name on one line (as turned)
     for (const std::string& c : opt.x_categories) {
       const std::vector<std::string> lines = split_lines(c);
       cat_lines = std::max(cat_lines, static_cast<double>(lines.size()));
-      for (const std::string& l : lines) widest = std::max(widest, svg_text_width(l, 12));
+      double joined = svg_text_width(" ", 12) * static_cast<double>(lines.size() - 1);
+      for (const std::string& l : lines) {
+        widest = std::max(widest, svg_text_width(l, 12));
+        joined += svg_text_width(l, 12);
+      }
+      joined_width.push_back(joined);
     }
-    rotate = widest > pw0 / static_cast<double>(opt.x_categories.size()) - 6;
-    mb += rotate ? widest * 0.6 : 14 * (cat_lines - 1);  // sin 35° ≈ 0.57
+    const double n = static_cast<double>(opt.x_categories.size());
+    rotate = widest > pw0 / n - 6;
+    if (rotate) {  // turned by 35° they reach down sin 35° ≈ 0.57 and left cos 35° ≈ 0.82 of their width
+      mb += *std::max_element(joined_width.begin(), joined_width.end()) * 0.6;
+      for (int pass = 0; pass < 2; ++pass) {  // a wider left margin narrows the slots: settle it twice
+        const double slot = (opt.width - ml - mr) / n;
+        for (std::size_t k = 0; k < joined_width.size(); ++k)
+          ml = std::max(ml, 0.82 * joined_width[k] + 4 - (static_cast<double>(k) + 0.5) * slot);
+      }
+    } else {
+      mb += 14 * (cat_lines - 1);
+    }
   }
   const double pw = opt.width - ml - mr, ph = opt.height - mt - mb;
   if (opt.equal_aspect) {  // grow the tighter axis so one unit is the same length on both

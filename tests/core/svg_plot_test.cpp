@@ -162,6 +162,22 @@ TEST(SvgPlot, CategoricalAxisWithGroupedPoints) {
   EXPECT_LT(cx[3], cx[1]);  // and both before ant
 }
 
+TEST(SvgPlot, CategoryNamesTooWideForTheirSlotAreTurned) {
+  SvgPlotOptions o;
+  for (int k = 0; k < 10; ++k) o.x_categories.push_back("half_cheetah_" + std::to_string(k) + "\n6 DoF");
+  SvgSeries s{"", {0, 9}, {0, 1}, "", true};
+  s.line = false;
+  const std::string svg = svg_line_plot({s}, o);
+  EXPECT_EQ(count(svg, "rotate(-35)\" text-anchor=\"end\">half_cheetah_"), 10u);
+  EXPECT_NE(svg.find(">half_cheetah_9 6 DoF</text>"), std::string::npos);  // one line when turned
+  // The plot leaves room below for them (sin 35° of the widest name) above the axis title.
+  const Box frame = plot_frame(svg);
+  EXPECT_LE(frame.y1 + 14 + 0.574 * svg_text_width("half_cheetah_9 6 DoF", 12), o.height - 24);
+  // and to the left for the first one (cos 35° of it left of its slot's middle).
+  const double slot = (frame.x1 - frame.x0) / 10;
+  EXPECT_GE(frame.x0 + 0.5 * slot - 0.82 * svg_text_width("half_cheetah_0 6 DoF", 12), 0.0);
+}
+
 TEST(SvgPlot, SameInputSameBytes) {
   SvgPlotOptions o = edge_options();
   o.bands = {{"", {3, 17}, {0, -1}, {1, 0.5}, "", 0.15}};
