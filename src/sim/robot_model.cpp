@@ -296,10 +296,13 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     }
     if (root["collision"]) {
       const auto& C = root["collision"];
-      check_keys(yaml_file, C, "collision", {"self_collision", "exclude_all_parents"});
+      check_keys(yaml_file, C, "collision", {"self_collision", "exclude_all_parents", "deterministic_overlapping_pairs"});
       if (C["self_collision"]) impl->self_collision = get_bool(yaml_file, C["self_collision"], "collision.self_collision");
       if (C["exclude_all_parents"])
         impl->exclude_all_parents = get_bool(yaml_file, C["exclude_all_parents"], "collision.exclude_all_parents");
+      if (C["deterministic_overlapping_pairs"])
+        impl->deterministic_overlapping_pairs =
+            get_bool(yaml_file, C["deterministic_overlapping_pairs"], "collision.deterministic_overlapping_pairs");
     }
     if (root["friction"]) {
       const auto& F = root["friction"];

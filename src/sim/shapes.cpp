@@ -27,13 +27,23 @@ std::unique_ptr<btCollisionShape> cylinder_hull(double radius, double length) {
   return hull;
 }
 
-std::unique_ptr<btConvexHullShape> mesh_hull(const std::vector<std::array<double, 3>>& points) {
+// A mesh's convex hull, margin 0.001, as PyBullet's URDF importer builds it. Both of its paths
+// run optimizeConvexHull, which replaces the points by btConvexHullComputer's vertices: those are
+// snapped to a grid of 1/10216 of the points' extent per axis, so they differ from the file's
+// points by up to that much. The hull's cached AABB (the compound's AABB, hence the link's
+// inertia under `inertia: collision`, and the contact breaking threshold) depends on when it is
+// computed: PyBullet's OBJ path (createConvexHullFromShapes) computes it from the file's points
+// before optimizing and never again; its STL and DAE path computes it after optimizing, from the
+// snapped vertices. `obj` selects the first. (With the AABB recomputed after optimizing for OBJ
+// too, as before 2026-12-18, Laikago's upper legs had inertias 2e-5 off and sequence B deviated
+// by 5.7e-5 in steps 1-10 instead of 4e-8.)
+std::unique_ptr<btConvexHullShape> mesh_hull(const std::vector<std::array<double, 3>>& points, bool obj) {
   auto hull = std::make_unique<btConvexHullShape>();
   hull->setMargin(kUrdfMargin);
   for (const auto& p : points) hull->addPoint(bv(p), false);
   hull->recalcLocalAabb();
   hull->optimizeConvexHull();
-  hull->recalcLocalAabb();
+  if (!obj) hull->recalcLocalAabb();
   return hull;
 }
 
@@ -73,13 +83,13 @@ std::unique_ptr<btCompoundShape> build_link_compound(const LinkDesc& desc,
           auto inner = std::make_unique<btCompoundShape>();
           inner->setMargin(kUrdfMargin);
           for (const auto& points : s.mesh->hulls) {
-            auto hull = mesh_hull(points);
+            auto hull = mesh_hull(points, true);
             inner->addChildShape(btTransform::getIdentity(), hull.get());
             owned.push_back(std::move(hull));
           }
           shape = std::move(inner);
         } else {
-          shape = mesh_hull(s.mesh->hulls.front());
+          shape = mesh_hull(s.mesh->hulls.front(), false);
         }
         break;
       }

@@ -63,7 +63,12 @@ void World::Impl::build() {
   si.m_leastSquaresResidualThreshold = 1e-7;
   si.m_globalCfm = 0;
   si.m_splitImpulse = 1;
-  world->getDispatchInfo().m_deterministicOverlappingPairs = true;
+  // pybullet_envs' setPhysicsEngineParameter(deterministicOverlappingPairs=1): the overlapping pairs
+  // are processed sorted by proxy id and the island manifolds sorted by (island, body ids). A robot
+  // YAML can turn it off (collision.deterministic_overlapping_pairs: false) for a reference made in
+  // a plain PyBullet session, which keeps Bullet's default (off): pairs in the pair cache's order,
+  // manifolds sorted by island only (docs/robots.md, "laikago").
+  world->getDispatchInfo().m_deterministicOverlappingPairs = model->deterministic_overlapping_pairs;
 
   // Ground first (PyBullet loads the stadium before the robot: it gets the lowest proxy id).
   ground_compound.addChildShape(btTransform::getIdentity(), &ground_plane);

@@ -72,18 +72,19 @@ std::vector<Row> replay_and_compare(char seq, const Csv& ref) {
 }
 
 // Windows where the port is known to miss the README tolerance (measured in docs/robots.md,
-// "Laikago"): both sequences follow PyBullet within about 2-5x its own spread through step 19;
-// at step 20 the deviation jumps (A: the FR hip velocity by 3.2 rad/s, as the chassis reaches
-// the floor at z 0.111; cause not found), and the two part ways. A known miss is pinned: it is
-// printed and recorded as a test property (the suite reports 0 skipped on a fresh clone, and
-// docs/robots.md lists the misses); a known miss that comes within tolerance fails the test, so
-// that it gets unmarked. Everything not marked is asserted.
+// "Laikago"). None since 2026-12-18: the three misses of steps 11-28 (A's FR hip 3.2 rad/s off at
+// step 20, as the chassis reached the floor) came from two PyBullet conventions now followed, the
+// reference session's unsorted overlapping pairs (collision.deterministic_overlapping_pairs:
+// false in the robot YAML) and the AABB of OBJ hulls taken before optimizeConvexHull. A known
+// miss is pinned: it is printed and recorded as a test property (the suite reports 0 skipped on
+// a fresh clone, and docs/robots.md lists the misses); a known miss that comes within tolerance
+// fails the test, so that it gets unmarked. Everything not marked is asserted.
 struct KnownMiss {
   char seq;
   int window;     // index into spread.json "windows"
   bool velocity;  // false: position-level
 };
-const std::vector<KnownMiss> kKnownMisses = {{'A', 1, true}, {'A', 2, false}, {'B', 1, true}};
+const std::vector<KnownMiss> kKnownMisses = {};
 
 bool known_miss(char seq, int window, bool velocity) {
   for (const auto& k : kKnownMisses)

@@ -3,14 +3,20 @@
 // vertex limit, inertia from collision shapes, cylinder hulls and <contact> tags.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
+#include <vector>
 #include <string>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/world.hpp"
 #include "sim/mesh.hpp"
+#include "sim/shapes.hpp"
 #include "sim/robot_model_impl.hpp"
 
 using namespace selfmodel;
@@ -139,4 +145,94 @@ TEST(Mesh, CylinderHullOptionBuildsPyBulletsHull) {
     for (int t = 0; t < 100; ++t) w.step(a);
     EXPECT_TRUE(w.numerically_ok()) << mode;
   }
+}
+
+// PyBullet's OBJ path (createConvexHullFromShapes) caches a hull's AABB from the file's points
+// before optimizeConvexHull, whose vertices are snapped to a grid of 1/10216 of the extent; its
+// STL path caches it after. Laikago's upper leg (OBJ, 9 hulls) and lower leg (STL) show both.
+TEST(Mesh, HullBoxesAreCachedAsPyBulletCachesThem) {
+  auto r = load_robot("laikago");
+  const auto& desc = r->impl().link_desc;
+  auto box_of = [](const std::vector<btVector3>& pts, btVector3& lo, btVector3& hi) {
+    lo = btVector3(1e30, 1e30, 1e30);
+    hi = -lo;
+    for (const auto& p : pts) {
+      lo.setMin(p);
+      hi.setMax(p);
+    }
+  };
+  auto hull_points = [](const btConvexHullShape& h) {
+    return std::vector<btVector3>(h.getUnscaledPoints(), h.getUnscaledPoints() + h.getNumPoints());
+  };
+  const double m2 = 2 * 0.001;  // the margin, counted by the cached box and again by getAabb
+  for (const int link : {2, 3}) {  // FR_upper_leg (OBJ), FR_lower_leg (STL)
+    ASSERT_EQ(desc[static_cast<std::size_t>(link)].shapes.size(), 1u);
+    const auto& mesh = *desc[static_cast<std::size_t>(link)].shapes[0].mesh;
+    std::vector<std::unique_ptr<btCollisionShape>> owned;
+    auto compound = build_link_compound(desc[static_cast<std::size_t>(link)], owned);
+    std::vector<const btConvexHullShape*> hulls;
+    const btCollisionShape* child = compound->getChildShape(0);
+    if (mesh.nested) {
+      const auto* inner = static_cast<const btCompoundShape*>(child);
+      for (int k = 0; k < inner->getNumChildShapes(); ++k)
+        hulls.push_back(static_cast<const btConvexHullShape*>(inner->getChildShape(k)));
+    } else {
+      hulls.push_back(static_cast<const btConvexHullShape*>(child));
+    }
+    ASSERT_EQ(hulls.size(), mesh.hulls.size());
+    double snapped = 0;  // how far the optimized vertices' box is from the file points' box
+    for (std::size_t k = 0; k < hulls.size(); ++k) {
+      std::vector<btVector3> file_points;
+      for (const auto& p : mesh.hulls[k]) file_points.emplace_back(p[0], p[1], p[2]);
+      btVector3 flo, fhi, olo, ohi, lo, hi;
+      box_of(file_points, flo, fhi);
+      box_of(hull_points(*hulls[k]), olo, ohi);
+      hulls[k]->getAabb(btTransform::getIdentity(), lo, hi);
+      const btVector3 want_lo = mesh.nested ? flo : olo, want_hi = mesh.nested ? fhi : ohi;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(lo[i], want_lo[i] - m2, 1e-12) << "link " << link << " hull " << k << " axis " << i;
+        EXPECT_NEAR(hi[i], want_hi[i] + m2, 1e-12) << "link " << link << " hull " << k << " axis " << i;
+        snapped = std::max({snapped, std::abs(olo[i] - flo[i]), std::abs(ohi[i] - fhi[i])});
+      }
+    }
+    if (mesh.nested) {
+      EXPECT_GT(snapped, 1e-7) << "the OBJ case must be one where the two boxes differ";
+    }
+  }
+}
+
+// collision.deterministic_overlapping_pairs reaches the world: Laikago's YAML turns it off (the
+// reference session's default); with it on, the four toes landing together at step 8 are
+// solved in another order and the joint velocities differ.
+TEST(Mesh, DeterministicOverlappingPairsOptionReachesTheWorld) {
+  const fs::path d = temp_dir("pairs");
+  const fs::path src = fs::path(SELFMODEL_SOURCE_DIR) / "configs" / "robots" / "laikago.yaml";
+  std::ifstream in(src);
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string rel = "../../robots/laikago/laikago_toes_zup.urdf";
+  const auto at = yaml.find(rel);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, rel.size(), (src.parent_path() / rel).lexically_normal().string());
+  const std::string off = "deterministic_overlapping_pairs: false";
+  const auto k = yaml.find(off);
+  ASSERT_NE(k, std::string::npos);
+  std::string on = yaml;
+  on.replace(k, off.size(), "deterministic_overlapping_pairs: true");
+  std::ofstream(d / "off.yaml") << yaml;
+  std::ofstream(d / "on.yaml") << on;
+  auto r_off = load_robot((d / "off.yaml").string());
+  auto r_on = load_robot((d / "on.yaml").string());
+  EXPECT_FALSE(r_off->impl().deterministic_overlapping_pairs);
+  EXPECT_TRUE(r_on->impl().deterministic_overlapping_pairs);
+  EXPECT_TRUE(load_robot("quadruped12")->impl().deterministic_overlapping_pairs);  // the default
+  World w_off(r_off), w_on(r_on);
+  const int m = r_off->num_motors();
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(m), q_off(m), q_on(m);
+  for (int t = 0; t < 9; ++t) {
+    w_off.step(a);
+    w_on.step(a);
+  }
+  w_off.motor_velocities(q_off);
+  w_on.motor_velocities(q_on);
+  EXPECT_GT((q_off - q_on).cwiseAbs().maxCoeff(), 1e-6);
 }
