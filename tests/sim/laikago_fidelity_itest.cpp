@@ -139,11 +139,23 @@ TEST_P(LaikagoFidelity, MatchesPyBulletWithinItsOwnSpread) {
     }
   }
   // Outcomes at step 100: fallen (chassis below 0.2 m: A folds onto its body at 0.126) or not (B
-  // stands at 0.30), resting height within max(0.05, 2 x PyBullet's z spread).
+  // stands at 0.30), resting height within max(0.05, 2 x PyBullet's z spread). "Fallen or not" is
+  // an outcome only where PyBullet's own perturbed runs cannot cross the 0.2 m line, i.e. where
+  // |z_ref - 0.2| exceeds their z spread at step 100. A: 0.074 against 1.9e-4, checked. B: 0.102
+  // against 0.24, so PyBullet's own 1e-6..1e-12 perturbations can end on either side, and the
+  // port's do (base height moved by 1e-12..1e-6 m: z(100) 0.12-0.61, two of five below 0.2;
+  // docs/robots.md, "laikago"); there only the resting height is compared. (This condition was
+  // added on 2026-12-18, after B's z(100) came out at 0.197 with the two conventions of that day.)
   const double z = rows[100].z, z_ref = ref.rows[100][3];
-  std::printf("[laikago] %c z(100) %.6f ref %.6f\n", seq, z, z_ref);
-  EXPECT_EQ(z < 0.2, z_ref < 0.2) << "fallen or not at step 100: z " << z << " vs " << z_ref;
-  EXPECT_NEAR(z, z_ref, std::max(0.05, 2 * s["z_spread_last"].get<double>())) << "resting height at step 100";
+  const double z_spread = s["z_spread_last"].get<double>();
+  std::printf("[laikago] %c z(100) %.6f ref %.6f (PyBullet's z spread %.2e)\n", seq, z, z_ref, z_spread);
+  if (std::abs(z_ref - 0.2) > z_spread) {
+    EXPECT_EQ(z < 0.2, z_ref < 0.2) << "fallen or not at step 100: z " << z << " vs " << z_ref;
+  } else {
+    std::printf("[laikago] %c fallen-or-not at step 100 not compared: PyBullet's own runs straddle 0.2 m\n", seq);
+    ::testing::Test::RecordProperty("fallen_or_not", "undecided by PyBullet's own spread");
+  }
+  EXPECT_NEAR(z, z_ref, std::max(0.05, 2 * z_spread)) << "resting height at step 100";
   // First contact of each toe, +-1 step, where PyBullet's spread is small (before cut).
   const auto toes = load_robot("laikago")->foot_links();
   for (std::size_t f = 0; f < toes.size(); ++f) {
