@@ -8,7 +8,8 @@
 # coverage) go to runs/fuzz/logs/, the CPU time each harness received to runs/fuzz/logs/<h>.time
 # (user, sys, wall seconds; /usr/bin/time). See docs/fuzzing.md.
 #   bash scripts/fuzz.sh [CPU_SECONDS_PER_HARNESS (default 1800)] [HARNESS...]
-#   (SELFMODEL_FUZZ_NO_BUILD=1: skip configure and build, use the harnesses already in build-fuzz)
+#   (SELFMODEL_FUZZ_NO_BUILD=1: skip configure and build, use the harnesses already in build-fuzz;
+#   scratch files go to $TMPDIR, default /dev/shm where it exists)
 #   harnesses: urdf robot_yaml config npz self_model policy actions_csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,6 +31,9 @@ seed() {  # seed HARNESS FILES... : copies existing seed files into the harness'
   local h=$1; shift
   for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$work/corpus/$h/" || true; done
 }
+# The harnesses write each input to a scratch file under TMPDIR; on a disk that is writeback I/O
+# (fuzz_npz: 22 MB/s, 15-25 % of a core), so it goes to tmpfs when the machine has one.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 found=0
