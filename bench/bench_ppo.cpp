@@ -55,7 +55,7 @@ void BM_PpoTrainAnt(benchmark::State& state) {
   eo.state.kind = StateKind::kPybullet;
   const StateLayout layout(*robot, eo.state);
   TaskOptions to;
-  to.name = "pybullet";
+  to.name = TaskName::kPybullet;
   BulletVecEnv env(robot, eo, make_task(*robot, layout, eo.physics.control_dt, to));
   PpoOptions o;
   o.total_steps = 3 * 2048;

@@ -187,6 +187,7 @@ std::string field_kind_name(FieldRef::Kind kind) {
     case K::kStringList: return "a list of strings";
     case K::kOptionalDouble: return "a number or null";
     case K::kEnum: return "a name";
+    case K::kEnumList: return "a list of names";
   }
   return "?";
 }

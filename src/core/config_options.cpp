@@ -131,6 +131,22 @@ std::vector<T> read_list(const std::string& path, const Node& n, const std::stri
   return out;
 }
 
+// The position of the name in `n` in the slot's table; ConfigError naming `path`, the valid
+// names, what was found and where (with the closest name when it looks like a typo).
+std::size_t read_enum(const std::string& path, const Node& n, const FieldRef::EnumSlot& slot) {
+  const std::string expect = "one of {" + join(slot.names, ", ") + "}";
+  if (n.type != Node::Type::kScalar) type_error(path, expect, n);
+  const auto it = std::find(slot.names.begin(), slot.names.end(), n.scalar);
+  if (it == slot.names.end()) {
+    std::string msg = path + ": expected " + expect + ", found " + quote(n.scalar) + " at " +
+                      n.origin.describe();
+    const std::string guess = closest(n.scalar, slot.names);
+    if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+    throw ConfigError(msg);
+  }
+  return static_cast<std::size_t>(it - slot.names.begin());
+}
+
 }  // namespace
 
 void OptionLoader::field(std::string_view key, FieldRef ref, std::string_view /*doc*/,
@@ -204,17 +220,15 @@ void OptionLoader::field(std::string_view key, FieldRef ref, std::string_view /*
       break;
     case K::kEnum: {
       auto* slot = static_cast<FieldRef::EnumSlot*>(ref.ptr);
-      const std::string expect = "one of {" + join(slot->names, ", ") + "}";
-      if (n->type != Node::Type::kScalar) type_error(path, expect, *n);
-      const auto it = std::find(slot->names.begin(), slot->names.end(), n->scalar);
-      if (it == slot->names.end()) {
-        std::string msg = path + ": expected " + expect + ", found " + quote(n->scalar) +
-                          " at " + n->origin.describe();
-        const std::string guess = closest(n->scalar, slot->names);
-        if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
-        throw ConfigError(msg);
-      }
-      slot->index = static_cast<std::size_t>(it - slot->names.begin());
+      slot->index = read_enum(path, *n, *slot);
+      break;
+    }
+    case K::kEnumList: {
+      auto* slot = static_cast<FieldRef::EnumSlot*>(ref.ptr);
+      const std::string expect = "a list of names, each one of {" + join(slot->names, ", ") + "}";
+      slot->indices = read_list<std::size_t>(
+          path, *n, expect,
+          [&](const std::string& p, const Node& item) { return read_enum(p, item, *slot); });
       break;
     }
   }
@@ -328,6 +342,13 @@ void JsonOptionWriter::field(std::string_view key, FieldRef ref, std::string_vie
       const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
       v = slot->index < slot->names.size() ? nlohmann::json(slot->names[slot->index])
                                            : nlohmann::json(nullptr);
+      break;
+    }
+    case K::kEnumList: {
+      const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
+      v = nlohmann::json::array();
+      for (std::size_t i : slot->indices)
+        v.push_back(i < slot->names.size() ? nlohmann::json(slot->names[i]) : nlohmann::json(nullptr));
       break;
     }
   }

@@ -143,9 +143,12 @@ std::optional<bool> parse_bool(std::string_view s) {
 }
 
 std::string range_suffix(const FieldRef& ref, const Range& range) {
-  if (ref.kind == FieldRef::Kind::kEnum) {
+  if (ref.kind == FieldRef::Kind::kEnum || ref.kind == FieldRef::Kind::kEnumList) {
+    // A quoted enum is written as the string field it once was, comment included.
     const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
-    return "one of: " + join(slot->names, ", ");
+    if (slot->style == EnumStyle::kQuoted) return "";
+    return (ref.kind == FieldRef::Kind::kEnumList ? "each one of: " : "one of: ") +
+           join(slot->names, ", ");
   }
   if (range.unconstrained()) return "";
   return "range: " + range.describe();
@@ -206,6 +209,15 @@ void check_field(const std::string& path, const FieldRef& ref, const Range& rang
                           join(slot->names, ", ") + ")" + where);
       break;
     }
+    case K::kEnumList: {
+      const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
+      for (std::size_t i = 0; i < slot->indices.size(); ++i)
+        if (slot->indices[i] >= slot->names.size())
+          throw ConfigError(path + "[" + std::to_string(i) +
+                            "] holds an enum value missing from its name table (valid: " +
+                            join(slot->names, ", ") + ")" + where);
+      break;
+    }
     case K::kBool:
     case K::kString:
     case K::kStringList:
@@ -245,8 +257,18 @@ std::string yaml_value(const FieldRef& ref) {
     }
     case K::kEnum: {
       const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
-      return slot->index < slot->names.size() ? slot->names[slot->index]
-                                              : std::string("null  # invalid enum value");
+      if (slot->index >= slot->names.size()) return "null  # invalid enum value";
+      const std::string& name = slot->names[slot->index];
+      return slot->style == EnumStyle::kQuoted ? quote(name) : name;
+    }
+    case K::kEnumList: {
+      const auto* slot = static_cast<const FieldRef::EnumSlot*>(ref.ptr);
+      std::vector<std::string> p;
+      for (std::size_t i : slot->indices) {
+        if (i >= slot->names.size()) return "null  # invalid enum value";
+        p.push_back(slot->style == EnumStyle::kQuoted ? quote(slot->names[i]) : slot->names[i]);
+      }
+      return "[" + join(p, ", ") + "]";
     }
   }
   return "";

@@ -179,11 +179,13 @@ TaskOutput PybulletTask::evaluate(const TaskInput& in, TaskMemory& memory) const
 // ------------------------------------------------------------------------------------------
 std::shared_ptr<const Task> make_task(const RobotModel& robot, const StateLayout& layout,
                                       double dt, const TaskOptions& options) {
-  if (options.name == "walk") return std::make_shared<WalkTask>(robot, layout, dt, options.walk);
-  if (options.name == "jump") return std::make_shared<JumpTask>(layout, dt, options.jump);
-  if (options.name == "pybullet")
-    return std::make_shared<PybulletTask>(robot, layout, dt, options.pybullet);
-  throw ConfigError("task.name: expected one of walk, jump, pybullet; found '" + options.name + "'");
+  switch (options.name) {
+    case TaskName::kWalk: return std::make_shared<WalkTask>(robot, layout, dt, options.walk);
+    case TaskName::kJump: return std::make_shared<JumpTask>(layout, dt, options.jump);
+    case TaskName::kPybullet: return std::make_shared<PybulletTask>(robot, layout, dt, options.pybullet);
+  }
+  throw ConfigError("task.name: expected one of walk, jump, pybullet; found the value " +
+                    std::to_string(static_cast<int>(options.name)) + " outside the enum");
 }
 
 }  // namespace selfmodel

@@ -58,11 +58,11 @@ PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& req) {
   }
   nlohmann::json j = res.evaluation.to_json();
   j["robot"] = model->name();
-  j["task"] = task_opts.name;
+  j["task"] = enum_to_string(task_opts.name);
   if (!req.baseline.empty()) j["baseline"] = req.baseline; else j["policy"] = req.policy;
   j["seed"] = seed;
   j["deterministic"] = !req.stochastic;
-  out.title = model->name() + " / " + task_opts.name;
+  out.title = model->name() + " / " + enum_to_string(task_opts.name);
   if (!req.model.empty()) {
     auto sm = std::make_shared<const SelfModel>(load_self_model(req.model, &layout));
     const nlohmann::json& info = sm->info();

@@ -53,6 +53,14 @@ bool is_shipped(const std::string& robot) {
   return std::find(names.begin(), names.end(), robot) != names.end();
 }
 
+// The names of enum values, for check_unique.
+template <class E>
+std::vector<std::string> names_of(const std::vector<E>& values) {
+  std::vector<std::string> out;
+  for (E v : values) out.push_back(enum_to_string(v));
+  return out;
+}
+
 void check_unique(const std::vector<std::string>& xs, const std::string& field) {
   std::set<std::string> seen;
   for (const auto& x : xs)
@@ -130,8 +138,8 @@ void SweepConfig::validate() const {
   if (tasks.empty()) throw ConfigError("tasks: expected at least one task, found an empty list");
   if (arms.empty()) throw ConfigError("arms: expected at least one arm, found an empty list");
   check_unique(robots, "robots");
-  check_unique(tasks, "tasks");
-  check_unique(arms, "arms");
+  check_unique(names_of(tasks), "tasks");
+  check_unique(names_of(arms), "arms");
   {
     std::set<int> seen;
     for (int d : data_sizes)
@@ -141,11 +149,11 @@ void SweepConfig::validate() const {
   for (const auto& r : robots)
     if (!is_shipped(r))
       throw ConfigError("robots: expected a shipped robot name, found '" + r + "'");
-  for (const auto& t : tasks)
-    if (t != "walk" && t != "jump")
-      throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" + t + "'");
-  for (const auto& a : arms) sweep_detail::config_arm(a);
-  const bool iterative_arm = std::find(arms.begin(), arms.end(), "self_model_iterative") != arms.end();
+  for (TaskName t : tasks)
+    if (t != TaskName::kWalk && t != TaskName::kJump)
+      throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" +
+                        enum_to_string(t) + "'");
+  const bool iterative_arm = std::find(arms.begin(), arms.end(), Arm::kSelfModelIterative) != arms.end();
   if (iterative_arm && dyna.iterative.rounds < 1)
     throw ConfigError("dyna.iterative.rounds: the arm self_model_iterative needs at least 1 round, found " +
                       std::to_string(dyna.iterative.rounds));
@@ -158,11 +166,11 @@ void SweepConfig::validate() const {
       if (std::find(robots.begin(), robots.end(), r) == robots.end())
         throw ConfigError("axes." + name + ": '" + r + "' is not one of the sweep's robots");
   }
-  if (repro.arm != "self_model" && repro.arm != "self_model_iterative")
-    throw ConfigError("repro.arm: expected self_model or self_model_iterative, found '" + repro.arm + "'");
+  if (!is_self_model_arm(repro.arm))
+    throw ConfigError("repro.arm: expected self_model or self_model_iterative, found '" + arm_name(repro.arm) + "'");
   // (A sweep without the self_model arm stays valid: its paper check then reports no figures.)
-  if (repro.arm != "self_model" && std::find(arms.begin(), arms.end(), repro.arm) == arms.end())
-    throw ConfigError("repro.arm: '" + repro.arm + "' is not one of the sweep's arms");
+  if (repro.arm != Arm::kSelfModel && std::find(arms.begin(), arms.end(), repro.arm) == arms.end())
+    throw ConfigError("repro.arm: '" + arm_name(repro.arm) + "' is not one of the sweep's arms");
   if (!repro.axis.empty()) {
     if (repro.axis != "morphology" && repro.axis != "same_body")
       throw ConfigError("repro.axis: expected empty, morphology or same_body, found '" + repro.axis + "'");
@@ -213,17 +221,17 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
 // Cells
 
 std::string SweepCell::key() const {
-  return robot + "/" + task + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + arm_name(arm);
+  return robot + "/" + enum_to_string(task) + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + arm_name(arm);
 }
 
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
   std::vector<SweepCell> cells;
   for (const auto& robot : config.robots) {
     const int dof = load_robot(robot)->num_motors();
-    for (const auto& task : config.tasks)
+    for (TaskName task : config.tasks)
       for (int d : config.data_sizes)
         for (int s = 0; s < config.seeds; ++s)
-          for (const auto& arm : config.arms) {
+          for (Arm arm : config.arms) {
             SweepCell c;
             c.index = cells.size();
             c.robot = robot;
@@ -231,7 +239,7 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
             c.task = task;
             c.data_size = d;
             c.seed = s;
-            c.arm = sweep_detail::config_arm(arm);
+            c.arm = arm;
             cells.push_back(c);
           }
   }
@@ -265,7 +273,7 @@ nlohmann::json CellResult::to_json() const {
   r["config_hash"] = config_hash;
   r["robot"] = cell.robot;
   r["dof"] = cell.dof;
-  r["task"] = cell.task;
+  r["task"] = enum_to_string(cell.task);
   r["data_size"] = cell.data_size;
   r["seed"] = cell.seed;
   r["arm"] = arm_name(cell.arm);
@@ -290,7 +298,14 @@ CellResult CellResult::from_json(const nlohmann::json& j) {
   try {
     c.cell.robot = j.value("robot", std::string());
     c.cell.dof = j.value("dof", 0);
-    c.cell.task = j.value("task", std::string());
+    if (j.contains("task")) {
+      const std::string name = j["task"].get<std::string>();
+      try {
+        c.cell.task = enum_from_string<TaskName>(name);
+      } catch (const ConfigError& e) {
+        throw FormatError(std::string("cell result: task: ") + e.what());
+      }
+    }
     c.cell.data_size = j.value("data_size", 0);
     c.cell.seed = j.value("seed", 0);
     if (j.contains("arm")) {
@@ -327,7 +342,7 @@ CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell) {
   CellSeeds s;
   s.data = root.derive("data").derive(cell.robot).derive(static_cast<std::uint64_t>(cell.seed)).next_u64();
   s.train = root.derive("train").derive(cell.key()).next_u64();
-  s.eval = root.derive("eval").derive(cell.robot + "/" + cell.task + "/s" + std::to_string(cell.seed)).next_u64();
+  s.eval = root.derive("eval").derive(cell.robot + "/" + enum_to_string(cell.task) + "/s" + std::to_string(cell.seed)).next_u64();
   return s;
 }
 

@@ -32,18 +32,6 @@ inline std::string bad_arm_message(std::string_view name) {
     m += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i].second;
   return m + ", found '" + std::string(name) + "'";
 }
-/// The arm named `name`; throws ConfigError "arms: expected …, found '<name>'" otherwise.
-inline Arm config_arm(std::string_view name) {
-  const std::optional<Arm> arm = arm_of(name);
-  if (!arm) throw ConfigError("arms: " + bad_arm_message(name));
-  return *arm;
-}
-/// True for the names of the arms that train in a self-model (their benefit over model_free is
-/// reported).
-inline bool is_self_model_arm(const std::string& name) {
-  const std::optional<Arm> arm = arm_of(name);
-  return arm && selfmodel::is_self_model_arm(*arm);
-}
 inline const char* const kMetrics[] = {"improvement_pct", "diff_m", "normalised_gain"};
 
 /// A number as JSON, or null if it is not finite.

@@ -157,8 +157,9 @@ nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const Swe
   std::vector<std::pair<std::string, std::vector<std::string>>> subsets{{"", {}}};
   for (const auto& a : c.axes.named()) subsets.push_back(a);
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& arm : c.arms) {
-    if (!is_self_model_arm(arm)) continue;
+  for (Arm a : c.arms) {
+    if (!is_self_model_arm(a)) continue;
+    const std::string& arm = arm_name(a);
     for (const auto& [axis, members] : subsets) {
       if (arm == "self_model" && axis.empty()) continue;  // the paper's regression, reported above
       const std::string axis_name = axis.empty() ? "all" : axis;
@@ -202,13 +203,13 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
   // (task, |D|) → robot → rows
   std::map<std::pair<std::string, int>, std::vector<RobotRows>> groups;
   const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
-  for (const auto& t : config.tasks)
+  for (TaskName task : config.tasks)
     for (int d : config.data_sizes)
       for (const auto& robot : config.robots) {
         RobotRows rr;
         rr.robot = robot;
-        for (const auto& a : config.arms) rr.per_seed[a] = std::vector<double>(n_seeds, NAN);
-        groups[{t, d}].push_back(rr);
+        for (Arm a : config.arms) rr.per_seed[arm_name(a)] = std::vector<double>(n_seeds, NAN);
+        groups[{enum_to_string(task), d}].push_back(rr);  // keyed by name: the report's order
       }
   std::ostringstream timing;
   timing << "key,wall_s,cpu_s\n";
@@ -221,12 +222,12 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
     const double m = r.mean_return;
     char line[1024];
     std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
-                  c.robot.c_str(), c.dof, c.task.c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
+                  c.robot.c_str(), c.dof, enum_to_string(c.task).c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
                   r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
                   static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
     csv << line;
     if (r.timing) timing << c.key() << "," << r.timing->wall_s << "," << r.timing->cpu_s << "\n";
-    for (auto& rr : groups[{c.task, c.data_size}])
+    for (auto& rr : groups[{enum_to_string(c.task), c.data_size}])
       if (rr.robot == c.robot) {
         rr.dof = c.dof;
         rr.per_seed[arm_name(c.arm)][static_cast<std::size_t>(c.seed)] = m;
@@ -317,8 +318,9 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
       // The benefit of each further self-model arm (the same seed resamples as above).
       nlohmann::json further = nlohmann::json::object();
-      for (const auto& arm : config.arms) {
-        if (!is_self_model_arm(arm) || arm == "self_model") continue;
+      for (Arm a : config.arms) {
+        if (!is_self_model_arm(a) || a == Arm::kSelfModel) continue;
+        const std::string& arm = arm_name(a);
         const BenefitFigures fb = figures_for(rr, config, identity, arm);
         nlohmann::json fj;
         for (const char* metric : kMetrics) {
@@ -459,14 +461,15 @@ nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summ
     out["data_size"] = g["data_size"];
     nlohmann::json m = nlohmann::json::object();
     const std::string axis = config.repro.axis.empty() ? "all" : config.repro.axis;
-    if (config.repro.arm == "self_model" && axis == "all") {
+    const std::string& repro_arm = arm_name(config.repro.arm);
+    if (config.repro.arm == Arm::kSelfModel && axis == "all") {
       m = g["regression"][config.repro.metric];
     } else if (g.contains("regressions")) {
       for (const nlohmann::json& e : g["regressions"])
-        if (e["arm"] == config.repro.arm && e["axis"] == axis) m = e[config.repro.metric];
+        if (e["arm"] == repro_arm && e["axis"] == axis) m = e[config.repro.metric];
     }
-    if (config.repro.arm != "self_model" || axis != "all") {  // the paper's check keeps its keys
-      out["arm"] = config.repro.arm;
+    if (config.repro.arm != Arm::kSelfModel || axis != "all") {  // the paper's check keeps its keys
+      out["arm"] = repro_arm;
       out["axis"] = axis;
     }
     auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };

@@ -29,9 +29,7 @@ TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) 
   if (config.has("task.name") && config.scalar("task.name") == "pybullet" && !config.has("env.state.kind"))
     config.set("env.state.kind=pybullet");
   load_options(config, "", cfg);
-  const bool imagined = cfg.env.kind == "model";
-  if (!imagined && cfg.env.kind != "real")
-    throw ConfigError("env.kind: expected 'real' or 'model', found '" + cfg.env.kind + "'");
+  const bool imagined = cfg.env.kind == EnvKind::kModel;
   cfg.env.bullet.validate();
   if (imagined) {
     if (budget > 0) throw ConfigError("--budget is for --env real (a real-data budget)");
@@ -51,7 +49,7 @@ TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) 
 
 TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& run,
                                    const ProgressCallback& progress) {
-  const bool imagined = cfg.env.kind == "model";
+  const bool imagined = cfg.env.kind == EnvKind::kModel;
   TrainPolicyResult out;
   auto model = load_robot(cfg.robot);
   const StateLayout layout(*model, cfg.env.bullet.state);
@@ -61,7 +59,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   summary["robot"] = model->name();
   summary["task"] = task_obj->name();
   summary["policy"] = "policy.smpol";
-  summary["env"] = cfg.env.kind;
+  summary["env"] = enum_to_string(cfg.env.kind);
   // ppo.csv and dyna.csv grow by one whole row per update / evaluation (CsvAppendLog replaces
   // the file atomically at each row), so no reader ever sees a torn row, even mid-run.
   CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
@@ -144,7 +142,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   meta["layout_signature"] = layout.signature();
   meta["env_steps"] = res.summary.env_steps;
   meta["seed"] = cfg.seed;
-  meta["trained_in"] = cfg.env.kind;
+  meta["trained_in"] = enum_to_string(cfg.env.kind);
   save_policy(run.file("policy.smpol"), res.policy);
 
   SvgSeries curve{"training episodes (mean per update)", {}, {}, "", false};

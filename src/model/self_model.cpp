@@ -20,11 +20,6 @@ using Eigen::Index;
 void SelfModelOptions::validate() const {
   selfmodel::validate(*this, "model");
   if (hidden.empty()) throw ConfigError("model.hidden: expected at least one hidden layer");
-  try {
-    parse_activation(activation);
-  } catch (const ConfigError& e) {
-    throw ConfigError(std::string("model.activation: ") + e.what());
-  }
   if (elites > ensemble)
     throw ConfigError("model.elites: " + std::to_string(elites) +
                       " elites cannot be chosen from an ensemble of model.ensemble = " +

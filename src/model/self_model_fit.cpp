@@ -158,7 +158,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   sizes.push_back(s);
   const bool gaussian = options.member == MemberType::kGaussian;
   if (gaussian) sizes.back() = 2 * s;  // mean and raw log-variance heads
-  const MlpSpec spec(sizes, parse_activation(options.activation), Activation::kIdentity);
+  const MlpSpec spec(sizes, options.activation, Activation::kIdentity);
   const int k_count = options.ensemble;
   const Index batch = std::min<Index>(options.batch_size, n);
   const int max_epochs = static_cast<int>(

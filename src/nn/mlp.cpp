@@ -33,6 +33,16 @@ Activation parse_activation(std::string_view name) {
                     "': expected one of identity, tanh, relu, silu");
 }
 
+const std::vector<std::pair<Activation, std::string>>& enum_names(Activation) {
+  static const std::vector<std::pair<Activation, std::string>> names = [] {
+    std::vector<std::pair<Activation, std::string>> n;
+    for (Activation a : {Activation::kIdentity, Activation::kTanh, Activation::kRelu, Activation::kSilu})
+      n.emplace_back(a, activation_name(a));
+    return n;
+  }();
+  return names;
+}
+
 namespace {
 bool valid_activation(Activation a) { return static_cast<std::uint8_t>(a) <= 3; }
 }  // namespace

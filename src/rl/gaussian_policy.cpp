@@ -19,7 +19,6 @@ constexpr double kHalfLog2Pi = 0.91893853320467274178;  // ½ log 2π
 void PolicyNetOptions::validate() const {
   selfmodel::validate(*this);
   if (hidden.empty()) throw ConfigError("policy.hidden: expected at least one hidden layer, found none");
-  (void)parse_activation(activation);
 }
 
 GaussianPolicy::GaussianPolicy(int obs_dim, int action_dim, const PolicyNetOptions& options,
@@ -28,7 +27,7 @@ GaussianPolicy::GaussianPolicy(int obs_dim, int action_dim, const PolicyNetOptio
   if (obs_dim < 1 || action_dim < 1)
     throw ConfigError("GaussianPolicy: expected obs_dim and action_dim >= 1, found " +
                       std::to_string(obs_dim) + " and " + std::to_string(action_dim));
-  const Activation act = parse_activation(options.activation);
+  const Activation act = options.activation;
   std::vector<int> a_sizes{obs_dim}, c_sizes{obs_dim};
   for (int h : options.hidden) {
     a_sizes.push_back(h);

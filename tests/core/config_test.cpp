@@ -438,3 +438,67 @@ TEST(Config, KeyDeclaredTwiceIsReported) {
   EXPECT_CONTAINS(error_of([&] { load_options(Config(), "s", t); }),
                   "option struct declares key 's.a' twice");
 }
+
+namespace {
+// A field that was a string and a list of strings once, now enums written as the strings were.
+struct Arms {
+  demo::Method method = demo::Method::kDyna;
+  std::vector<demo::Method> methods{demo::Method::kDyna, demo::Method::kModelFree};
+  std::vector<demo::Method> bare{demo::Method::kModelFree};
+  template <class V>
+  void visit(V& v) {
+    v("method", method, "how", EnumStyle::kQuoted);
+    v("methods", methods, "which arms", EnumStyle::kQuoted);
+    v("bare", bare, "bare arms");
+  }
+};
+// The same keys as strings: the old form, whose YAML the enums must reproduce byte for byte.
+struct ArmsAsStrings {
+  std::string method = "dyna";
+  std::vector<std::string> methods{"dyna", "model_free"};
+  template <class V>
+  void visit(V& v) {
+    v("method", method, "how");
+    v("methods", methods, "which arms");
+  }
+};
+}  // namespace
+
+TEST(Config, QuotedEnumsWriteTheirStringFormByteForByte) {
+  Arms a;
+  ArmsAsStrings s;
+  const std::string yaml = to_yaml(a);
+  const std::string strings = to_yaml(s);
+  EXPECT_EQ(yaml.substr(0, strings.size()), strings);
+  EXPECT_EQ(yaml.substr(strings.size()), "# bare arms (each one of: model_free, dyna)\nbare: [model_free]\n");
+  EXPECT_EQ(to_json(a)["methods"], nlohmann::json::array({"dyna", "model_free"}));
+  Arms back;
+  back.methods.clear();
+  back.bare.clear();
+  load_options(Config::from_string(yaml), "", back);
+  EXPECT_EQ(back.method, a.method);
+  EXPECT_EQ(back.methods, a.methods);
+  EXPECT_EQ(back.bare, a.bare);
+  // Unquoted names load too, and an empty list is a list.
+  load_options(Config::from_string("methods: [model_free]\nbare: []\n"), "", back);
+  EXPECT_EQ(back.methods, std::vector<demo::Method>{demo::Method::kModelFree});
+  EXPECT_TRUE(back.bare.empty());
+}
+
+TEST(Config, BadEnumListNamesKeyValidNamesAndWhatWasFound) {
+  Arms a;
+  EXPECT_CONTAINS(error_of([&] { load_options(Config::from_string("methods: [dyna, oracle]\n", "x.yaml"), "", a); }),
+                  "methods[1]: expected one of {model_free, dyna}, found \"oracle\" at x.yaml:1");
+  EXPECT_CONTAINS(error_of([&] { load_options(Config::from_string("methods: [dyna, dyan]\n"), "", a); }),
+                  "did you mean 'dyna'?");
+  EXPECT_CONTAINS(error_of([&] { load_options(Config::from_string("methods: dyna\n", "x.yaml"), "", a); }),
+                  "methods: expected a list of names, each one of {model_free, dyna}, found \"dyna\" at x.yaml:1");
+  EXPECT_CONTAINS(error_of([&] { load_options(Config::from_string("method: [dyna]\n", "x.yaml"), "", a); }),
+                  "method: expected one of {model_free, dyna}, found");
+  EXPECT_EQ(a.methods, (std::vector<demo::Method>{demo::Method::kDyna, demo::Method::kModelFree}));  // unchanged
+  // A value outside the table (a bad cast) is refused by validate and written as null.
+  a.methods.push_back(static_cast<demo::Method>(5));
+  EXPECT_CONTAINS(error_of([&] { selfmodel::validate(a, "arms"); }),
+                  "arms.methods[2] holds an enum value missing from its name table (valid: model_free, dyna)");
+  EXPECT_TRUE(to_json(a)["methods"][2].is_null());
+}

@@ -28,7 +28,7 @@ Rollout run(const std::string& robot_name, std::uint64_t seed, int num_envs, int
   if (task == "pybullet") o.state.kind = StateKind::kPybullet;
   const StateLayout layout(*robot, o.state);
   TaskOptions t;
-  t.name = task;
+  t.name = enum_from_string<TaskName>(task);
   BulletVecEnv env(robot, o, make_task(*robot, layout, o.physics.control_dt, t));
   Eigen::MatrixXd obs(env.obs_dim(), num_envs), act(env.action_dim(), num_envs);
   env.reset(seed, obs);
@@ -165,7 +165,7 @@ TEST(BulletVecEnv, PybulletTaskRunsAndRandomHopperFallsQuickly) {
   o.state.kind = StateKind::kPybullet;
   const StateLayout layout(*robot, o.state);
   TaskOptions t;
-  t.name = "pybullet";
+  t.name = TaskName::kPybullet;
   BulletVecEnv env(robot, o, make_task(*robot, layout, o.physics.control_dt, t));
   Eigen::MatrixXd obs(env.obs_dim(), 1), act(env.action_dim(), 1);
   env.reset(0, obs);
@@ -209,11 +209,21 @@ TEST(Tasks, UnknownTaskAndMissingChannelsAreConfigErrors) {
   auto robot = load_robot("hopper");
   const StateLayout layout(*robot, {});
   TaskOptions t;
-  t.name = "fly";
+  // An unknown name stops at loading: the key, the valid names and what was found.
+  try {
+    load_options(Config::from_string("task:\n  name: fly\n", "run.yaml"), "task", t);
+    ADD_FAILURE() << "no ConfigError for task.name fly";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("task.name: expected one of {walk, jump, pybullet}, found \"fly\" at run.yaml:2"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(t.name, TaskName::kWalk);  // unchanged
+  t.name = static_cast<TaskName>(7);  // outside the enum (a bad cast)
   EXPECT_THROW(make_task(*robot, layout, 0.0165, t), ConfigError);
-  t.name = "pybullet";  // needs the pybullet layout
+  t.name = TaskName::kPybullet;  // needs the pybullet layout
   EXPECT_THROW(make_task(*robot, layout, 0.0165, t), ConfigError);
-  t.name = "jump";
+  t.name = TaskName::kJump;
   t.jump.target_height = -1.0;
   EXPECT_THROW(make_task(*robot, layout, 0.0165, t), ConfigError);
 }

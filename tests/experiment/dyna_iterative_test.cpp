@@ -23,7 +23,7 @@ namespace {
 
 std::shared_ptr<const Task> walk(int steps) {
   TaskOptions t;
-  t.name = "walk";
+  t.name = TaskName::kWalk;
   t.walk.episode_steps = steps;
   const auto& f = hopper();
   return make_task(*f.robot, StateLayout(*f.robot, StateOptions{}), f.model->control_dt(), t);

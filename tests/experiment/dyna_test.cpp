@@ -27,7 +27,7 @@ using test_support::hopper;
 
 std::shared_ptr<const Task> task(const std::string& name, int steps) {
   TaskOptions t;
-  t.name = name;
+  t.name = enum_from_string<TaskName>(name);
   t.walk.episode_steps = steps;
   t.jump.episode_steps = steps;
   t.pybullet.episode_steps = steps;

@@ -154,7 +154,7 @@ TEST(SweepIterativeItest, SpendsExactlyDAndIsDeterministic) {
   c.robots = {"hopper"};
   c.seeds = 1;
   c.data_sizes = {400};  // 200 random transitions (2 episodes: a hold-out one), 2 rounds of 100
-  c.arms = {"self_model_iterative", "model_free"};
+  c.arms = {Arm::kSelfModelIterative, Arm::kModelFree};
   c.dyna.iterative.rounds = 2;
   c.validate();
   const fs::path a = temp_dir("iter_a"), b = temp_dir("iter_b");

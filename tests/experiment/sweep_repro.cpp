@@ -39,7 +39,7 @@ void run_and_check(const std::string& config_name, const std::string& out_name) 
   const nlohmann::json summary = merge_sweep(c, out);
   const nlohmann::json& r = summary["repro"];
   std::cout << read_file(out / "report.md") << "\n";
-  std::cout << "repro (" << c.repro.arm << ", " << r["metric"].get<std::string>() << ", axis "
+  std::cout << "repro (" << arm_name(c.repro.arm) << ", " << r["metric"].get<std::string>() << ", axis "
             << (c.repro.axis.empty() ? "all" : c.repro.axis) << "): slope " << r["slope"].dump() << " (95% CI "
             << r["slope_ci95"].dump() << "), R^2 " << r["r2"].dump() << " (95% CI " << r["r2_ci95"].dump()
             << "), p " << r["p_value"].dump() << "; claim " << (r["claim_met"].get<bool>() ? "met" : "NOT met")

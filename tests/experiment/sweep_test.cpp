@@ -42,7 +42,7 @@ TEST(SweepConfigTest, DefaultsFollowTheProtocol) {
   EXPECT_EQ(c.data_sizes, std::vector<int>{1000});
   EXPECT_EQ(c.eval_episodes, 10);
   EXPECT_EQ(c.episode_steps, 100);
-  EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "model_free", "random"}));
+  EXPECT_EQ(c.arms, (std::vector<Arm>{Arm::kSelfModel, Arm::kModelFree, Arm::kRandom}));
 }
 
 TEST(SweepConfigTest, ShippedConfigsLoad) {
@@ -69,12 +69,12 @@ TEST(SweepConfigTest, ProtocolV2ConfigsUseTheTransferChoice) {
     SCOPED_TRACE(name);
     const SweepConfig c = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs" / name);
     EXPECT_EQ(c.robots.size(), 8u);
-    EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "self_model_iterative", "model_free", "random"}));
+    EXPECT_EQ(c.arms, (std::vector<Arm>{Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom}));
     EXPECT_EQ(c.dyna.iterative.rounds, rounds);
     EXPECT_EQ(c.axes.morphology.size(), 6u);
     EXPECT_EQ(c.axes.same_body, (std::vector<std::string>{"quadruped4", "quadruped8", "quadruped12"}));
     EXPECT_EQ(c.repro.metric, "normalised_gain");
-    EXPECT_EQ(c.repro.arm, "self_model_iterative");
+    EXPECT_EQ(c.repro.arm, Arm::kSelfModelIterative);
     EXPECT_TRUE(c.repro.slope_ci_above);
   }
 }
@@ -106,8 +106,12 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("robots: [hopper, hopper]\n", "twice");
   // The key, the expected names and what was found.
   bad("arms: [self_model, oracle]\n",
-      "arms: expected self_model, self_model_iterative, model_free or random, found 'oracle'");
-  bad("tasks: [pybullet]\n", "pybullet");
+      "arms[1]: expected one of {self_model, self_model_iterative, model_free, random}, found \"oracle\" at <test>:1");
+  bad("arms: self_model\n", "arms: expected a list of names, each one of {self_model, self_model_iterative");
+  bad("tasks: [pybullet]\n", "tasks: expected walk or jump (tasks a self-model can score), found 'pybullet'");
+  bad("tasks: [walk, fly]\n", "tasks[1]: expected one of {walk, jump, pybullet}, found \"fly\" at <test>:1");
+  bad("tasks: [walk, walk]\n", "tasks: 'walk' is listed twice");
+  bad("arms: [random, random]\n", "arms: 'random' is listed twice");
   bad("data_sizes: [1002]\n", "multiple of model_free.num_envs");
   bad("data_sizes: [100]\n", "hold-out");
   bad("seeds: 0\n", "seeds");
@@ -118,7 +122,8 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("robots: [hopper, ant]\naxes:\n  same_body: [hopper]\n", "at least 2 robots");
   bad("robots: [hopper, ant]\naxes:\n  same_body: [hopper, quadruped8]\n", "'quadruped8' is not one of");
   bad("robots: [hopper, ant]\naxes:\n  morphology: [hopper, ant, hopper]\n", "twice");
-  bad("repro:\n  arm: model_free\n", "repro.arm");
+  bad("repro:\n  arm: model_free\n", "repro.arm: expected self_model or self_model_iterative, found 'model_free'");
+  bad("repro:\n  arm: oracle\n", "repro.arm: expected one of {self_model, self_model_iterative, model_free, random}, found \"oracle\" at <test>:2");
   bad("repro:\n  arm: self_model_iterative\n", "not one of the sweep's arms");
   bad("repro:\n  axis: same_body\n", "does not set");
   bad("repro:\n  axis: dof\n", "repro.axis");
@@ -208,7 +213,7 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
   // Plain Dyna ignores dyna.iterative, so its cells keep their hash; the iterative arm's change.
   SweepConfig it = c;
-  it.arms = {"self_model", "self_model_iterative", "model_free", "random"};
+  it.arms = {Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom};
   it.dyna.iterative.rounds = 2;
   SweepConfig it3 = it;
   it3.dyna.iterative.rounds = 3;
@@ -354,10 +359,10 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
 
 TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
   SweepConfig c = three_robots();
-  c.arms = {"self_model", "self_model_iterative", "model_free", "random"};
+  c.arms = {Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom};
   c.dyna.iterative.rounds = 2;
   c.axes.same_body = {"walker2d", "ant"};
-  c.repro.arm = "self_model_iterative";
+  c.repro.arm = Arm::kSelfModelIterative;
   c.repro.axis = "same_body";
   c.repro.metric = "diff_m";
   c.repro.min_r2 = 0.0;

@@ -20,7 +20,7 @@ namespace {
 
 std::shared_ptr<const Task> walk_task(int steps) {
   TaskOptions t;
-  t.name = "walk";
+  t.name = TaskName::kWalk;
   t.walk.episode_steps = steps;
   return make_task(*hopper().robot, StateLayout(*hopper().robot, StateOptions{}),
                    hopper().model->control_dt(), t);

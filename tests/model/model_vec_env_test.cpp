@@ -24,14 +24,14 @@ StateLayout hopper_layout(const StateOptions& so = {}) { return StateLayout(*hop
 
 std::shared_ptr<const Task> walk_task(int steps, const StateOptions& so = {}) {
   TaskOptions t;
-  t.name = "walk";
+  t.name = TaskName::kWalk;
   t.walk.episode_steps = steps;
   return make_task(*hopper().robot, hopper_layout(so), hopper().model->control_dt(), t);
 }
 
 std::shared_ptr<const Task> jump_task(int steps) {
   TaskOptions t;
-  t.name = "jump";
+  t.name = TaskName::kJump;
   t.jump.episode_steps = steps;
   return make_task(*hopper().robot, hopper_layout(), hopper().model->control_dt(), t);
 }

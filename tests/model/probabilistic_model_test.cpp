@@ -289,7 +289,7 @@ TEST(GaussianSelfModel, OptionsAreCheckedAndReadFromYaml) {
 TEST(GaussianSelfModel, ModelEnvRefusesMaxSigmaWithoutProbabilisticMembers) {
   const auto& f = test_support::hopper();
   TaskOptions t;
-  t.name = "walk";
+  t.name = TaskName::kWalk;
   t.walk.episode_steps = 10;
   const auto task =
       make_task(*f.robot, StateLayout(*f.robot, StateOptions{}), f.model->control_dt(), t);

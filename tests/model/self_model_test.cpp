@@ -48,7 +48,7 @@ TEST(SelfModel, RecoversAKnownLinearSystem) {
   // With identity activations the network is linear, so the fit must find A and B themselves.
   SelfModelOptions o;
   o.hidden = {16};
-  o.activation = "identity";
+  o.activation = Activation::kIdentity;
   o.ensemble = 1;
   o.batch_size = 64;
   o.max_epochs = 300;
@@ -224,7 +224,7 @@ TEST(SelfModel, LayoutMismatchIsAnError) {
 TEST(SelfModel, BadOptionsAreRejected) {
   const Dataset d = test::make_linear_dataset(system4(), 5, 10, 3);
   SelfModelOptions o = small_options();
-  o.activation = "sigmoid";
+  o.activation = static_cast<Activation>(9);  // outside the enum (a bad cast)
   EXPECT_THROW(fit_self_model(d, o, 1), ConfigError);
   o = small_options();
   o.ensemble = 0;

@@ -42,7 +42,8 @@
 ///
 /// Supported field types: double, float, int, std::int64_t, std::uint64_t, bool, std::string,
 /// std::vector<int>, std::vector<double>, std::vector<std::string>, std::optional<double>,
-/// enums (through an ADL-found `enum_names(E)`), and nested sections (any struct with visit()).
+/// enums and std::vector of an enum (through an ADL-found `enum_names(E)`), and nested sections
+/// (any struct with visit()).
 /// A Range given for a numeric field applies to every element of a vector field and to an
 /// optional<double> when it is set.
 #include <cstddef>
@@ -134,6 +135,13 @@ E enum_from_string(std::string_view name) {
   throw ConfigError("expected one of {" + valid + "}, found '" + std::string(name) + "'");
 }
 
+/// How an enum field is written by to_yaml (loading accepts both forms).
+enum class EnumStyle {
+  kBare,    ///< `key: name`, with a "one of: ..." comment listing the names
+  kQuoted,  ///< `key: "name"`, no list in the comment: the form of a string field, for fields
+            ///< that were strings once, so that the configs written before and after agree
+};
+
 // ---------------------------------------------------------------------------------------------
 // Reflection
 
@@ -142,16 +150,19 @@ struct FieldRef {
   /// The C++ type of the referenced field.
   enum class Kind {
     kDouble, kFloat, kInt, kInt64, kUint64, kBool, kString,
-    kIntList, kDoubleList, kStringList, kOptionalDouble, kEnum
+    kIntList, kDoubleList, kStringList, kOptionalDouble, kEnum, kEnumList
   };
-  /// An enum field seen through its name table; `index` == names.size() means "value not in
-  /// the table". Visitors that load a value set `index`.
+  /// An enum field (kEnum) or a list of enums (kEnumList) seen through its name table; an index
+  /// equal to names.size() means "value not in the table". Visitors that load a value set
+  /// `index` (kEnum) or `indices` (kEnumList).
   struct EnumSlot {
-    std::vector<std::string> names;
-    std::size_t index = 0;
+    std::vector<std::string> names;    ///< the table's names, in table order
+    std::size_t index = 0;             ///< kEnum: the value's position in `names`
+    std::vector<std::size_t> indices;  ///< kEnumList: each element's position in `names`
+    EnumStyle style = EnumStyle::kBare;  ///< how to_yaml writes the names
   };
   Kind kind;
-  void* ptr;  ///< points to the field (for kEnum: to an EnumSlot)
+  void* ptr;  ///< points to the field (for kEnum and kEnumList: to an EnumSlot)
 };
 
 /// Human-readable name of a field kind ("number", "integer", "list of integers", ...).
@@ -218,18 +229,31 @@ class OptionVisitor {
                   const Range& range = Range::any()) {
     field(key, {FieldRef::Kind::kOptionalDouble, &value}, doc, range);
   }
-  /// An enum field, named through `enum_names(E)` (found by ADL).
+  /// An enum field, named through `enum_names(E)` (found by ADL); `style` says how to_yaml
+  /// writes it.
   template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
-  void operator()(std::string_view key, E& value, std::string_view doc) {
+  void operator()(std::string_view key, E& value, std::string_view doc,
+                  EnumStyle style = EnumStyle::kBare) {
     const EnumNames<E>& table = enum_names(value);
-    FieldRef::EnumSlot slot;
-    slot.index = table.size();
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      slot.names.push_back(table[i].second);
-      if (table[i].first == value && slot.index == table.size()) slot.index = i;
-    }
+    FieldRef::EnumSlot slot = enum_slot(table, style);
+    slot.index = enum_index(table, value);
     field(key, {FieldRef::Kind::kEnum, &slot}, doc, Range::any());
     if (slot.index < table.size()) value = table[slot.index].first;
+  }
+  /// A list of enum values, each named through `enum_names(E)`; `style` as for one enum.
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void operator()(std::string_view key, std::vector<E>& value, std::string_view doc,
+                  EnumStyle style = EnumStyle::kBare) {
+    const EnumNames<E>& table = enum_names(E{});
+    FieldRef::EnumSlot slot = enum_slot(table, style);
+    for (const E& e : value) slot.indices.push_back(enum_index(table, e));
+    field(key, {FieldRef::Kind::kEnumList, &slot}, doc, Range::any());
+    std::vector<E> loaded;
+    for (std::size_t i : slot.indices) {
+      if (i >= table.size()) return;  // a value missing from the table: the validator reports it
+      loaded.push_back(table[i].first);
+    }
+    value = std::move(loaded);
   }
   /// A nested option struct under `key`.
   template <class T>
@@ -240,6 +264,21 @@ class OptionVisitor {
   }
 
  protected:
+  /// The slot of an enum table (its names, `style`; no value yet).
+  template <class E>
+  static FieldRef::EnumSlot enum_slot(const EnumNames<E>& table, EnumStyle style) {
+    FieldRef::EnumSlot slot;
+    for (const auto& entry : table) slot.names.push_back(entry.second);
+    slot.style = style;
+    return slot;
+  }
+  /// The first position of `value` in `table`, table.size() if it is missing.
+  template <class E>
+  static std::size_t enum_index(const EnumNames<E>& table, E value) {
+    for (std::size_t i = 0; i < table.size(); ++i)
+      if (table[i].first == value) return i;
+    return table.size();
+  }
   /// Called once per leaf field, in declaration order.
   virtual void field(std::string_view key, FieldRef ref, std::string_view doc,
                      const Range& range) = 0;

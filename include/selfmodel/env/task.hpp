@@ -168,24 +168,37 @@ class PybulletTask : public Task {
   int num_motors_ = 0;
 };
 
+/// The tasks make_task builds.
+enum class TaskName {
+  kWalk,      ///< walk: forward locomotion (WalkTask)
+  kJump,      ///< jump: vertical locomotion (JumpTask)
+  kPybullet,  ///< pybullet: PyBullet's walker reward (PybulletTask; real env only)
+};
+/// YAML names of the tasks, in this order: walk, jump, pybullet (Task::name() of each).
+inline const EnumNames<TaskName>& enum_names(TaskName) {
+  static const EnumNames<TaskName> names{
+      {TaskName::kWalk, "walk"}, {TaskName::kJump, "jump"}, {TaskName::kPybullet, "pybullet"}};
+  return names;
+}
+
 /// Task options for make_task: one struct per task, only the named one is used.
 struct TaskOptions {
-  std::string name = "walk";  ///< "walk", "jump" or "pybullet"
+  TaskName name = TaskName::kWalk;  ///< which task (walk, jump or pybullet)
   WalkTaskOptions walk;
   JumpTaskOptions jump;
   PybulletTaskOptions pybullet;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
-    v("name", name, "task: walk, jump or pybullet");
+    v("name", name, "task: walk, jump or pybullet", EnumStyle::kQuoted);
     v.section("walk", walk, "forward locomotion: reward = forward velocity x dt");
     v.section("jump", jump, "vertical locomotion: reward = max(v_z, 0) x dt");
     v.section("pybullet", pybullet, "PyBullet's own locomotion reward");
   }
 };
 
-/// Builds the named task for a robot and layout. Throws ConfigError for an unknown name or a
-/// layout the task cannot use.
+/// Builds the named task for a robot and layout. Throws ConfigError for a name outside the enum
+/// or a layout the task cannot use.
 std::shared_ptr<const Task> make_task(const RobotModel& robot, const StateLayout& layout,
                                       double dt, const TaskOptions& options);
 

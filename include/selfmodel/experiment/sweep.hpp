@@ -58,7 +58,7 @@ struct ReproOptions {
   std::string metric = "improvement_pct";  ///< improvement_pct, diff_m or normalised_gain
   /// The self-model arm whose benefit over model_free is checked (self_model or
   /// self_model_iterative; it must be in `arms`).
-  std::string arm = "self_model";
+  Arm arm = Arm::kSelfModel;
   /// The robots of the regression: "" = every robot of the sweep, else an axis of `axes`
   /// ("morphology" or "same_body").
   std::string axis;
@@ -71,7 +71,8 @@ struct ReproOptions {
     v("min_r2", min_r2, "R^2 threshold of the claim", Range::closed(0.0, 1.0));
     v("min_slope", min_slope, "the slope must be strictly above this");
     v("metric", metric, "benefit metric checked: improvement_pct, diff_m or normalised_gain");
-    v("arm", arm, "self-model arm whose benefit is checked: self_model or self_model_iterative");
+    v("arm", arm, "self-model arm whose benefit is checked: self_model or self_model_iterative",
+      EnumStyle::kQuoted);
     v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body");
     v("slope_ci_above", slope_ci_above, "the slope's bootstrap 95% CI must also lie above min_slope");
   }
@@ -112,10 +113,10 @@ struct SweepConfig {
                                      "humanoid"};
   int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
   std::vector<int> data_sizes = {1000};  ///< |D| values (random-motion transitions)
-  std::vector<std::string> tasks = {"walk"};  ///< task names (make_task)
+  std::vector<TaskName> tasks = {TaskName::kWalk};  ///< tasks (walk, jump: a self-model can score them)
   /// self_model (the paper's Dyna), self_model_iterative (dyna.iterative with its rounds under
   /// the same |D|), model_free, random.
-  std::vector<std::string> arms = {"self_model", "model_free", "random"};
+  std::vector<Arm> arms = {Arm::kSelfModel, Arm::kModelFree, Arm::kRandom};
   int episode_steps = 100;  ///< steps per episode: collection, training and evaluation
   int eval_episodes = 10;   ///< deterministic real episodes per policy
   BulletEnvOptions env;     ///< real env (state, physics, reset); num_envs/threads set per use
@@ -142,8 +143,8 @@ struct SweepConfig {
     v("robots", robots, "robot names (DoF = motor count)");
     v("seeds", seeds, "seeds 0..n-1 per robot", Range::at_least(1));
     v("data_sizes", data_sizes, "|D| values: random-motion transitions", Range::at_least(1));
-    v("tasks", tasks, "task names: walk, jump");
-    v("arms", arms, "arms: self_model, self_model_iterative, model_free, random");
+    v("tasks", tasks, "task names: walk, jump", EnumStyle::kQuoted);
+    v("arms", arms, "arms: self_model, self_model_iterative, model_free, random", EnumStyle::kQuoted);
     v("episode_steps", episode_steps, "steps per episode (collection, training, evaluation)",
       Range::at_least(1));
     v("eval_episodes", eval_episodes, "deterministic real evaluation episodes per policy",
@@ -179,7 +180,7 @@ struct SweepCell {
   std::size_t index = 0;  ///< position in enumerate_cells order
   std::string robot;
   int dof = 0;            ///< the robot's motor count
-  std::string task;
+  TaskName task = TaskName::kWalk;  ///< the task (its name in keys and files: enum_to_string)
   int data_size = 0;      ///< |D|
   int seed = 0;           ///< seed index 0..n−1
   Arm arm = Arm::kSelfModel;  ///< which arm (its name in files: arm_name)

@@ -17,17 +17,28 @@
 
 namespace selfmodel {
 
+/// Which env PPO trains in (config key env.kind).
+enum class EnvKind {
+  kReal,   ///< real: the Bullet robot (BulletVecEnv)
+  kModel,  ///< model: the learned self-model (ModelVecEnv, Dyna)
+};
+/// YAML names of the env kinds: real, model.
+inline const EnumNames<EnvKind>& enum_names(EnvKind) {
+  static const EnumNames<EnvKind> names{{EnvKind::kReal, "real"}, {EnvKind::kModel, "model"}};
+  return names;
+}
+
 /// The environment section of a train-policy run (config section `env`): which env PPO trains
 /// in, plus the Bullet env's own options (used by the real env and the real evaluations).
 struct TrainPolicyEnvOptions {
-  std::string kind = "real";  ///< "real" (the Bullet robot) or "model" (the self-model, Dyna)
+  EnvKind kind = EnvKind::kReal;  ///< the Bullet robot or the self-model (Dyna)
   BulletEnvOptions bullet;    ///< the Bullet env (its keys sit directly in `env`)
   std::string data;           ///< kind model: the random-motion dataset (start states, clip box)
   std::string model_file;     ///< kind model: a self-model file; empty = fit one on `data`
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
-    v("kind", kind, "real: the Bullet robot; model: the learned self-model (Dyna)");
+    v("kind", kind, "real: the Bullet robot; model: the learned self-model (Dyna)", EnumStyle::kQuoted);
     bullet.visit(v);
     v("data", data, "kind model: dataset of the self-model (episode starts and clip box)");
     v("model_file", model_file, "kind model: self-model file (empty: fit one on `data` first)");
@@ -61,7 +72,7 @@ struct TrainPolicyConfig {
 /// that many real env steps: env.num_envs defaults to 4 (set in `config` when absent) and the
 /// PPO options start from ppo_options_for_budget, underneath any ppo.* key of `config`; 0 means
 /// no budget. Task `pybullet` without env.state.kind sets env.state.kind=pybullet in `config`.
-/// Throws ConfigError for an unknown env.kind, a budget with env.kind model, env.kind model
+/// Throws ConfigError for an unknown env.kind (naming the valid kinds), a budget with env.kind model, env.kind model
 /// without env.data, or a bad field.
 TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget = 0);
 

@@ -57,7 +57,7 @@ struct SelfModelOptions {
   std::int64_t transitions = 0;
   double holdout_fraction = 0.1;   ///< fraction of the episodes held out (by episode, ≥ 1)
   std::vector<int> hidden = {256, 256};  ///< hidden layer widths
-  std::string activation = "silu";  ///< hidden activation: relu, tanh, silu or identity
+  Activation activation = Activation::kSilu;  ///< hidden activation: relu, tanh, silu or identity
   int ensemble = 5;                 ///< K, members of the ensemble (K = 1 is the paper's model)
   bool bootstrap = true;            ///< each member trains on its own bootstrap resample (K > 1)
   int batch_size = 256;             ///< minibatch size (transitions)
@@ -77,7 +77,7 @@ struct SelfModelOptions {
   /// E: after fitting keep only the E members with the lowest hold-out loss (MSE for
   /// deterministic, NLL for gaussian members), in member-index order. 0 = keep all K.
   int elites = 0;
-  /// Throws ConfigError naming the first bad field (ranges, an unknown activation,
+  /// Throws ConfigError naming the first bad field (ranges, an activation outside the enum,
   /// elites > ensemble).
   void validate() const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
@@ -88,7 +88,7 @@ struct SelfModelOptions {
     v("holdout_fraction", holdout_fraction, "fraction of episodes held out for early stopping",
       Range::open(0.0, 1.0));
     v("hidden", hidden, "hidden layer widths", Range::at_least(1));
-    v("activation", activation, "hidden activation: relu, tanh, silu or identity");
+    v("activation", activation, "hidden activation: relu, tanh, silu or identity", EnumStyle::kQuoted);
     v("ensemble", ensemble, "K, the number of ensemble members", Range::closed(1, 64));
     v("bootstrap", bootstrap, "each member trains on its own bootstrap resample (K > 1)");
     v("batch_size", batch_size, "minibatch size", Range::at_least(1));

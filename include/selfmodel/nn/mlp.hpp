@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace selfmodel {
@@ -31,6 +32,9 @@ enum class Activation : std::uint8_t {
 const char* activation_name(Activation a);
 /// Parses an activation_name(); throws ConfigError listing the allowed names otherwise.
 Activation parse_activation(std::string_view name);
+/// The YAML names of the activations (core/config.hpp's EnumNames<Activation>, found by ADL
+/// when an options struct visits an Activation field): identity, tanh, relu, silu.
+const std::vector<std::pair<Activation, std::string>>& enum_names(Activation);
 
 /// Architecture of an Mlp: layer widths and activations. Cheap to copy and compare.
 struct MlpSpec {

@@ -26,7 +26,7 @@ class Rng;
 /// ppo_continuous_action, which are also the paper's 2×64 tanh).
 struct PolicyNetOptions {
   std::vector<int> hidden = {64, 64};  ///< hidden widths, shared by actor and critic
-  std::string activation = "tanh";     ///< hidden activation (identity, tanh, relu, silu)
+  Activation activation = Activation::kTanh;  ///< hidden activation (identity, tanh, relu, silu)
   double init_log_std = 0.0;           ///< initial log σ of every action dimension
   bool orthogonal_init = true;         ///< orthogonal weights, zero biases (else PyTorch default)
   double hidden_gain = 1.4142135623730951;  ///< orthogonal gain of hidden layers (√2)
@@ -40,7 +40,7 @@ struct PolicyNetOptions {
   template <class V>
   void visit(V& v) {
     v("hidden", hidden, "hidden layer widths of actor and critic", Range::at_least(1));
-    v("activation", activation, "hidden activation: identity, tanh, relu or silu");
+    v("activation", activation, "hidden activation: identity, tanh, relu or silu", EnumStyle::kQuoted);
     v("init_log_std", init_log_std, "initial log standard deviation of the actions");
     v("orthogonal_init", orthogonal_init, "orthogonal initialisation (false: PyTorch default)");
     v("hidden_gain", hidden_gain, "orthogonal gain of hidden layers", Range::positive());
