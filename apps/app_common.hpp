@@ -12,10 +12,8 @@
 ///     return selfmodel::app::run_app(argc, argv, app, [&](selfmodel::app::App& a) {
 ///       TrainOptions opts;
 ///       selfmodel::load_options(a.load_config(), "", opts);
-///       const selfmodel::RunDir run = a.create_run_dir();
-///       run.write_config(selfmodel::to_yaml(opts));
-///       run.write_run_info(opts.seed, a.command_line());
-///       ... library call with a.progress() ...
+///       const auto result = train_to_dir(opts, a.run_output(), a.progress());  // experiment/
+///       std::cout << ... result ...;
 ///       return 0;
 ///     });
 ///   }
@@ -123,10 +121,11 @@ class App {
     return c;
   }
 
-  /// Creates the --out run directory (honouring --force). ConfigError if --out is missing.
-  RunDir create_run_dir() const {
+  /// --out, --force and the command line, for an experiment entry point that creates the run
+  /// directory. ConfigError if --out is missing.
+  RunOutput run_output() const {
     if (flags_.out.empty()) throw ConfigError("expected --out PATH (the run directory)");
-    return RunDir::create(flags_.out, flags_.force);
+    return {flags_.out, flags_.force, command_line_};
   }
 
   /// A progress callback printing to stderr (bar on a TTY, plain lines otherwise); empty with

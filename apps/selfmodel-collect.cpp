@@ -1,9 +1,7 @@
 // selfmodel-collect: records random-motion transitions of a robot into a dataset file (.npz).
-#include <filesystem>
 #include <iostream>
 
 #include "app_common.hpp"
-#include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/collect.hpp"
 
 int main(int argc, char** argv) {
@@ -29,10 +27,7 @@ int main(int argc, char** argv) {
     a.override_if_given(config, "--threads", "collect.threads", std::to_string(threads));
     CollectRunConfig cfg;
     load_options(config, "", cfg);
-    if (std::filesystem::exists(out) && !force)
-      throw IoError("'" + out + "' exists; pass --force to overwrite it");
-    const CollectFileSummary data =
-        collect_to_file(cfg, out, make_run_info(cfg.seed, a.command_line()), a.progress());
+    const CollectFileSummary data = collect_to_file(cfg, {out, force, a.command_line()}, a.progress());
     std::cout << "wrote " << out << ": " << data.transitions << " transitions, " << data.episodes
               << " episodes, state " << data.state_dim << ", action " << data.action_dim << "\n";
     return 0;

@@ -52,11 +52,7 @@ int main(int argc, char** argv) {
     req.model = model_path;
     req.data = data_path;
     const PolicyEvalRun res = evaluate_policy_file(req);
-    if (!a.flags().out.empty()) {
-      const RunDir run = a.create_run_dir();
-      run.write_run_info(req.seed, a.command_line());
-      write_policy_eval(run, res);
-    }
+    if (!a.flags().out.empty()) write_policy_eval(a.run_output(), req.seed, res);
     const nlohmann::json& j = res.summary;
     std::cout << j.dump(2) << "\n";
     return 0;

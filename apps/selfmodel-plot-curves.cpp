@@ -8,6 +8,7 @@
 
 #include "app_common.hpp"
 #include "selfmodel/core/csv_log.hpp"
+#include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 
 int main(int argc, char** argv) {
@@ -28,8 +29,7 @@ int main(int argc, char** argv) {
   bool force = false;
   app.cli().add_flag("--force", force, "overwrite an existing SVG file");
   return app::run_app(argc, argv, app, [&](app::App&) {
-    if (std::filesystem::exists(out) && !force)
-      throw IoError("'" + out + "' exists; pass --force to overwrite it");
+    refuse_overwrite(out, force);
     std::vector<SvgSeries> series;
     for (std::size_t f = 0; f < csvs.size(); ++f) {
       const CsvLog log = read_csv_log(csvs[f]);

@@ -23,10 +23,9 @@ int main(int argc, char** argv) {
   app.cli().add_flag("--force", force, "overwrite an existing output file");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
-    if (std::filesystem::exists(out) && !force)
-      throw IoError("'" + out + "' exists; pass --force to overwrite it");
     const ReplayFileSummary r = replay_actions_file(
-        robot, actions, out, init == "zero" ? ResetMode::kZero : ResetMode::kNoisy, a.flags().seed);
+        robot, actions, {out, force, a.command_line()}, init == "zero" ? ResetMode::kZero : ResetMode::kNoisy,
+        a.flags().seed);
     std::cout << "wrote " << out << ": " << r.rows << " rows\n";
     if (r.rows < r.steps + 1)
       std::cerr << "warning: the state became non-finite after step " << r.rows - 1 << "\n";

@@ -81,24 +81,17 @@ int main(int argc, char** argv) {
     }
     if (data_opt->count() == 0 || out_opt->count() == 0)
       throw ConfigError("expected --data FILE and --out MODEL (see --help)");
-    const std::filesystem::path model_path(out);
-    const std::filesystem::path metrics_path(out + ".metrics.json");
-    if (!force && (std::filesystem::exists(model_path) || std::filesystem::exists(metrics_path)))
-      throw IoError("'" + out + "' (or its .metrics.json) exists; pass --force to overwrite it");
-
     TrainModelFiles files;
     files.data = data_path;
-    files.model = model_path;
-    files.metrics = metrics_path;
     files.eval_data = eval_path;
-    const TrainModelResult res =
-        train_model_file(cfg, files, make_run_info(cfg.seed, a.command_line()), a.progress());
+    files.out = {out, force, a.command_line()};
+    const TrainModelResult res = train_model_file(cfg, files, a.progress());
     const FitSummary& summary = res.fit;
 
     std::cout << "wrote " << out << " (K = " << res.ensemble_size << ", " << res.spec << ", fit "
               << fmtnum(summary.seconds) << " s wall, " << fmtnum(summary.cpu_seconds) << " s CPU, epochs";
     for (int e : summary.epochs) std::cout << " " << e;
-    std::cout << ") and " << metrics_path.string() << "\n";
+    std::cout << ") and " << files.metrics().string() << "\n";
     print_table(std::cout, "hold-out", res.holdout);
     if (res.eval) print_table(std::cout, "eval-data", *res.eval);
     return 0;

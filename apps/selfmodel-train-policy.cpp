@@ -55,14 +55,12 @@ int main(int argc, char** argv) {
       throw ConfigError("--budget: expected an integer >= 1 (real env steps), found " + std::to_string(budget));
     const TrainPolicyConfig cfg = load_train_policy_config(config, a.given("--budget") ? budget : 0);
 
-    const RunDir run = a.create_run_dir();
-    run.write_config(to_yaml(cfg));
-    run.write_run_info(cfg.seed, a.command_line());
-    const TrainPolicyResult res = train_policy_run(cfg, run, a.progress());
+    const RunOutput out = a.run_output();
+    const TrainPolicyResult res = train_policy_to_dir(cfg, out, a.progress());
     if (res.imagined_eval && res.real_eval)
       std::cout << "imagined return " << res.imagined_eval->ci.estimate << ", real return "
                 << res.real_eval->ci.estimate << " (" << cfg.dyna.eval_episodes << " episodes each)\n";
-    std::cout << "wrote " << run.path().string() << ": " << res.ppo.message
+    std::cout << "wrote " << out.path.string() << ": " << res.ppo.message
               << "; mean return of the last episodes " << res.ppo.final_return << "\n";
     return res.ppo.stop_reason == PpoStopReason::kNonFiniteLoss ? 1 : 0;
   });

@@ -54,6 +54,16 @@ nlohmann::json make_run_info(std::uint64_t seed, const std::vector<std::string>&
   return j;
 }
 
+void refuse_overwrite(const fs::path& path, bool force) {
+  if (!force && fs::exists(path)) throw IoError("'" + path.string() + "' exists; pass --force to overwrite it");
+}
+
+RunDir RunDir::create_with_run_info(const RunOutput& out, std::uint64_t seed) {
+  RunDir run = create(out.path, out.force);
+  run.write_run_info(seed, out.command_line);
+  return run;
+}
+
 RunDir RunDir::create(const fs::path& path, bool force) {
   if (path.empty()) throw IoError("run directory: expected a path, got an empty one");
   std::error_code ec;

@@ -1,6 +1,7 @@
 #include "selfmodel/env/bullet_vec_env.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -100,8 +101,9 @@ struct BulletVecEnv::Impl {
 
 BulletVecEnv::BulletVecEnv(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& options,
                            std::shared_ptr<const Task> task) {
-  if (!robot) throw ConfigError("BulletVecEnv: robot is null");
-  if (!task) throw ConfigError("BulletVecEnv: task is null");
+  // Null pointers are the caller's mistake, not bad user input.
+  if (!robot) throw std::invalid_argument("BulletVecEnv: robot is null");
+  if (!task) throw std::invalid_argument("BulletVecEnv: task is null");
   options.validate();
   impl_ = std::make_unique<Impl>(std::move(robot), options, std::move(task));
   Impl& d = *impl_;

@@ -124,15 +124,16 @@ Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const Col
   return data;
 }
 
-CollectFileSummary collect_to_file(const CollectRunConfig& cfg, const std::filesystem::path& out,
-                                   const nlohmann::json& run_info, const ProgressCallback& progress) {
+CollectFileSummary collect_to_file(const CollectRunConfig& cfg, const RunOutput& out,
+                                   const ProgressCallback& progress) {
+  refuse_overwrite(out.path, out.force);
   auto model = load_robot(cfg.robot);
   log_info("collecting " + std::to_string(cfg.collect.steps) + " random-motion steps of '" +
            model->name() + "' (seed " + std::to_string(cfg.seed) + ")");
   const Dataset data = collect_random_motion(model, cfg.collect, cfg.seed, progress);
-  nlohmann::json provenance = run_info;
+  nlohmann::json provenance = make_run_info(cfg.seed, out.command_line);
   provenance["config"] = to_yaml(cfg);
-  save_dataset(out, data, provenance);
+  save_dataset(out.path, data, provenance);
   CollectFileSummary summary;
   summary.transitions = data.num_transitions();
   summary.episodes = data.num_episodes();

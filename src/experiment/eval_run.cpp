@@ -95,4 +95,8 @@ void write_policy_eval(const RunDir& run, const PolicyEvalRun& r) {
   run.write_summary(r.summary);
 }
 
+void write_policy_eval(const RunOutput& out, std::uint64_t seed, const PolicyEvalRun& run_result) {
+  write_policy_eval(RunDir::create_with_run_info(out, seed), run_result);
+}
+
 }  // namespace selfmodel

@@ -6,6 +6,7 @@
 #include "selfmodel/core/csv.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/core/run_dir.hpp"
 
 namespace selfmodel {
 
@@ -96,12 +97,12 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
 }
 
 ReplayFileSummary replay_actions_file(const std::string& robot, const std::filesystem::path& actions,
-                                      const std::filesystem::path& out, ResetMode mode,
-                                      std::uint64_t seed) {
+                                      const RunOutput& out, ResetMode mode, std::uint64_t seed) {
+  refuse_overwrite(out.path, out.force);
   auto model = load_robot(robot);
   const Eigen::MatrixXd acts = read_action_csv(actions, *model);
   const Trajectory traj = replay_actions(model, acts, mode, seed);
-  write_trajectory_csv(out, traj);
+  write_trajectory_csv(out.path, traj);
   ReplayFileSummary summary;
   summary.steps = acts.rows();
   summary.rows = traj.rows.rows();

@@ -1,6 +1,7 @@
 // One self-model fit with its hold-out metrics (selfmodel-train-model).
 #include "selfmodel/experiment/train_model.hpp"
 
+#include "selfmodel/core/error.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/log.hpp"
 #include "selfmodel/model/dataset.hpp"
@@ -8,7 +9,10 @@
 namespace selfmodel {
 
 TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelFiles& files,
-                                  const nlohmann::json& run_info, const ProgressCallback& progress) {
+                                  const ProgressCallback& progress) {
+  const std::filesystem::path model_path = files.out.path, metrics_path = files.metrics();
+  if (!files.out.force && (std::filesystem::exists(model_path) || std::filesystem::exists(metrics_path)))
+    throw IoError("'" + model_path.string() + "' (or its .metrics.json) exists; pass --force to overwrite it");
   const std::string data_path = files.data.string();
   const Dataset data = load_dataset(files.data);
   const DatasetSplit split = split_for_fit(data, cfg.model, cfg.seed);
@@ -36,15 +40,15 @@ TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelF
     metrics["eval_data"] = files.eval_data.string();
   }
 
-  nlohmann::json provenance = run_info;
+  nlohmann::json provenance = make_run_info(cfg.seed, files.out.command_line);
   provenance["config"] = to_yaml(cfg);
   provenance["data"] = {{"path", data_path}, {"robot", data.robot}, {"seed", data.seed},
                         {"transitions", data.num_transitions()}};
   model.info()["provenance"] = provenance;
   model.info()["fit"] = summary.to_json();
-  save_self_model(files.model, model);
+  save_self_model(model_path, model);
   metrics["provenance"] = provenance;
-  write_json(files.metrics, metrics);
+  write_json(metrics_path, metrics);
   out.ensemble_size = model.ensemble_size();
   out.spec = model.spec().to_string();
   return out;

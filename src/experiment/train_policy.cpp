@@ -165,4 +165,12 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   return out;
 }
 
+TrainPolicyResult train_policy_to_dir(const TrainPolicyConfig& cfg, const RunOutput& out,
+                                      const ProgressCallback& progress) {
+  const RunDir run = RunDir::create(out.path, out.force);
+  run.write_config(to_yaml(cfg));
+  run.write_run_info(cfg.seed, out.command_line);
+  return train_policy_run(cfg, run, progress);
+}
+
 }  // namespace selfmodel

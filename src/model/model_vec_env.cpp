@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "selfmodel/core/error.hpp"
@@ -197,8 +198,9 @@ ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions, const
 ModelVecEnv::ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr<const Task> task,
                          ModelEnvData data, const ModelEnvOptions& options)
     : model_(std::move(model)), task_(std::move(task)), data_(std::move(data)), options_(options) {
-  if (!model_) throw ConfigError("ModelVecEnv: model is null");
-  if (!task_) throw ConfigError("ModelVecEnv: task is null");
+  // Null pointers are the caller's mistake, not bad user input.
+  if (!model_) throw std::invalid_argument("ModelVecEnv: model is null");
+  if (!task_) throw std::invalid_argument("ModelVecEnv: task is null");
   options_.validate();
   model_->check_layout(task_->layout().signature(), "the task");
   if (task_->requires_real_info())

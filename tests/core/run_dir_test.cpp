@@ -105,3 +105,31 @@ TEST(RunDir, ReadJsonErrors) {
   write_json(d / "nan.json", {{"x", std::nan("")}});
   EXPECT_TRUE(read_json(d / "nan.json")["x"].is_null());
 }
+
+TEST(RunDir, RefuseOverwriteNamesThePathAndTheFlag) {
+  const fs::path d = fresh_dir("refuse");
+  fs::create_directories(d);
+  const fs::path f = d / "out.npz";
+  EXPECT_NO_THROW(refuse_overwrite(f, false));  // absent: fine
+  write_atomic(f, "x");
+  try {
+    refuse_overwrite(f, false);
+    ADD_FAILURE() << "no IoError for an existing file";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "'" + f.string() + "' exists; pass --force to overwrite it");
+  }
+  EXPECT_NO_THROW(refuse_overwrite(f, true));
+}
+
+TEST(RunDir, CreateWithRunInfoWritesRunJsonAndHonoursForce) {
+  const fs::path d = fresh_dir("with_info");
+  const RunOutput out{d, false, {"selfmodel-x", "--out", d.string()}};
+  const RunDir run = RunDir::create_with_run_info(out, 42);
+  const nlohmann::json info = read_json(run.file("run.json"));
+  EXPECT_EQ(info["seed"], 42);
+  EXPECT_EQ(info["command_line"], nlohmann::json(out.command_line));
+  EXPECT_THROW(RunDir::create_with_run_info(out, 1), IoError);  // not empty, no --force
+  RunOutput forced = out;
+  forced.force = true;
+  EXPECT_EQ(read_json(RunDir::create_with_run_info(forced, 7).file("run.json"))["seed"], 7);
+}

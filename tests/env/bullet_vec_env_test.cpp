@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <limits>
 
 #include "selfmodel/core/error.hpp"
@@ -226,4 +227,12 @@ TEST(Tasks, UnknownTaskAndMissingChannelsAreConfigErrors) {
   t.name = TaskName::kJump;
   t.jump.target_height = -1.0;
   EXPECT_THROW(make_task(*robot, layout, 0.0165, t), ConfigError);
+}
+
+TEST(BulletVecEnv, NullRobotOrTaskIsACallerMistake) {
+  auto robot = load_robot("hopper");
+  const StateLayout layout(*robot, {});
+  const auto task = make_task(*robot, layout, 0.0165, TaskOptions{});
+  EXPECT_THROW(BulletVecEnv(robot, BulletEnvOptions{}, nullptr), std::invalid_argument);
+  EXPECT_THROW(BulletVecEnv(nullptr, BulletEnvOptions{}, task), std::invalid_argument);
 }

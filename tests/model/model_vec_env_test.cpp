@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <limits>
 
 #include "selfmodel/core/error.hpp"
@@ -314,9 +315,16 @@ TEST(ModelVecEnv, RefusesMismatchesAndBadOptions) {
   Dataset other = f.data;
   other.layout_signature = "something-else";
   EXPECT_THROW(ModelVecEnv(f.model, walk_task(10), other, ModelEnvOptions{}), ConfigError);
+  // Null pointers are caller mistakes: std::invalid_argument naming what is null.
+  try {
+    ModelVecEnv(f.model, nullptr, f.data, ModelEnvOptions{});
+    ADD_FAILURE() << "no std::invalid_argument for a null task";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "ModelVecEnv: task is null");
+  }
+  EXPECT_THROW(ModelVecEnv(f.model, nullptr, model_env_data(f.data), ModelEnvOptions{}), std::invalid_argument);
   EXPECT_THROW(ModelVecEnv(nullptr, walk_task(10), model_env_data(f.data), ModelEnvOptions{}),
-               ConfigError);
-  EXPECT_THROW(ModelVecEnv(f.model, nullptr, f.data, ModelEnvOptions{}), ConfigError);
+               std::invalid_argument);
   ModelEnvOptions bad;
   bad.num_envs = 0;
   EXPECT_THROW(ModelVecEnv(f.model, walk_task(10), f.data, bad), ConfigError);

@@ -193,7 +193,7 @@ TEST(HullPlaneAlgorithm, LaikagoTrajectoriesUnchanged) {
   for (const std::string name : {"Laikago_A", "Laikago_B", "random_300"}) {
     const fs::path out = out_dir / (name + ".csv");
     const ReplayFileSummary s = replay_actions_file((fs::path(SELFMODEL_SOURCE_DIR) / "configs/robots/laikago.yaml").string(),
-                                                    data / ("actions_" + name + ".csv"), out, ResetMode::kZero, 0);
+                                                    data / ("actions_" + name + ".csv"), RunOutput{out, true, {}}, ResetMode::kZero, 0);
     EXPECT_EQ(s.rows, s.steps + 1) << name;
     EXPECT_EQ(read_text(out), read_text(data / "trajectories" / (name + ".csv"))) << name;
   }

@@ -29,6 +29,19 @@ std::string hostname();
 /// "library_versions", "command_line", "hostname", "start_time_utc"}.
 nlohmann::json make_run_info(std::uint64_t seed, const std::vector<std::string>& command_line);
 
+/// Where a program's run writes: its output (a run directory or a file), whether existing output
+/// may be replaced, and the command line its provenance record (make_run_info) names. The
+/// experiment entry points take one, so that an app only passes on its --out, --force and argv.
+struct RunOutput {
+  std::filesystem::path path;             ///< the run directory or output file
+  bool force = false;                     ///< replace existing output (--force)
+  std::vector<std::string> command_line;  ///< argv, for run.json or a file's provenance
+};
+
+/// Throws IoError "'<path>' exists; pass --force to overwrite it" if `path` exists and `force`
+/// is false; does nothing otherwise.
+void refuse_overwrite(const std::filesystem::path& path, bool force);
+
 /// One run's output directory.
 class RunDir {
  public:
@@ -37,6 +50,9 @@ class RunDir {
   /// stale summary.json is removed at once so the run does not look finished. Refuses a path
   /// that is an existing regular file in any case.
   static RunDir create(const std::filesystem::path& path, bool force = false);
+  /// create(out.path, out.force), then writes run.json (write_run_info with `seed` and
+  /// out.command_line). Throws IoError as create.
+  static RunDir create_with_run_info(const RunOutput& out, std::uint64_t seed);
 
   /// The directory.
   const std::filesystem::path& path() const { return path_; }

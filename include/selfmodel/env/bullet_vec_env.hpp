@@ -28,6 +28,8 @@ struct BulletEnvOptions : WorldOptions {
 class BulletVecEnv : public VecEnv {
  public:
   /// `task` must have been built for the same layout (make_task with this env's layout()).
+  /// Throws std::invalid_argument for a null robot or task (a caller mistake) and ConfigError
+  /// for bad options or a task built for another layout.
   BulletVecEnv(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& options,
                std::shared_ptr<const Task> task);
   ~BulletVecEnv() override;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "selfmodel/core/progress.hpp"
+#include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/env/world_options.hpp"
 #include "selfmodel/model/dataset.hpp"
 #include "selfmodel/sim/world.hpp"
@@ -62,12 +63,12 @@ struct CollectFileSummary {
   int action_dim = 0;            ///< action vector size (motors)
 };
 
-/// Loads config.robot, collects config.collect.steps random-motion transitions with
-/// config.seed (collect_random_motion) and saves them to `out` (.npz, overwritten), with
-/// `run_info` (make_run_info of the caller) plus the resolved config as provenance. Throws
+/// selfmodel-collect's run: refuses an existing out.path unless out.force (refuse_overwrite),
+/// loads config.robot, collects config.collect.steps random-motion transitions with
+/// config.seed (collect_random_motion) and saves them to out.path (.npz), with
+/// make_run_info(config.seed, out.command_line) plus the resolved config as provenance. Throws
 /// RobotError, ConfigError or IoError.
-CollectFileSummary collect_to_file(const CollectRunConfig& config, const std::filesystem::path& out,
-                                   const nlohmann::json& run_info,
+CollectFileSummary collect_to_file(const CollectRunConfig& config, const RunOutput& out,
                                    const ProgressCallback& progress = {});
 
 }  // namespace selfmodel

@@ -52,5 +52,9 @@ PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& request);
 /// diagnosis (if any) and summary.json (run.json is the caller's). Throws IoError if a file
 /// cannot be written.
 void write_policy_eval(const RunDir& run, const PolicyEvalRun& run_result);
+/// selfmodel-eval's --out: creates the run directory out.path (RunDir::create_with_run_info:
+/// --force, run.json with `seed` and out.command_line), then write_policy_eval into it. Throws
+/// IoError.
+void write_policy_eval(const RunOutput& out, std::uint64_t seed, const PolicyEvalRun& run_result);
 
 }  // namespace selfmodel

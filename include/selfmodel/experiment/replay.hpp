@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "selfmodel/core/csv.hpp"
+#include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/sim/world.hpp"
 
 namespace selfmodel {
@@ -47,12 +48,12 @@ struct ReplayFileSummary {
   Eigen::Index rows = 0;   ///< trajectory rows written (steps + 1 unless the state became non-finite)
 };
 
-/// Loads `robot` (name or .yaml/.urdf path), reads `actions` (read_action_csv), replays them
+/// selfmodel-replay's run: refuses an existing out.path unless out.force (refuse_overwrite),
+/// loads `robot` (name or .yaml/.urdf path), reads `actions` (read_action_csv), replays them
 /// from a reset in `mode` with `seed` (replay_actions, default physics) and writes the
-/// trajectory to `out` (write_trajectory_csv, overwritten). Throws RobotError, ConfigError
-/// (bad action file) or IoError.
+/// trajectory to out.path (write_trajectory_csv). Throws RobotError, ConfigError (bad action
+/// file) or IoError.
 ReplayFileSummary replay_actions_file(const std::string& robot, const std::filesystem::path& actions,
-                                      const std::filesystem::path& out, ResetMode mode,
-                                      std::uint64_t seed);
+                                      const RunOutput& out, ResetMode mode, std::uint64_t seed);
 
 }  // namespace selfmodel

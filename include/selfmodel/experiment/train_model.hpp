@@ -11,6 +11,7 @@
 
 #include "selfmodel/core/config.hpp"
 #include "selfmodel/core/progress.hpp"
+#include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/self_model.hpp"
 
@@ -33,9 +34,12 @@ struct TrainModelConfig {
 /// Where train_model_file reads and writes.
 struct TrainModelFiles {
   std::filesystem::path data;       ///< the random-motion dataset (.npz from selfmodel-collect)
-  std::filesystem::path model;      ///< the model file to write (.smself)
-  std::filesystem::path metrics;    ///< the metrics JSON to write
   std::filesystem::path eval_data;  ///< optional second dataset to evaluate on (empty: none)
+  /// The model file to write (.smself; its metrics go to `<path>.metrics.json`), --force and
+  /// the command line of the provenance.
+  RunOutput out;
+  /// The metrics file beside the model: out.path + ".metrics.json".
+  std::filesystem::path metrics() const { return out.path.string() + ".metrics.json"; }
 };
 
 /// What train_model_file did.
@@ -48,14 +52,15 @@ struct TrainModelResult {
   std::string spec;                    ///< the member network, as MlpSpec::to_string
 };
 
-/// Fits a self-model on files.data with `config` (split_for_fit, fit_self_model,
-/// evaluate_self_model) and writes files.model and files.metrics (the metrics JSON: robot,
-/// data, seed, fit, holdout, optional eval/eval_data, provenance). `run_info`
-/// (make_run_info of the caller) becomes the provenance of both, with the resolved config and
-/// the dataset's path, robot, seed and size added. Overwrites existing files. Throws
-/// ConfigError, FormatError (bad dataset) or IoError.
+/// selfmodel-train-model's run: refuses an existing model or metrics file unless
+/// files.out.force (IoError "'<model>' (or its .metrics.json) exists; pass --force to overwrite
+/// it"), fits a self-model on files.data with `config` (split_for_fit, fit_self_model,
+/// evaluate_self_model) and writes files.out.path and files.metrics() (the metrics JSON: robot,
+/// data, seed, fit, holdout, optional eval/eval_data, provenance).
+/// make_run_info(config.seed, files.out.command_line) becomes the provenance of both, with the
+/// resolved config and the dataset's path, robot, seed and size added. Throws ConfigError,
+/// FormatError (bad dataset) or IoError.
 TrainModelResult train_model_file(const TrainModelConfig& config, const TrainModelFiles& files,
-                                  const nlohmann::json& run_info,
                                   const ProgressCallback& progress = {});
 
 }  // namespace selfmodel

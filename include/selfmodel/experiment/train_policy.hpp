@@ -94,4 +94,11 @@ struct TrainPolicyResult {
 TrainPolicyResult train_policy_run(const TrainPolicyConfig& config, const RunDir& run,
                                    const ProgressCallback& progress = {});
 
+/// selfmodel-train-policy's run: creates the run directory out.path (RunDir::create, reusing a
+/// non-empty one only with out.force), writes config.yaml (to_yaml(config)) and run.json
+/// (config.seed, out.command_line), then train_policy_run. Throws as RunDir::create and
+/// train_policy_run.
+TrainPolicyResult train_policy_to_dir(const TrainPolicyConfig& config, const RunOutput& out,
+                                      const ProgressCallback& progress = {});
+
 }  // namespace selfmodel

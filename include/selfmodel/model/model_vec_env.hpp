@@ -187,8 +187,9 @@ ModelEnvData model_env_data(const Dataset& data, std::int64_t transitions, const
 class ModelVecEnv : public VecEnv {
  public:
   /// `task` must be built for the model's state layout (same signature) and must not need
-  /// RealInfo; `data` gives the start states and clip box (see model_env_data). ConfigError on a
-  /// null pointer, layout or shape mismatch, a control_dt mismatch, a bad member or bad options.
+  /// RealInfo; `data` gives the start states and clip box (see model_env_data).
+  /// std::invalid_argument for a null model or task (a caller mistake); ConfigError on a layout
+  /// or shape mismatch, a control_dt mismatch, a bad member or bad options.
   /// All buffers are allocated here: step() does not allocate.
   ModelVecEnv(std::shared_ptr<const SelfModel> model, std::shared_ptr<const Task> task,
               ModelEnvData data, const ModelEnvOptions& options);
