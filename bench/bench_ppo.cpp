@@ -11,6 +11,7 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 #include "support/synthetic_rollout.hpp"
 #include "selfmodel/sim/robot_model.hpp"

@@ -1,4 +1,5 @@
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 
 #include <algorithm>
 #include <chrono>

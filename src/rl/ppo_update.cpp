@@ -7,6 +7,7 @@
 
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 
 namespace selfmodel {

@@ -5,6 +5,7 @@
 
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 
 #include "support/malloc_counter.hpp"

@@ -6,6 +6,7 @@
 
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 
 namespace selfmodel {
 namespace {

@@ -5,6 +5,7 @@
 #include "rl/probe_envs.hpp"
 #include "selfmodel/rl/evaluate.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 #include "selfmodel/core/rng.hpp"
 
