@@ -7,7 +7,7 @@
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/log.hpp"
 #include "selfmodel/core/rng.hpp"
-#include "selfmodel/env/state_observer.hpp"
+#include "selfmodel/env/bullet_env.hpp"
 
 namespace selfmodel {
 
@@ -28,26 +28,24 @@ struct EpisodeBuffer {
   bool failed = false;
 };
 
-void run_episode(World& world, StateObserver& observer, const CollectOptions& options,
-                 const Rng& root, std::int64_t episode, EpisodeBuffer& buf) {
+void run_episode(BulletEnv& env, const CollectOptions& options, const Rng& root,
+                 std::int64_t episode, EpisodeBuffer& buf) {
   Rng rng = root.derive(static_cast<std::uint64_t>(episode));
-  const int m = world.robot().num_motors();
-  ObserverMemory memory;
-  world.reset(options.reset_mode, rng);
-  observer.begin_episode(world, memory);
+  const int m = env.robot().num_motors();
+  env.reset(options.reset_mode, rng);
   Eigen::VectorXd s(buf.states.rows()), a(m);
-  observer.observe(world, memory, s);
+  env.observe(s);
   buf.length = 0;
   buf.failed = false;
   for (int t = 0; t < options.episode_steps; ++t) {
     for (int j = 0; j < m; ++j) a[j] = rng.uniform(-1.0, 1.0);
-    world.step(a);
+    const bool ok = env.step(a);
     auto next = buf.next_states.col(t);
-    if (!world.numerically_ok()) {
+    if (!ok) {
       buf.failed = true;
       break;
     }
-    observer.observe(world, memory, next);
+    env.observe(next);
     if (!next.allFinite()) {
       buf.failed = true;
       break;
@@ -83,12 +81,10 @@ Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const Col
   data.episode_begin.push_back(0);
 
   const int workers = options.threads;
-  std::vector<World> worlds;
-  std::vector<StateObserver> observers;
+  std::vector<BulletEnv> envs;
   std::vector<EpisodeBuffer> bufs(static_cast<std::size_t>(workers));
   for (int w = 0; w < workers; ++w) {
-    worlds.emplace_back(robot, options.physics);
-    observers.emplace_back(*robot, layout);
+    envs.emplace_back(robot, options.physics, layout);
     bufs[w].states.resize(dim, options.episode_steps);
     bufs[w].actions.resize(m, options.episode_steps);
     bufs[w].next_states.resize(dim, options.episode_steps);
@@ -98,7 +94,7 @@ Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const Col
   while (filled < options.steps) {
     // A batch of `workers` episodes in parallel, appended in episode order.
 #pragma omp parallel for schedule(static, 1) num_threads(workers) if (workers > 1)
-    for (int w = 0; w < workers; ++w) run_episode(worlds[w], observers[w], options, root, episode + w, bufs[w]);
+    for (int w = 0; w < workers; ++w) run_episode(envs[w], options, root, episode + w, bufs[w]);
     for (int w = 0; w < workers && filled < options.steps; ++w) {
       const EpisodeBuffer& b = bufs[w];
       const std::int64_t take = std::min<std::int64_t>(b.length, options.steps - filled);

@@ -7,6 +7,7 @@
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/env/bullet_env.hpp"
 
 namespace selfmodel {
 
@@ -25,38 +26,32 @@ Trajectory replay_actions(std::shared_ptr<const RobotModel> robot, const Eigen::
   for (const auto& n : robot->foot_links()) traj.columns.push_back("contact_" + n);
   for (const auto& n : motors) traj.columns.push_back("tau_" + n);
 
-  World world(robot, physics);
+  BulletEnv env(robot, physics, StateLayout(*robot, StateOptions{}));  // the layout is not used
   Rng rng = Rng(seed).derive("replay");
-  world.reset(mode, rng);
+  env.reset(mode, rng);
   const Eigen::Index steps = actions.rows();
   traj.rows.setZero(steps + 1, static_cast<Eigen::Index>(traj.columns.size()));
-  Eigen::VectorXd q(m), qd(m), tau(m), contacts(f), a(m);
+  Eigen::VectorXd a(m);
+  RobotReading r;
   Eigen::Index filled = 0;
   auto record = [&](Eigen::Index t) {
     auto row = traj.rows.row(t);
-    const auto p = world.torso_position();
-    const auto rpy = world.torso_rpy();
-    const auto v = world.torso_linear_velocity();
-    world.motor_positions(q);
-    world.motor_velocities(qd);
-    world.foot_contacts(contacts);
-    world.applied_torques(tau);
+    env.read(r);
     int k = 0;
     row[k++] = static_cast<double>(t);
-    for (double x : p) row[k++] = x;
-    for (double x : rpy) row[k++] = x;
-    for (double x : v) row[k++] = x;
-    for (int i = 0; i < m; ++i) row[k++] = q[i];
-    for (int i = 0; i < m; ++i) row[k++] = qd[i];
-    for (int i = 0; i < f; ++i) row[k++] = contacts[i];
-    for (int i = 0; i < m; ++i) row[k++] = tau[i];
+    for (double x : r.position) row[k++] = x;
+    for (double x : r.rpy) row[k++] = x;
+    for (double x : r.linear_velocity) row[k++] = x;
+    for (int i = 0; i < m; ++i) row[k++] = r.q[i];
+    for (int i = 0; i < m; ++i) row[k++] = r.qd[i];
+    for (int i = 0; i < f; ++i) row[k++] = r.contacts[i];
+    for (int i = 0; i < m; ++i) row[k++] = r.torques[i];
     filled = t + 1;
   };
   record(0);
   for (Eigen::Index t = 0; t < steps; ++t) {
     a = actions.row(t).transpose();
-    world.step(a);
-    if (!world.numerically_ok()) break;
+    if (!env.step(a)) break;
     record(t + 1);
   }
   traj.rows.conservativeResize(filled, Eigen::NoChange);

@@ -12,7 +12,6 @@
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/env/world_options.hpp"
 #include "selfmodel/model/dataset.hpp"
-#include "selfmodel/sim/world.hpp"
 
 namespace selfmodel {
 

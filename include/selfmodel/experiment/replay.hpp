@@ -12,7 +12,7 @@
 
 #include "selfmodel/core/csv.hpp"
 #include "selfmodel/core/run_dir.hpp"
-#include "selfmodel/sim/world.hpp"
+#include "selfmodel/env/bullet_env.hpp"
 
 namespace selfmodel {
 
