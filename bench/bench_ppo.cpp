@@ -11,6 +11,7 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 #include "support/synthetic_rollout.hpp"
 #include "selfmodel/sim/robot_model.hpp"
@@ -55,7 +56,7 @@ void BM_PpoTrainAnt(benchmark::State& state) {
   eo.state.kind = StateKind::kPybullet;
   const StateLayout layout(*robot, eo.state);
   TaskOptions to;
-  to.name = "pybullet";
+  to.name = TaskName::kPybullet;
   BulletVecEnv env(robot, eo, make_task(*robot, layout, eo.physics.control_dt, to));
   PpoOptions o;
   o.total_steps = 3 * 2048;

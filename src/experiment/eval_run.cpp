@@ -58,11 +58,11 @@ PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& req) {
   }
   nlohmann::json j = res.evaluation.to_json();
   j["robot"] = model->name();
-  j["task"] = task_opts.name;
+  j["task"] = enum_to_string(task_opts.name);
   if (!req.baseline.empty()) j["baseline"] = req.baseline; else j["policy"] = req.policy;
   j["seed"] = seed;
   j["deterministic"] = !req.stochastic;
-  out.title = model->name() + " / " + task_opts.name;
+  out.title = model->name() + " / " + enum_to_string(task_opts.name);
   if (!req.model.empty()) {
     auto sm = std::make_shared<const SelfModel>(load_self_model(req.model, &layout));
     const nlohmann::json& info = sm->info();
@@ -93,6 +93,10 @@ void write_policy_eval(const RunDir& run, const PolicyEvalRun& r) {
   write_trajectories_csv(run.file("trajectories.csv"), r.result.trajectories);
   write_trajectory_plots(run.path(), r.result.trajectories, r.title);
   run.write_summary(r.summary);
+}
+
+void write_policy_eval(const RunOutput& out, std::uint64_t seed, const PolicyEvalRun& run_result) {
+  write_policy_eval(RunDir::create_with_run_info(out, seed), run_result);
 }
 
 }  // namespace selfmodel

@@ -86,8 +86,8 @@ void fit_band(const LinearFit& fit, const std::vector<std::pair<double, double>>
 bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& axis,
                   const std::vector<const PlotRobot*>& robots, const std::string& metric, const fs::path& file) {
   std::vector<std::string> arms;
-  for (const std::string& a : c.arms)
-    if (is_self_model_arm(a)) arms.push_back(a);
+  for (Arm a : c.arms)
+    if (is_self_model_arm(a)) arms.push_back(arm_name(a));
   auto value = [&](const PlotRobot& r, const std::string& arm) {
     auto a = r.benefit.find(arm);
     if (a == r.benefit.end()) return ConfidenceInterval{NAN, NAN, NAN, 0.95};
@@ -170,7 +170,7 @@ void returns_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
                   const std::vector<const PlotRobot*>& robots, const fs::path& file) {
   std::vector<std::string> arms;  // enum order, as the colours
   for (const auto& [arm, name] : enum_names(Arm{}))
-    if (std::find(c.arms.begin(), c.arms.end(), name) != c.arms.end()) arms.push_back(name);
+    if (std::find(c.arms.begin(), c.arms.end(), arm) != c.arms.end()) arms.push_back(name);
   SvgPlotOptions po;
   for (const PlotRobot* r : robots) po.x_categories.push_back(r->robot + "\n" + std::to_string(r->dof) + " DoF");
   std::vector<SvgSeries> series;
