@@ -55,6 +55,14 @@ axes:
   morphology: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
   same_body: [quadruped4, quadruped8, quadruped12]
 repro:
+  # Reported only at this scale (the CI-scale configs/ci_v2.yaml is the enforced case).
+  # The run (2026-12-22, git 35472a8, 640 cells in 48 min 12 s wall, 5157 s CPU, `--jobs 2`),
+  # merged with configs/reference_returns.yaml as of 2a46724: the claim is met. The iterative
+  # arm's normalised gain on the morphology axis at |D| = 1000 has slope 0.0089 per DoF,
+  # bootstrap 95 % CI [0.0029, 0.0152], R^2 0.293 (paper 0.90), OLS p = 0.27 over the six
+  # robots' means. Per robot (DoF: gain): hopper 3: 0.095, half_cheetah 6: -0.033,
+  # walker2d 6: 0.081, ant 8: 0.032, quadruped12 12: 0.207, humanoid 17: 0.135. Plain Dyna:
+  # 0.0035 [-0.0059, 0.0110]. docs/results.md has the tables; docs/runs/paper_v2 the record.
   enforce: false
   metric: normalised_gain
   arm: self_model_iterative
