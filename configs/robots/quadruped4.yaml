@@ -2,11 +2,18 @@
 name: quadruped4
 urdf: ../../robots/quadruped12.urdf
 torso: base
+# Hobby servos, commanded as such a robot is: each action is a target angle in the joint's range
+# (a = -1 the lower limit, +1 the upper), reached by the servo's own PD loop. Values of the
+# TowerPro MG996R datasheet at 6.0 V: stall torque 11 kgf cm = 1.08 N m (max_torque), no-load
+# speed 0.14 s / 60 deg = 7.48 rad/s (max_speed); kp = 12 N m/rad gives the stall torque at
+# 5 deg of error, kd = 0.14 N m s/rad is the motor's back-EMF slope 1.08 / 7.48
+# (docs/robots.md, "Actuators").
+actuator: {type: position, kp: 12.0, kd: 0.14, max_speed: 7.48}
 motors:
-  - {joint: fl_hip_flexion, max_torque: 1.5}
-  - {joint: fr_hip_flexion, max_torque: 1.5}
-  - {joint: rl_hip_flexion, max_torque: 1.5}
-  - {joint: rr_hip_flexion, max_torque: 1.5}
+  - {joint: fl_hip_flexion, max_torque: 1.08}
+  - {joint: fr_hip_flexion, max_torque: 1.08}
+  - {joint: rl_hip_flexion, max_torque: 1.08}
+  - {joint: rr_hip_flexion, max_torque: 1.08}
 locked:
   - {joint: fl_hip_abduction, angle: 0.0}
   - {joint: fl_knee, angle: -0.6}

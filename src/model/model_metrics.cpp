@@ -219,7 +219,8 @@ struct Start {
 /// per-horizon MSE in σ_s units (and disagreement if requested) into `mse` / `dis`.
 void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vector<int>& horizons,
              const Eigen::VectorXd& inv_std, const StepFn& step, std::vector<double>& mse,
-             std::vector<std::vector<double>>& mse_per_channel, std::vector<double>* dis) {
+             std::vector<std::vector<double>>& mse_per_channel, std::vector<double>* dis,
+             std::vector<double>* curve) {
   const int s = d.state_dim(), a = d.action_dim();
   const int h_max = *std::max_element(horizons.begin(), horizons.end());
   const Index n = static_cast<Index>(starts.size());
@@ -231,6 +232,7 @@ void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vect
                          std::vector<double>(static_cast<std::size_t>(s),
                                              std::numeric_limits<double>::quiet_NaN()));
   if (dis) dis->assign(horizons.size(), std::numeric_limits<double>::quiet_NaN());
+  if (curve) curve->assign(static_cast<std::size_t>(h_max), std::numeric_limits<double>::quiet_NaN());
   Index active = n;
   for (int h = 1; h <= h_max; ++h) {
     while (active > 0 && starts[static_cast<std::size_t>(active - 1)].length < h) --active;
@@ -241,6 +243,14 @@ void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vect
                     sp(s, active);
     step(cs, ca, nx, dis ? &sp : nullptr);
     cur.leftCols(active) = nx;
+    if (curve) {
+      double sum = 0.0;
+      for (Index j = 0; j < active; ++j) {
+        const auto real = d.next_states.col(starts[static_cast<std::size_t>(j)].t0 + h - 1);
+        sum += ((nx.col(j) - real).array() * inv_std.array()).square().sum();
+      }
+      (*curve)[static_cast<std::size_t>(h) - 1] = sum / static_cast<double>(active * s);
+    }
     for (std::size_t hi = 0; hi < horizons.size(); ++hi) {
       if (horizons[hi] != h) continue;
       double dsum = 0.0;
@@ -284,6 +294,19 @@ nlohmann::json errors_json(const PredictorErrors& e, const std::vector<std::stri
 
 }  // namespace
 
+int trusted_horizon(const std::vector<double>& model_curve, const std::vector<double>& linear_curve,
+                    double fraction) {
+  if (model_curve.size() != linear_curve.size())
+    throw ConfigError("trusted_horizon: the model's and the linear model's curves differ in length");
+  int h = 0;
+  for (std::size_t i = 0; i < model_curve.size(); ++i) {
+    const double e = model_curve[i];
+    if (!(e < fraction) || !(e < linear_curve[i])) break;  // NaN (no start reached it) stops too
+    h = static_cast<int>(i) + 1;
+  }
+  return h;
+}
+
 nlohmann::json ModelMetrics::to_json() const {
   return {{"units",
            {{"one_step_mse", "mean over values of ((predicted - real) / std of s'-s)^2"},
@@ -297,7 +320,14 @@ nlohmann::json ModelMetrics::to_json() const {
           {"no_change", errors_json(no_change, state_names)},
           {"linear", errors_json(linear, state_names)},
           {"disagreement", disagreement},
-          {"uncertainty", uncertainty.to_json()}};
+          {"uncertainty", uncertainty.to_json()},
+          {"trusted_horizon",
+           {{"h_star", trusted_horizon},
+            {"fraction", trusted_fraction},
+            {"rule", "largest H with the model's open-loop error below fraction and below the linear model's at "
+                     "every step 1..H"},
+            {"model_curve", model_curve},
+            {"linear_curve", linear_curve}}}};
 }
 
 ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, const Dataset& eval,
@@ -348,15 +378,17 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   rollout(eval, starts, options.horizons, s_inv_std,
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd* sp) { model.predict_with_spread(cs, ca, nx, *sp, ws); },
-          m.model.open_loop_mse, m.model.open_loop_mse_per_channel, &m.disagreement);
+          m.model.open_loop_mse, m.model.open_loop_mse_per_channel, &m.disagreement, &m.model_curve);
   rollout(eval, starts, options.horizons, s_inv_std,
           [](const Eigen::MatrixXd& cs, const Eigen::MatrixXd&, Eigen::MatrixXd& nx,
              Eigen::MatrixXd*) { nx = cs; },
-          m.no_change.open_loop_mse, m.no_change.open_loop_mse_per_channel, nullptr);
+          m.no_change.open_loop_mse, m.no_change.open_loop_mse_per_channel, nullptr, nullptr);
   rollout(eval, starts, options.horizons, s_inv_std,
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd*) { nx = lin.predict(cs, ca); },
-          m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr);
+          m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr, &m.linear_curve);
+  m.trusted_fraction = options.trusted_fraction;
+  m.trusted_horizon = trusted_horizon(m.model_curve, m.linear_curve, options.trusted_fraction);
   return m;
 }
 

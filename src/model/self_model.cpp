@@ -24,10 +24,13 @@ void SelfModelOptions::validate() const {
     throw ConfigError("model.elites: " + std::to_string(elites) +
                       " elites cannot be chosen from an ensemble of model.ensemble = " +
                       std::to_string(ensemble) + " members (0 = keep all)");
+  if (member == MemberType::kGaussian && (rollout_loss.horizon > 1 || selection_horizon > 1))
+    throw ConfigError("model.rollout_loss.horizon / model.selection_horizon: multi-step training and selection "
+                      "are implemented for deterministic members; found member: gaussian");
 }
 
 nlohmann::json FitSummary::to_json() const {
-  return {{"transitions", transitions},
+  nlohmann::json j = {{"transitions", transitions},
           {"train_transitions", train_transitions},
           {"holdout_transitions", holdout_transitions},
           {"train_episodes", train_episodes},
@@ -42,6 +45,10 @@ nlohmann::json FitSummary::to_json() const {
           {"ensemble_holdout_loss", ensemble_holdout_loss},
           {"seconds", seconds},
           {"cpu_seconds", cpu_seconds}};
+  // Written only when used, so that a one-step fit's summary keeps its bytes.
+  if (selection_horizon > 1) j["selection_horizon"] = selection_horizon;
+  if (!rollout_epochs.empty()) j["rollout_epochs"] = rollout_epochs;
+  return j;
 }
 
 // ---------------------------------------------------------------------------------------------

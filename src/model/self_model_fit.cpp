@@ -7,12 +7,15 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <numeric>
+#include <optional>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/nn/adam.hpp"
 #include "selfmodel/nn/loss.hpp"
+#include "model/rollout_loss.hpp"
 
 namespace selfmodel {
 
@@ -80,7 +83,8 @@ struct MemberState {
   Rng rng{0};
   std::vector<Index> idx;
   double best_loss = std::numeric_limits<double>::infinity();
-  int best_epoch = 0, epochs = 0, since_best = 0;
+  // best_epoch: 1-based epoch of the kept weights, negative for an epoch of the multi-step phase.
+  int best_epoch = 0, epochs = 0, rollout_epochs = 0, since_best = 0;
   bool active = true;
   std::string stop_reason = "max_epochs";
 };
@@ -194,78 +198,141 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   MlpWorkspace<float> ws(spec, std::max<Index>(batch, 1024));
   Eigen::MatrixXf xb(s + a, batch), yb(s, batch), dyb(spec.output_dim(), batch);
   Eigen::VectorXf grad(spec.num_params()), bounds_grad(gaussian ? 2 * s : 0);
-  for (int epoch = 1; epoch <= max_epochs; ++epoch) {
-    double train_sum = 0.0, hold_sum = 0.0;
-    int active = 0;
-    for (MemberState& m : members) {
-      if (!m.active) continue;
-      ++active;
-      // Fisher-Yates shuffle of this member's (bootstrap) indices with its own stream.
-      for (Index i = n - 1; i > 0; --i)
-        std::swap(m.idx[static_cast<std::size_t>(i)],
-                  m.idx[static_cast<std::size_t>(m.rng.uniform_int(static_cast<std::uint64_t>(i + 1)))]);
-      double loss_sum = 0.0;
-      for (Index at = 0; at < n; at += batch) {
-        const Index c = std::min(batch, n - at);
-        for (Index j = 0; j < c; ++j) {
-          const Index src = m.idx[static_cast<std::size_t>(at + j)];
-          xb.col(j) = X.col(src);
-          yb.col(j) = Y.col(src);
-        }
-        const auto out = m.net.forward(xb.leftCols(c), ws);
-        if (gaussian) {
-          auto d_out = dyb.leftCols(c);
-          loss_sum += gaussian_nll_loss(out.topRows(s), out.bottomRows(s), yb.leftCols(c),
-                                        m.bounds.head(s), m.bounds.tail(s),
-                                        kGaussianBoundPenalty, d_out.topRows(s),
-                                        d_out.bottomRows(s), bounds_grad.head(s),
-                                        bounds_grad.tail(s)) *
-                      static_cast<double>(c);
-        } else {
-          loss_sum += mse_loss(out, yb.leftCols(c), dyb.leftCols(c)) * static_cast<double>(c);
-        }
-        grad.setZero();
-        m.net.backward(ws, dyb.leftCols(c), grad);
-        if (options.grad_clip > 0.0) {
-          if (gaussian)
-            clip_grad_norm(options.grad_clip, grad, bounds_grad);
-          else
-            clip_grad_norm(options.grad_clip, grad);
-        }
-        m.adam.step(m.net.params(), grad);
-        if (gaussian) m.bounds_adam.step(m.bounds, bounds_grad);
+
+  // Multi-step training and selection (deterministic members; SelfModelOptions::validate).
+  const int horizon = options.rollout_loss.horizon, h_sel = options.selection_horizon;
+  const bool multi = horizon > 1;
+  rollout::Normalisers<float> norms;
+  rollout::RolloutData<float> rd_train, rd_hold;
+  std::optional<rollout::RolloutWorkspace<float>> train_ws, sel_ws;
+  if (multi || h_sel > 1) norms = rollout::Normalisers<float>::from(model.input_norm_, model.target_norm_, s);
+  if (h_sel > 1) {
+    rd_hold = rollout::make_rollout_data<float>(ho, Xh);
+    sel_ws.emplace(spec, s, h_sel, 1024);
+  }
+  if (multi) {
+    rd_train = rollout::make_rollout_data<float>(tr, X);
+    train_ws.emplace(spec, s, horizon, batch);
+  }
+  // The hold-out loss that early stopping and the elites use.
+  auto selection_loss = [&](const MemberState& m) {
+    if (h_sel > 1) return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, 1, *sel_ws);
+    const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
+    return gaussian ? hl.nll : hl.mse;
+  };
+  const float noise = static_cast<float>(options.input_noise);
+
+  // One epoch of the one-step loss for member m; returns the mean training loss.
+  auto one_step_epoch = [&](MemberState& m) {
+    double loss_sum = 0.0;
+    for (Index at = 0; at < n; at += batch) {
+      const Index c = std::min(batch, n - at);
+      for (Index j = 0; j < c; ++j) {
+        const Index src = m.idx[static_cast<std::size_t>(at + j)];
+        xb.col(j) = X.col(src);
+        yb.col(j) = Y.col(src);
       }
-      m.epochs = epoch;
-      train_sum += loss_sum / static_cast<double>(n);
-      const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
-      const double h = gaussian ? hl.nll : hl.mse;
-      if (!std::isfinite(h)) {
-        m.active = false;
-        m.stop_reason = "non_finite";
-        continue;
+      if (noise > 0)
+        for (Index j = 0; j < c; ++j)
+          for (Index r = 0; r < xb.rows(); ++r) xb(r, j) += noise * static_cast<float>(m.rng.normal());
+      const auto out = m.net.forward(xb.leftCols(c), ws);
+      if (gaussian) {
+        auto d_out = dyb.leftCols(c);
+        loss_sum += gaussian_nll_loss(out.topRows(s), out.bottomRows(s), yb.leftCols(c),
+                                      m.bounds.head(s), m.bounds.tail(s),
+                                      kGaussianBoundPenalty, d_out.topRows(s),
+                                      d_out.bottomRows(s), bounds_grad.head(s),
+                                      bounds_grad.tail(s)) *
+                    static_cast<double>(c);
+      } else {
+        loss_sum += mse_loss(out, yb.leftCols(c), dyb.leftCols(c)) * static_cast<double>(c);
       }
-      if (h < m.best_loss) {
-        m.best_loss = h;
-        m.best_epoch = epoch;
-        m.best.params() = m.net.params();
-        if (gaussian) m.best_bounds = m.bounds;
-        m.since_best = 0;
-      } else if (++m.since_best >= options.patience) {
-        m.active = false;
-        m.stop_reason = "patience";
+      grad.setZero();
+      m.net.backward(ws, dyb.leftCols(c), grad);
+      if (options.grad_clip > 0.0) {
+        if (gaussian)
+          clip_grad_norm(options.grad_clip, grad, bounds_grad);
+        else
+          clip_grad_norm(options.grad_clip, grad);
       }
-      hold_sum += m.best_loss;
+      m.adam.step(m.net.params(), grad);
+      if (gaussian) m.bounds_adam.step(m.bounds, bounds_grad);
     }
-    if (active == 0) break;
-    report_progress(progress, {"fit", epoch, max_epochs, "epochs",
-                               {{"train", train_sum / active}, {"holdout", hold_sum / active}}});
-    bool any = false;
-    for (const MemberState& m : members) any = any || m.active;
-    if (!any) break;
+    return loss_sum / static_cast<double>(n);
+  };
+  // One epoch of the H-step loss: windows start at the member's (bootstrap) transitions.
+  static_assert(sizeof(Index) == sizeof(std::int64_t), "window starts are passed as int64");
+  auto rollout_epoch = [&](MemberState& m) {
+    double loss_sum = 0.0;
+    for (Index at = 0; at < n; at += batch) {
+      const Index c = std::min(batch, n - at);
+      grad.setZero();
+      loss_sum += rollout::rollout_loss<float>(m.net, rd_train, norms,
+                                        reinterpret_cast<const std::int64_t*>(m.idx.data() + at), c, horizon,
+                                        options.rollout_loss.decay, options.input_noise, &m.rng, *train_ws, grad) *
+                  static_cast<double>(c);
+      if (options.grad_clip > 0.0) clip_grad_norm(options.grad_clip, grad);
+      m.adam.step(m.net.params(), grad);
+    }
+    return loss_sum / static_cast<double>(n);
+  };
+  // Epochs of one phase: every active member trains an epoch, is scored on the hold-out
+  // selection loss, keeps its best weights and stops after `patience` epochs without a gain.
+  auto run_phase = [&](const std::function<double(MemberState&)>& epoch_fn, bool rollout_phase, const char* stage) {
+    for (int epoch = 1; epoch <= max_epochs; ++epoch) {
+      double train_sum = 0.0, hold_sum = 0.0;
+      int active = 0;
+      for (MemberState& m : members) {
+        if (!m.active) continue;
+        ++active;
+        // Fisher-Yates shuffle of this member's (bootstrap) indices with its own stream.
+        for (Index i = n - 1; i > 0; --i)
+          std::swap(m.idx[static_cast<std::size_t>(i)],
+                    m.idx[static_cast<std::size_t>(m.rng.uniform_int(static_cast<std::uint64_t>(i + 1)))]);
+        train_sum += epoch_fn(m);
+        (rollout_phase ? m.rollout_epochs : m.epochs) = epoch;
+        const double h = selection_loss(m);
+        if (!std::isfinite(h)) {
+          m.active = false;
+          m.stop_reason = "non_finite";
+          continue;
+        }
+        if (h < m.best_loss) {
+          m.best_loss = h;
+          m.best_epoch = rollout_phase ? -epoch : epoch;
+          m.best.params() = m.net.params();
+          if (gaussian) m.best_bounds = m.bounds;
+          m.since_best = 0;
+        } else if (++m.since_best >= options.patience) {
+          m.active = false;
+          m.stop_reason = "patience";
+        }
+        hold_sum += m.best_loss;
+      }
+      if (active == 0) break;
+      report_progress(progress, {stage, epoch, max_epochs, "epochs",
+                                 {{"train", train_sum / active}, {"holdout", hold_sum / active}}});
+      bool any = false;
+      for (const MemberState& m : members) any = any || m.active;
+      if (!any) break;
+    }
+  };
+  if (!multi || options.rollout_loss.warm_start) run_phase(one_step_epoch, false, "fit");
+  if (multi) {
+    // Continue from each member's best one-step weights (or its initialisation), with a fresh
+    // optimiser; the one-step weights stay the best until an H-step epoch beats them.
+    for (MemberState& m : members) {
+      if (m.best_epoch != 0) m.net.params() = m.best.params();
+      m.adam = Adam<float>(m.net.num_params(), adam_opts);
+      m.active = m.stop_reason != "non_finite";
+      m.since_best = 0;
+      m.stop_reason = "max_epochs";
+    }
+    run_phase(rollout_epoch, true, "fit_rollout");
   }
   std::vector<double> best_losses;
   for (MemberState& m : members) {
-    if (m.best_epoch == 0)
+    if (m.best_epoch == 0 && !std::isfinite(m.best_loss))
       throw Error("fit_self_model: member training produced only non-finite hold-out losses");
     best_losses.push_back(m.best_loss);
   }
@@ -303,11 +370,15 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
       sm.epochs.push_back(m.epochs);
       sm.best_epoch.push_back(m.best_epoch);
       sm.best_holdout_loss.push_back(m.best_loss);
-      sm.best_holdout_mse.push_back(
-          gaussian ? eval_loss(m.best, &m.best_bounds, Xh, Yh, ws).mse : m.best_loss);
+      sm.best_holdout_mse.push_back(gaussian || h_sel > 1
+                                        ? eval_loss(m.best, gaussian ? &m.best_bounds : nullptr, Xh, Yh, ws).mse
+                                        : m.best_loss);
       sm.stop_reason.push_back(m.stop_reason);
     }
-    sm.loss = gaussian ? "nll" : "mse";
+    sm.loss = h_sel > 1 ? "open_loop" : (gaussian ? "nll" : "mse");
+    sm.selection_horizon = h_sel;
+    if (multi)
+      for (const MemberState& m : members) sm.rollout_epochs.push_back(m.rollout_epochs);
     sm.elites = kept;
     sm.ensemble_holdout_loss = mse_value(acc, Yh);
     sm.seconds = now_seconds() - t0;
@@ -318,6 +389,9 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   // deterministic fit's file keeps the bytes it had before they existed.
   if (options.member == MemberType::kDeterministic) opts.erase("member");
   if (options.elites == 0) opts.erase("elites");
+  if (options.rollout_loss.horizon == 1) opts.erase("rollout_loss");
+  if (options.input_noise == 0.0) opts.erase("input_noise");
+  if (options.selection_horizon == 1) opts.erase("selection_horizon");
   model.info_ = {{"seed", seed}, {"options", opts}};
   return model;
 }

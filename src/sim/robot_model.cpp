@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "selfmodel/core/error.hpp"
@@ -165,6 +166,75 @@ void lock_joint(ParsedUrdf& u, int j, double angle) {
   ji.dof_index = -1;
 }
 
+// The actuator of one motor: the robot YAML's top-level `actuator:` block with the motor's own
+// `actuator:` block merged over it key by key (either may be absent: an ideal torque source).
+// Every key is checked against the type it belongs to, with the file, line and key in the error.
+ActuatorInfo read_actuator(const fs::path& file, const YAML::Node& defaults, const YAML::Node& own,
+                           const JointInfo& joint) {
+  static const std::set<std::string> kAllKeys = {"type", "no_load_speed", "damping", "kp", "kd", "max_speed", "range"};
+  std::map<std::string, YAML::Node> keys;  // merged: the motor's own keys win
+  for (const YAML::Node* block : {&defaults, &own}) {
+    if (!*block) continue;
+    check_keys(file, *block, "actuator", kAllKeys);
+    for (const auto& kv : *block) keys[kv.first.as<std::string>()] = kv.second;
+  }
+  ActuatorInfo a;
+  const YAML::Node& where = own ? own : defaults;
+  if (keys.count("type")) {
+    const std::string t = get_string(file, keys["type"], "actuator.type");
+    if (t == "torque") a.type = ActuatorType::kTorque;
+    else if (t == "dc_motor") a.type = ActuatorType::kDcMotor;
+    else if (t == "position") a.type = ActuatorType::kPosition;
+    else yfail(file, keys["type"], "actuator.type of '" + joint.name + "' must be torque, dc_motor or position (found '" + t + "')");
+  }
+  static const std::map<ActuatorType, std::set<std::string>> kTypeKeys = {
+      {ActuatorType::kTorque, {"type"}},
+      {ActuatorType::kDcMotor, {"type", "no_load_speed", "damping"}},
+      {ActuatorType::kPosition, {"type", "kp", "kd", "max_speed", "range"}}};
+  static const std::map<ActuatorType, std::string> kTypeName = {
+      {ActuatorType::kTorque, "torque"}, {ActuatorType::kDcMotor, "dc_motor"}, {ActuatorType::kPosition, "position"}};
+  for (const auto& [k, node] : keys)
+    if (!kTypeKeys.at(a.type).count(k))
+      yfail(file, node, "actuator key '" + k + "' does not apply to a " + kTypeName.at(a.type) + " actuator (motor '" +
+                            joint.name + "')");
+  auto number = [&](const char* key, bool required, bool strictly_positive, double& out) {
+    if (!keys.count(key)) {
+      if (required)
+        yfail(file, where, "the " + kTypeName.at(a.type) + " actuator of '" + joint.name + "' needs '" + key + "'");
+      return;
+    }
+    out = get_double(file, keys[key], std::string("actuator.") + key);
+    if (strictly_positive ? !(out > 0) : !(out >= 0))
+      yfail(file, keys[key], std::string("actuator.") + key + " of '" + joint.name + "' must be " +
+                                 (strictly_positive ? "> 0" : ">= 0") + " (found " + std::to_string(out) + ")");
+  };
+  if (a.type == ActuatorType::kDcMotor) {
+    number("no_load_speed", true, true, a.no_load_speed);
+    number("damping", false, false, a.damping);
+  } else if (a.type == ActuatorType::kPosition) {
+    number("kp", true, true, a.kp);
+    number("kd", false, false, a.kd);
+    number("max_speed", true, true, a.max_speed);
+    if (keys.count("range")) {
+      const YAML::Node& r = keys["range"];
+      if (!r.IsSequence() || r.size() != 2) yfail(file, r, "actuator.range must be a list of 2 numbers [lower, upper]");
+      a.range_lower = get_double(file, r[0], "actuator.range");
+      a.range_upper = get_double(file, r[1], "actuator.range");
+      if (!(a.range_lower < a.range_upper)) yfail(file, r, "actuator.range of '" + joint.name + "' must have lower < upper");
+      if (joint.limited && (a.range_lower < joint.lower || a.range_upper > joint.upper))
+        yfail(file, r, "actuator.range of '" + joint.name + "' lies outside the joint limits [" +
+                           std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+    } else if (joint.limited && joint.lower < joint.upper) {
+      a.range_lower = joint.lower;
+      a.range_upper = joint.upper;
+    } else {
+      yfail(file, where, "the position actuator of '" + joint.name +
+                             "' needs 'range': the joint has no limits to map the action onto");
+    }
+  }
+  return a;
+}
+
 std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::path& yaml_file) {
   auto impl = std::make_shared<RobotModel::Impl>();
   impl->urdf_path = urdf_file;
@@ -192,7 +262,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     if (!root.IsMap()) throw RobotError(yaml_file.string() + ": the robot YAML must be a mapping");
     check_keys(yaml_file, root, "robot YAML",
                {"name", "urdf", "torso", "motors", "locked", "feet", "base", "reset_noise", "alive", "collision",
-                "friction", "pybullet", "inertia", "cylinder", "package_paths"});
+                "friction", "pybullet", "inertia", "cylinder", "package_paths", "actuator"});
     if (!root["urdf"]) throw RobotError(yaml_file.string() + ": missing required key 'urdf'");
     const fs::path up = get_string(yaml_file, root["urdf"], "urdf");
     impl->urdf_path = up.is_absolute() ? up : (yaml_file.parent_path() / up).lexically_normal();
@@ -234,7 +304,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     const auto& M = root["motors"];
     if (!M.IsSequence()) yfail(yaml_file, M, "motors must be a list of {joint, max_torque}");
     for (const auto& e : M) {
-      check_keys(yaml_file, e, "motor entry", {"joint", "max_torque"});
+      check_keys(yaml_file, e, "motor entry", {"joint", "max_torque", "actuator"});
       if (!e["joint"] || !e["max_torque"]) yfail(yaml_file, e, "a motor entry needs 'joint' and 'max_torque'");
       MotorInfo m;
       m.joint = get_string(yaml_file, e["joint"], "motors.joint");
@@ -247,6 +317,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
       if (u.joints[j].type == JointType::kFixed) yfail(yaml_file, e, "motor joint '" + m.joint + "' is a fixed joint");
       for (const auto& o : impl->motors)
         if (o.joint == m.joint) yfail(yaml_file, e, "motor joint '" + m.joint + "' is listed twice");
+      m.actuator = read_actuator(yaml_file, root["actuator"], e["actuator"], u.joints[j]);
       impl->motors.push_back(m);
     }
     impl->torso = root["torso"] ? get_string(yaml_file, root["torso"], "torso") : u.links[0].name;

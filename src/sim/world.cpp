@@ -102,6 +102,7 @@ void World::Impl::build() {
   ground_contact.assign(n + 1, 0);
   for (const auto& m : model->motors) motor_link.push_back(body_of[joints[m.joint_index].child_link] - 1);
   last_torque = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model->motors.size()));
+  build_actuators();  // after the limits: torque-only robots keep PyBullet's constraint order
 }
 
 void World::Impl::refresh() {
@@ -190,10 +191,12 @@ World::~World() {
   if (!impl_) return;
   auto& I = *impl_;
   for (auto& c : I.limits) I.world->removeMultiBodyConstraint(c.get());
+  for (auto& c : I.actuators) I.world->removeMultiBodyConstraint(c.get());
   for (auto& c : I.colliders) I.world->removeCollisionObject(c.get());
   if (I.mb) I.world->removeMultiBody(I.mb.get());
   I.world->removeCollisionObject(&I.ground);
   I.limits.clear();
+  I.actuators.clear();
   I.colliders.clear();
   I.mb.reset();
   I.world.reset();
@@ -228,6 +231,7 @@ void World::reset(ResetMode mode, Rng& rng) {
   mb.updateCollisionObjectWorldTransforms(q, m);
   I.world->place_extras(q, m, true);
   for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);
+  for (auto& a : I.actuators) a->clear();
   I.last_torque.setZero();
   I.ok = true;
   I.refresh();
@@ -248,13 +252,21 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& action) {
     }
   }
   for (Eigen::Index i = 0; i < nm; ++i) {
-    const double tau = I.model->motors[static_cast<std::size_t>(i)].max_torque * std::clamp(action[i], -1.0, 1.0);
+    const auto mi = static_cast<std::size_t>(i);
+    if (const int a = I.actuator_of[mi]; a >= 0) {  // a constraint applies it, substep by substep
+      I.actuators[static_cast<std::size_t>(a)]->begin_step(action[i]);
+      continue;
+    }
+    const double tau = I.model->motors[mi].max_torque * std::clamp(action[i], -1.0, 1.0);
     I.last_torque[i] = tau;
-    I.mb->addJointTorque(I.motor_link[static_cast<std::size_t>(i)], tau);
+    I.mb->addJointTorque(I.motor_link[mi], tau);
   }
   for (auto& d : I.damped) d.force = d.torque = btVector3(0, 0, 0);  // stepSimulation cleared them
   const double h = I.options.control_dt / I.options.substeps;
   I.world->stepSimulation(I.options.control_dt, I.options.substeps, h);
+  for (Eigen::Index i = 0; i < nm; ++i)
+    if (const int a = I.actuator_of[static_cast<std::size_t>(i)]; a >= 0)
+      I.last_torque[i] = I.actuators[static_cast<std::size_t>(a)]->end_step(h);
   I.refresh();
 }
 

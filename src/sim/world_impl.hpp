@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "selfmodel/sim/world.hpp"
+#include "sim/actuator.hpp"
 #include "sim/bullet.hpp"
 #include "sim/robot_model_impl.hpp"
 
@@ -436,6 +437,10 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
   std::vector<std::unique_ptr<world_detail::LinkCollider>> colliders;
   std::vector<std::unique_ptr<world_detail::LimitConstraint>> limits;
+  // dc_motor and position actuators (torque motors have none); actuator_of[i] indexes it for
+  // motor i, -1 for a torque motor.
+  std::vector<std::unique_ptr<world_detail::ActuatorConstraint>> actuators;
+  std::vector<int> actuator_of;
 
   // Original links (links() order, index 0 = base) -> Bullet bodies (0 = base, k + 1 = Bullet
   // link k). With merge_fixed_links several original links can share one Bullet body.
@@ -478,6 +483,7 @@ struct World::Impl {
   std::vector<int> build_bodies();                         // world_bodies.cpp: returns each body's root link
   void build_colliders(const std::vector<int>& body_root);  // world_collision.cpp
   void build_limits();                                     // world_limits.cpp
+  void build_actuators();                                  // world_actuators.cpp
 
   void correct_damping();  // world_bodies.cpp
   void refresh();

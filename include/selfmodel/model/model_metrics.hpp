@@ -41,11 +41,19 @@ class LinearDynamics {
 struct MetricsOptions {
   std::vector<int> horizons = {1, 5, 10, 25, 100};  ///< open-loop horizons H (steps)
   int start_stride = 5;  ///< open-loop rollouts start every start_stride steps of an episode
+  /// The trusted horizon h* is the largest H at which the open-loop error (σ_s² units: 1 = the
+  /// state's variance) stays below this fraction and below the linear model's at every step
+  /// 1..H. 0.5: the prediction still explains at least half of each value's variance.
+  double trusted_fraction = 0.5;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("horizons", horizons, "open-loop horizons in steps", Range::at_least(1));
     v("start_stride", start_stride, "steps between open-loop start points", Range::at_least(1));
+    v("trusted_fraction", trusted_fraction,
+      "h* = largest H with the open-loop error below this fraction of the state variance and below the linear "
+      "model's at every step",
+      Range::positive());
   }
 };
 
@@ -109,6 +117,12 @@ double spearman_correlation(const std::vector<double>& x, const std::vector<doub
 /// sizes differ.
 double roc_auc(const std::vector<double>& score, const std::vector<std::uint8_t>& positive);
 
+/// The trusted horizon: the largest H such that model_curve[h−1] < fraction and
+/// model_curve[h−1] < linear_curve[h−1] for every h ≤ H (0 if step 1 fails; a NaN entry ends it).
+/// Curves are per step, in σ_s² units. ConfigError if their lengths differ.
+int trusted_horizon(const std::vector<double>& model_curve, const std::vector<double>& linear_curve,
+                    double fraction);
+
 /// Metrics of a self-model on evaluation episodes (see evaluate_self_model).
 struct ModelMetrics {
   std::vector<int> horizons;                  ///< H values of the open-loop errors
@@ -124,6 +138,13 @@ struct ModelMetrics {
   std::vector<double> disagreement;
   /// Calibration of the predicted uncertainty and error detection by disagreement (one step).
   UncertaintyMetrics uncertainty;
+  /// Open-loop error (σ_s² units, mean over values and starts) at every step 1..max(horizons)
+  /// of the model and of the linear baseline (NaN where no start reaches the step).
+  std::vector<double> model_curve, linear_curve;
+  double trusted_fraction = 0.5;  ///< MetricsOptions::trusted_fraction used for h*
+  /// h*: the largest H at which model_curve stays below trusted_fraction and below
+  /// linear_curve at every step 1..H (0: not even one step); see trusted_horizon().
+  int trusted_horizon = 0;
   /// Everything as JSON (per-channel errors keyed by state value name).
   nlohmann::json to_json() const;
 };

@@ -49,6 +49,26 @@ constexpr double kGaussianMaxLogvarInit = 0.5;
 constexpr double kGaussianMinLogvarInit = -10.0;
 constexpr double kGaussianBoundPenalty = 0.01;
 
+/// The multi-step (unrolled) training loss (config section `model.rollout_loss`; SLBO, TD-MPC):
+/// from a real state each member is fed its own predictions with the real actions for H steps
+/// and the loss is Σ_h ρ^(h−1) ‖(ŝ_h − s_h)/σ_Δ‖², masked at episode ends, normalised so that
+/// H = 1 is the one-step MSE of the normalised Δs (docs/self-model.md, "Multi-step fits").
+struct RolloutLossOptions {
+  int horizon = 1;         ///< H, steps per window (1 = the one-step loss, the paper's fit)
+  double decay = 1.0;      ///< ρ > 0: step h's error weighs ρ^(h−1)
+  /// Fit with the one-step loss first (to its own early stop), then continue from those weights
+  /// with the H-step loss; the one-step weights are kept if no H-step epoch improves the
+  /// selection error.
+  bool warm_start = true;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
+  template <class V>
+  void visit(V& v) {
+    v("horizon", horizon, "H: steps each training window is unrolled (1 = one-step loss)", Range::closed(1, 1000));
+    v("decay", decay, "rho: step h of a window weighs rho^(h-1)", Range::positive());
+    v("warm_start", warm_start, "fit with the one-step loss first, then continue with the H-step loss");
+  }
+};
+
 /// Options of fit_self_model (config section `model`). Defaults and their measurement:
 /// docs/self-model.md.
 struct SelfModelOptions {
@@ -77,8 +97,17 @@ struct SelfModelOptions {
   /// E: after fitting keep only the E members with the lowest hold-out loss (MSE for
   /// deterministic, NLL for gaussian members), in member-index order. 0 = keep all K.
   int elites = 0;
+  /// Multi-step training loss (horizon 1 = off).
+  RolloutLossOptions rollout_loss;
+  /// Standard deviation of Gaussian noise added to every normalised input while training
+  /// (0 = off); a regulariser against the model's own compounding errors.
+  double input_noise = 0.0;
+  /// H_sel: early stopping, elite selection and the reported hold-out loss use the held-out
+  /// open-loop error averaged over steps 1..H_sel (windows from every hold-out transition,
+  /// masked at episode ends, in σ_Δ units) instead of the one-step MSE (1).
+  int selection_horizon = 1;
   /// Throws ConfigError naming the first bad field (ranges, an activation outside the enum,
-  /// elites > ensemble).
+  /// elites > ensemble, a multi-step option with gaussian members).
   void validate() const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
@@ -107,6 +136,12 @@ struct SelfModelOptions {
       "member type: deterministic (MSE, the paper's) or gaussian (mean + log-variance, NLL)");
     v("elites", elites, "keep the E members of lowest hold-out loss (0 = all K)",
       Range::closed(0, 64));
+    v.section("rollout_loss", rollout_loss, "multi-step training loss (horizon 1 = one-step)");
+    v("input_noise", input_noise, "std of Gaussian noise on the normalised inputs while training (0 = off)",
+      Range::non_negative());
+    v("selection_horizon", selection_horizon,
+      "early stopping and elites on the held-out open-loop error over steps 1..H (1 = one-step MSE)",
+      Range::closed(1, 1000));
   }
 };
 
@@ -158,14 +193,21 @@ struct FitSummary {
   std::vector<int> train_episodes;        ///< episode indices (within the first |D|) trained on
   std::vector<int> holdout_episodes;      ///< episode indices held out
   std::vector<int> epochs;                ///< epochs run, per member
-  std::vector<int> best_epoch;            ///< epoch (1-based) of the kept weights, per member
+  /// Epoch (1-based) of the kept weights, per member; negative: epoch of the multi-step phase.
+  std::vector<int> best_epoch;
   /// Hold-out loss of each member's kept weights (all K members, elites or not): MSE of the
   /// normalised Δs for deterministic members, mean Gaussian NLL per value (nats, including
   /// ½ log 2π) for gaussian members; see `loss`.
   std::vector<double> best_holdout_loss;
   /// Hold-out MSE of the normalised Δs (mean head) of each member's kept weights (all K).
   std::vector<double> best_holdout_mse;
-  std::string loss = "mse";               ///< what best_holdout_loss measures: "mse" or "nll"
+  /// What best_holdout_loss measures: "mse", "nll", or "open_loop" (the held-out open-loop
+  /// error over steps 1..selection_horizon, σ_Δ units).
+  std::string loss = "mse";
+  int selection_horizon = 1;              ///< H_sel of the selection (1 = one-step)
+  /// Epochs of the multi-step loss per member (empty when rollout_loss.horizon = 1); `epochs`
+  /// then counts the one-step epochs of the warm start.
+  std::vector<int> rollout_epochs;
   /// Indices (0-based, ascending) of the members kept in the model: the elites, or all K.
   std::vector<int> elites;
   std::vector<std::string> stop_reason;   ///< "patience" or "max_epochs", per member

@@ -11,7 +11,8 @@
 /// torso: torso                      # link whose COM/orientation define the torso state
 /// motors:                           # action order = observation order
 ///   - {joint: thigh_joint, max_torque: 75.0}
-///   - {joint: leg_joint,   max_torque: 75.0}
+///   - {joint: leg_joint,   max_torque: 75.0, actuator: {type: torque}}   # per-motor override
+/// actuator: {type: torque}          # default of every motor: torque, dc_motor or position
 /// locked: []                        # joints held at a fixed angle (lighter DoF variants)
 /// feet: [foot]                      # links reported as foot contacts, in this order
 /// base: {position: [0, 0, 0], rpy: [0, 0, 0]}   # initial base pose (floating base only)
@@ -53,12 +54,43 @@ struct JointInfo {
   int dof_index = -1;                    ///< index into the multibody's joint coordinates, -1 if fixed
 };
 
-/// A motor: an actuated 1-DoF joint with a torque limit; action a in [-1, 1] gives
-/// torque = max_torque * clip(a, -1, 1) (N·m, or N for prismatic joints).
+/// How a motor turns its action a in [-1, 1] into a joint torque (docs/robots.md, "Actuators").
+enum class ActuatorType {
+  /// An ideal torque source: τ = max_torque · clip(a, −1, 1) at any speed (PyBullet's
+  /// locomotion robots; the default).
+  kTorque,
+  /// A DC motor: the command τ_cmd = max_torque · clip(a) (max_torque is the stall torque) is
+  /// limited by the torque–speed line, τ ≤ max_torque · (1 − |ω|/no_load_speed) in the
+  /// direction of motion, plus the motor's viscous damping −damping · ω.
+  kDcMotor,
+  /// A position servo (a hobby servo): the action is a target angle in `range`, reached by a PD
+  /// loop evaluated at every physics substep, τ = kp (q* − q) − kd ω, limited to ±max_torque,
+  /// and a speed limit on the commanded joint velocity.
+  kPosition,
+};
+
+/// Actuator parameters of one motor (robot YAML `actuator:`, for all motors or per motor).
+/// Units: rad, rad/s, N·m (m, m/s, N for prismatic joints).
+struct ActuatorInfo {
+  ActuatorType type = ActuatorType::kTorque;
+  double no_load_speed = 0.0;  ///< dc_motor: speed at which the line reaches 0 torque (> 0)
+  double damping = 0.0;        ///< dc_motor: viscous damping (N·m·s/rad, ≥ 0)
+  double kp = 0.0;             ///< position: proportional gain (N·m/rad, > 0)
+  double kd = 0.0;             ///< position: derivative gain (N·m·s/rad, ≥ 0)
+  double max_speed = 0.0;      ///< position: limit on the commanded joint speed (rad/s, > 0)
+  /// position: a = −1 targets range_lower, a = +1 range_upper, linearly between (rad); the
+  /// joint's URDF limits unless the YAML gives `range`.
+  double range_lower = 0.0, range_upper = 0.0;
+};
+
+/// A motor: an actuated 1-DoF joint with a torque limit and an actuator model; with the default
+/// (torque) actuator, action a in [-1, 1] gives torque = max_torque * clip(a, -1, 1) (N·m, or N
+/// for prismatic joints).
 struct MotorInfo {
   std::string joint;
   int joint_index = -1;  ///< index into RobotModel::joints()
   double max_torque = 0.0;
+  ActuatorInfo actuator;  ///< how the action becomes a torque
 };
 
 /// PyBullet's alive rule: +bonus while torso z > min_z and |pitch| < max_abs_pitch and none of

@@ -79,8 +79,9 @@ class World {
 
   /// Resets the robot (no physics step is taken). `rng` is used only in kNoisy mode.
   void reset(ResetMode mode, Rng& rng);
-  /// One control step: torque_i = max_torque_i * clip(action_i, -1, 1) held for all substeps.
-  /// action: (num_motors) in [-1, 1]. Afterwards numerically_ok() says whether the state is finite.
+  /// One control step. A torque motor applies max_torque_i * clip(action_i, -1, 1) held for all
+  /// substeps; a dc_motor or position actuator (MotorInfo::actuator) re-evaluates its law at
+  /// every substep. action: (num_motors) in [-1, 1]. Afterwards numerically_ok() says whether the state is finite.
   void step(const Eigen::Ref<const Eigen::VectorXd>& action);
 
   /// False once any state value became non-finite (the episode must end; state is then invalid).
@@ -91,7 +92,8 @@ class World {
   void motor_positions(Eigen::Ref<Eigen::VectorXd> q) const;
   /// Motor joint velocities (num_motors), rad/s.
   void motor_velocities(Eigen::Ref<Eigen::VectorXd> qd) const;
-  /// Torques applied during the last step (num_motors), N·m; zeros after reset.
+  /// Torques applied during the last step (num_motors), N·m: the mean over its substeps for
+  /// dc_motor and position actuators; zeros after reset.
   void applied_torques(Eigen::Ref<Eigen::VectorXd> tau) const;
   /// Torso centre of mass position (m).
   std::array<double, 3> torso_position() const;
