@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "selfmodel/core/log.hpp"
+#include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -37,10 +38,12 @@ void take_dyna(ArmResult& r, DynaResult&& dyna) {
 }  // namespace
 
 FittedSelfModel fit_arm_self_model(const Dataset& data, const SelfModelOptions& options, std::uint64_t seed,
-                                   const ProgressCallback& progress) {
+                                   const ProgressCallback& progress, bool trusted_horizon) {
   FittedSelfModel out;
-  SelfModel m = fit_self_model(data, options, seed, progress, &out.fit);
+  const DatasetSplit split = split_for_fit(data, options, seed);
+  SelfModel m = fit_self_model(split, options, seed, progress, &out.fit);
   m.info()["fit"] = out.fit.to_json();
+  if (trusted_horizon) m.info()["trusted_horizon"] = measure_trusted_horizon(m, split);
   out.model = std::make_shared<const SelfModel>(std::move(m));
   return out;
 }
@@ -49,7 +52,8 @@ ArmResult run_self_model_arm(const ArmContext& context, const BulletEnvOptions& 
                              const Dataset& data, const SelfModelOptions& model_options,
                              const DynaOptions& dyna, std::uint64_t seed) {
   check_context(context, "run_self_model_arm");
-  FittedSelfModel fitted = fit_arm_self_model(data, model_options, seed, context.callbacks.progress);
+  FittedSelfModel fitted =
+      fit_arm_self_model(data, model_options, seed, context.callbacks.progress, dyna.rollout_length_auto);
   ArmResult r = run_dyna_arm(context, real_env, std::move(fitted.model), data, fitted.fit.transitions, dyna, seed);
   r.fit = std::move(fitted.fit);
   return r;
@@ -80,7 +84,9 @@ ArmResult run_dyna_arm(const ArmContext& context, const BulletEnvOptions& real_e
              " for " + std::to_string(dyna.ppo.total_steps) + " imagined steps (" +
              std::to_string(dyna.model_env.num_envs) + " envs" +
              (dyna.rollout_length > 0 ? ", branched rollouts of " + std::to_string(dyna.rollout_length) + " steps"
-                                      : std::string()) +
+              : dyna.rollout_length_auto
+                  ? ", branched rollouts of h* = " + std::to_string(trusted_rollout_length(*model)) + " steps"
+                  : std::string()) +
              "; start states and clip box from " + std::to_string(r.real_transitions) + " transitions)");
   take_dyna(r, train_dyna(context.robot, real_env, context.task, model, env_data, dyna, seed, context.callbacks));
   r.model = std::move(model);

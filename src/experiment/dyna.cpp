@@ -35,6 +35,9 @@ void DynaOptions::validate() const {
     throw ConfigError("dyna.rollout_length = " + std::to_string(rollout_length) +
                       " contradicts dyna.model_env.rollout_length = " +
                       std::to_string(model_env.rollout_length) + " (set one of them)");
+  if (rollout_length_auto && (rollout_length > 0 || model_env.rollout_length > 0))
+    throw ConfigError("dyna.rollout_length_auto: true excludes a fixed dyna.rollout_length (found " +
+                      std::to_string(std::max(rollout_length, model_env.rollout_length)) + ")");
   iterative.validate();
   if (ppo.total_steps % model_env.num_envs != 0)
     throw ConfigError("dyna.ppo.total_steps: expected a multiple of dyna.model_env.num_envs = " +
@@ -42,13 +45,22 @@ void DynaOptions::validate() const {
                       std::to_string(ppo.total_steps));
 }
 
-ModelEnvOptions DynaOptions::training_env() const {
+ModelEnvOptions DynaOptions::training_env(int trusted_horizon) const {
   ModelEnvOptions o = model_env;
-  if (rollout_length > 0) {
+  const int k = rollout_length_auto ? std::max(1, trusted_horizon) : rollout_length;
+  if (k > 0) {
     o.start = StartMode::kDatasetStates;
-    o.rollout_length = rollout_length;
+    o.rollout_length = k;
   }
   return o;
+}
+
+int trusted_rollout_length(const SelfModel& model) {
+  const nlohmann::json& info = model.info();
+  if (!info.contains("trusted_horizon") || !info["trusted_horizon"].is_number_integer())
+    throw ConfigError("dyna.rollout_length_auto: the self-model records no trusted horizon h* (info "
+                      "'trusted_horizon'); fit it through the Dyna pipeline with rollout_length_auto set");
+  return std::max(1, info["trusted_horizon"].get<int>());
 }
 
 DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& real_env,
@@ -63,7 +75,9 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
   model->check_layout(StateLayout(*robot, real_env.state).signature(),
                       "the real env (robot '" + robot->name() + "' with env.state)");
 
-  ModelVecEnv train_env(model, task, data, options.training_env());
+  const ModelEnvOptions train_options =
+      options.training_env(options.rollout_length_auto ? trusted_rollout_length(*model) : 0);
+  ModelVecEnv train_env(model, task, data, train_options);
   // Evaluation envs of their own (the training env's state must not be touched), one episode
   // per env: full task episodes from the dataset's episode starts in the model.
   ModelEnvOptions eval_model = options.model_env;
@@ -103,6 +117,7 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
     cb.on_policy = [&](const PpoUpdateStats& s, const GaussianPolicy& p) {
       if (s.update % options.eval_every == 0) evaluate(s.update, s.env_steps, p);
     };
+  result.rollout_length = train_options.rollout_length;
   result.ppo = train_ppo(train_env, options.ppo, seed, cb, initial);
   const PpoSummary& sum = result.ppo.summary;
   if (result.curve.empty() || result.curve.back().update != sum.updates)

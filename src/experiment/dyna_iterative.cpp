@@ -10,6 +10,7 @@
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/bullet_vec_env.hpp"
+#include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/env/state_layout.hpp"
 
 namespace selfmodel {
@@ -147,9 +148,11 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
       round.added = split.random;
     }
     round.real_transitions = result.real_data.num_transitions();
-    SelfModel m = fit_self_model(result.real_data, fit_options, rr.derive("fit").next_u64(), {},
-                                 &round.fit);
+    const std::uint64_t fit_seed = rr.derive("fit").next_u64();
+    const DatasetSplit fit_split = split_for_fit(result.real_data, fit_options, fit_seed);
+    SelfModel m = fit_self_model(fit_split, fit_options, fit_seed, {}, &round.fit);
     m.info()["fit"] = round.fit.to_json();
+    if (options.rollout_length_auto) m.info()["trusted_horizon"] = measure_trusted_horizon(m, fit_split);
     m.info()["iterative_round"] = r;
     result.model = std::make_shared<const SelfModel>(std::move(m));
     const ModelEnvData data = options.model_env.halt_threshold > 0.0

@@ -102,7 +102,8 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
                             layout.signature() + "'");
         log_info("fitting a self-model on " + cfg.env.data + " (" +
                  std::to_string(data.num_transitions()) + " transitions)");
-        FittedSelfModel fitted = fit_arm_self_model(data, cfg.model, cfg.seed, progress);
+        FittedSelfModel fitted =
+            fit_arm_self_model(data, cfg.model, cfg.seed, progress, cfg.dyna.rollout_length_auto);
         save_self_model(run.file("model.smself"), *fitted.model);
         self_model = std::move(fitted.model);
         transitions = fitted.fit.transitions;

@@ -307,6 +307,10 @@ int trusted_horizon(const std::vector<double>& model_curve, const std::vector<do
   return h;
 }
 
+int measure_trusted_horizon(const SelfModel& model, const DatasetSplit& split, const MetricsOptions& options) {
+  return evaluate_self_model(model, split.train, split.holdout, options).trusted_horizon;
+}
+
 nlohmann::json ModelMetrics::to_json() const {
   return {{"units",
            {{"one_step_mse", "mean over values of ((predicted - real) / std of s'-s)^2"},

@@ -215,8 +215,11 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     train_ws.emplace(spec, s, horizon, batch);
   }
   // The hold-out loss that early stopping and the elites use.
+  // Windows start at every hold-out transition up to 2000 windows, every k-th beyond (k fixed by
+  // the hold-out size alone).
+  const int sel_stride = static_cast<int>(std::max<Index>(1, ho.num_transitions() / 2000));
   auto selection_loss = [&](const MemberState& m) {
-    if (h_sel > 1) return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, 1, *sel_ws);
+    if (h_sel > 1) return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, sel_stride, *sel_ws);
     const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
     return gaussian ? hl.nll : hl.mse;
   };
@@ -260,12 +263,15 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     }
     return loss_sum / static_cast<double>(n);
   };
-  // One epoch of the H-step loss: windows start at the member's (bootstrap) transitions.
+  // One epoch of the H-step loss: ⌈N/H⌉ windows starting at the first of the member's shuffled
+  // (bootstrap) transitions, so that an epoch costs about as many network steps as a one-step
+  // epoch (N) and the multi-step phase's patience counts in the same units.
   static_assert(sizeof(Index) == sizeof(std::int64_t), "window starts are passed as int64");
+  const Index windows = (n + horizon - 1) / horizon;
   auto rollout_epoch = [&](MemberState& m) {
     double loss_sum = 0.0;
-    for (Index at = 0; at < n; at += batch) {
-      const Index c = std::min(batch, n - at);
+    for (Index at = 0; at < windows; at += batch) {
+      const Index c = std::min(batch, windows - at);
       grad.setZero();
       loss_sum += rollout::rollout_loss<float>(m.net, rd_train, norms,
                                         reinterpret_cast<const std::int64_t*>(m.idx.data() + at), c, horizon,
@@ -274,7 +280,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
       if (options.grad_clip > 0.0) clip_grad_norm(options.grad_clip, grad);
       m.adam.step(m.net.params(), grad);
     }
-    return loss_sum / static_cast<double>(n);
+    return loss_sum / static_cast<double>(windows);
   };
   // Epochs of one phase: every active member trains an epoch, is scored on the hold-out
   // selection loss, keeps its best weights and stops after `patience` epochs without a gain.

@@ -116,8 +116,11 @@ struct FittedSelfModel {
 /// `seed` (fit_self_model, progress through `progress`) and records the fit summary in the
 /// model's info()["fit"]. Throws ConfigError on bad options or a dataset that does not fit
 /// them (fewer transitions than options.transitions, fewer than 2 episodes).
+/// With `trusted_horizon` true it also measures h* on the fit's hold-out episodes
+/// (measure_trusted_horizon) and records it as info()["trusted_horizon"], which
+/// dyna.rollout_length_auto reads.
 FittedSelfModel fit_arm_self_model(const Dataset& data, const SelfModelOptions& options, std::uint64_t seed,
-                                   const ProgressCallback& progress = {});
+                                   const ProgressCallback& progress = {}, bool trusted_horizon = false);
 
 /// The self_model arm: fit_arm_self_model(data, model_options, seed, context's progress), then
 /// run_dyna_arm on that model with transitions = the fit's |D|; ArmResult::fit is set. Throws

@@ -55,6 +55,10 @@ struct DynaOptions {
   /// k steps (sets model_env.start = dataset_states and model_env.rollout_length = k); 0 = full
   /// task episodes from the dataset's episode starts.
   int rollout_length = 0;
+  /// Branch for the model's trusted horizon: as rollout_length = max(1, h*), with h* the model's
+  /// info()["trusted_horizon"] (measured on its fit's hold-out episodes; fit_arm_self_model and
+  /// the iterative rounds record it when this is set). Excludes rollout_length > 0.
+  bool rollout_length_auto = false;
   /// Iterative self-modelling under the same real budget (train_dyna_iterative; rounds 0 = off).
   IterativeOptions iterative;
 
@@ -64,8 +68,9 @@ struct DynaOptions {
   }
   /// Throws ConfigError naming the bad field (dyna.*).
   void validate() const;
-  /// The imagined env's options after applying rollout_length.
-  ModelEnvOptions training_env() const;
+  /// The imagined env's options after applying rollout_length (with rollout_length_auto: after
+  /// applying `trusted_horizon`, the model's h*, as max(1, h*)).
+  ModelEnvOptions training_env(int trusted_horizon = 0) const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -77,9 +82,15 @@ struct DynaOptions {
     v("rollout_length", rollout_length,
       "MBPO-style: k > 0 = k-step rollouts branched from any dataset state (0: full episodes)",
       Range::non_negative());
+    v("rollout_length_auto", rollout_length_auto,
+      "branch for the model's trusted horizon h* (max(1, h*) steps from any dataset state)");
     v.section("iterative", iterative, "iterative self-modelling under the same real budget");
   }
 };
+
+/// The branch length dyna.rollout_length_auto uses for `model`: max(1, h*) with h* its
+/// info()["trusted_horizon"]. ConfigError if the model does not record one.
+int trusted_rollout_length(const SelfModel& model);
 
 /// One evaluation of the policy during training.
 struct DynaEvalPoint {
@@ -97,6 +108,9 @@ struct DynaEvalPoint {
 /// What train_dyna did.
 struct DynaResult {
   PpoResult ppo;                       ///< the policy (normaliser frozen), summary, history
+  /// Steps of an imagined training episode before truncation (branch length; 0 = full task
+  /// episodes from the episode starts).
+  int rollout_length = 0;
   std::vector<DynaEvalPoint> curve;    ///< every eval_every updates, and always the final policy
   PolicyEvaluation imagined_eval, real_eval;  ///< of the final policy (= curve.back())
 };

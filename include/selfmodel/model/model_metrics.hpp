@@ -157,4 +157,9 @@ struct ModelMetrics {
 ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, const Dataset& eval,
                                  const MetricsOptions& options = {});
 
+/// h* of `model` on the hold-out episodes of its own fit (evaluate_self_model(model,
+/// split.train, split.holdout, options).trusted_horizon): the branch length
+/// dyna.rollout_length_auto uses.
+int measure_trusted_horizon(const SelfModel& model, const DatasetSplit& split, const MetricsOptions& options = {});
+
 }  // namespace selfmodel

@@ -52,7 +52,8 @@ constexpr double kGaussianBoundPenalty = 0.01;
 /// The multi-step (unrolled) training loss (config section `model.rollout_loss`; SLBO, TD-MPC):
 /// from a real state each member is fed its own predictions with the real actions for H steps
 /// and the loss is Σ_h ρ^(h−1) ‖(ŝ_h − s_h)/σ_Δ‖², masked at episode ends, normalised so that
-/// H = 1 is the one-step MSE of the normalised Δs (docs/self-model.md, "Multi-step fits").
+/// H = 1 is the one-step MSE of the normalised Δs (docs/self-model.md, "Multi-step fits"). An
+/// epoch of it trains on ⌈N/H⌉ windows (about N network steps, as a one-step epoch).
 struct RolloutLossOptions {
   int horizon = 1;         ///< H, steps per window (1 = the one-step loss, the paper's fit)
   double decay = 1.0;      ///< ρ > 0: step h's error weighs ρ^(h−1)
@@ -103,8 +104,9 @@ struct SelfModelOptions {
   /// (0 = off); a regulariser against the model's own compounding errors.
   double input_noise = 0.0;
   /// H_sel: early stopping, elite selection and the reported hold-out loss use the held-out
-  /// open-loop error averaged over steps 1..H_sel (windows from every hold-out transition,
-  /// masked at episode ends, in σ_Δ units) instead of the one-step MSE (1).
+  /// open-loop error averaged over steps 1..H_sel (windows from every hold-out transition, or
+  /// every ⌊N_holdout/2000⌋-th beyond 2000, masked at episode ends, in σ_Δ units) instead of the
+  /// one-step MSE (1).
   int selection_horizon = 1;
   /// Throws ConfigError naming the first bad field (ranges, an activation outside the enum,
   /// elites > ensemble, a multi-step option with gaussian members).
