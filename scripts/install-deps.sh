@@ -8,7 +8,8 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev python3-numpy python3-pytest pybind11-dev
   libopenmpi-dev openmpi-bin
   libassimp-dev libtinyxml-dev
   doxygen
