@@ -34,7 +34,12 @@ foreach(f ${SELFMODEL_PYTHON_SOURCES})
   install(FILES selfmodel/${f} DESTINATION ${SELFMODEL_PYTHON_INSTALL_DIR}/selfmodel)
 endforeach()
 
-if(SELFMODEL_BUILD_TESTS)
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                RESULT_VARIABLE _pytest_rc OUTPUT_QUIET ERROR_QUIET)
+if(SELFMODEL_BUILD_TESTS AND NOT _pytest_rc EQUAL 0)
+  message(WARNING "selfmodel: the Python tests need pytest for ${Python3_EXECUTABLE} (python3-pytest; bash scripts/install-deps.sh); not registered")
+endif()
+if(SELFMODEL_BUILD_TESTS AND _pytest_rc EQUAL 0)
   # The C++ side of the Python tests and benchmark: runs BulletVecEnv / SelfModel on arrays
   # written by the tests and writes what C++ computed (python/tests/cpp_reference.cpp).
   add_executable(selfmodel_pyref tests/cpp_reference.cpp)
