@@ -59,9 +59,9 @@ def main():
 
     imagined = selfmodel.make_imagined(model, data, num_envs=4, seed=args.seed)
     obs, _ = imagined.reset()
-    total = np.zeros(4)
+    total, rng = np.zeros(4), np.random.default_rng(1)
     for _ in range(100):
-        obs, reward, *_ = imagined.step(np.random.default_rng(1).uniform(-1, 1, (4, model.action_dim)))
+        obs, reward, *_ = imagined.step(rng.uniform(-1, 1, (4, model.action_dim)))
         total += reward
     print(f"imagined random-policy returns over 100 steps: {np.round(total, 3)}")
 
