@@ -18,18 +18,6 @@ constexpr double kLabelHeight = 13;  // px, the box a point label occupies
 constexpr double kLabelGap = 8;      // px between a point and its label (clear of marker and cap)
 constexpr double kCap = 4;           // px, half-width of an error bar's cap
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
-
 // Tick step 1, 2 or 5 × 10^k giving about `target` ticks over [lo, hi].
 double nice_step(double lo, double hi, int target) {
   const double raw = (hi - lo) / target;
@@ -237,10 +225,10 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
     << "\" viewBox=\"0 0 " << opt.width << ' ' << opt.height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!opt.title.empty())
-    o << "<text x=\"" << opt.width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << escape(opt.title) << "</text>\n";
+    o << "<text x=\"" << opt.width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(opt.title) << "</text>\n";
   if (!opt.subtitle.empty())
     o << "<text x=\"" << opt.width / 2 << "\" y=\"38\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">"
-      << escape(opt.subtitle) << "</text>\n";
+      << xml_escape(opt.subtitle) << "</text>\n";
   // Grid and ticks.
   const double ys = nice_step(y0, y1, 6);
   if (categorical) {
@@ -252,13 +240,13 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       const std::vector<std::string> lines = split_lines(opt.x_categories[k]);
       if (rotate) {
         o << "<text class=\"category\" transform=\"translate(" << X(xk) << ',' << mt + ph + 14
-          << ") rotate(-35)\" text-anchor=\"end\">" << escape(lines[0]);
-        for (std::size_t l = 1; l < lines.size(); ++l) o << ' ' << escape(lines[l]);
+          << ") rotate(-35)\" text-anchor=\"end\">" << xml_escape(lines[0]);
+        for (std::size_t l = 1; l < lines.size(); ++l) o << ' ' << xml_escape(lines[l]);
         o << "</text>\n";
       } else {
         o << "<text class=\"category\" x=\"" << X(xk) << "\" y=\"" << mt + ph + 16 << "\" text-anchor=\"middle\">";
         for (std::size_t l = 0; l < lines.size(); ++l)
-          o << "<tspan x=\"" << X(xk) << "\" dy=\"" << (l == 0 ? 0 : 14) << "\">" << escape(lines[l]) << "</tspan>";
+          o << "<tspan x=\"" << X(xk) << "\" dy=\"" << (l == 0 ? 0 : 14) << "\">" << xml_escape(lines[l]) << "</tspan>";
         o << "</text>\n";
       }
     }
@@ -276,14 +264,14 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
   o << "<rect x=\"" << ml << "\" y=\"" << mt << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   if (!opt.x_label.empty())
-    o << "<text x=\"" << ml + pw / 2 << "\" y=\"" << opt.height - 12 << "\" text-anchor=\"middle\">" << escape(opt.x_label) << "</text>\n";
+    o << "<text x=\"" << ml + pw / 2 << "\" y=\"" << opt.height - 12 << "\" text-anchor=\"middle\">" << xml_escape(opt.x_label) << "</text>\n";
   if (!opt.y_label.empty())
-    o << "<text transform=\"translate(16," << mt + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << escape(opt.y_label) << "</text>\n";
+    o << "<text transform=\"translate(16," << mt + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(opt.y_label) << "</text>\n";
   for (const auto& h : opt.hlines) {
     if (!std::isfinite(h.first)) continue;
     o << "<line x1=\"" << ml << "\" y1=\"" << Y(h.first) << "\" x2=\"" << ml + pw << "\" y2=\"" << Y(h.first)
       << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/><text x=\"" << ml + pw - 4 << "\" y=\"" << Y(h.first) - 4
-      << "\" text-anchor=\"end\">" << escape(h.second) << "</text>\n";
+      << "\" text-anchor=\"end\">" << xml_escape(h.second) << "</text>\n";
   }
   // Bands and series, clipped to the plot area.
   o << "<clipPath id=\"plot\"><rect x=\"" << ml << "\" y=\"" << mt << "\" width=\"" << pw << "\" height=\"" << ph << "\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n";
@@ -379,19 +367,19 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       o << "<line class=\"leader\" x1=\"" << px << "\" y1=\"" << py << "\" x2=\"" << (right ? p.x0 - 2 : p.x1 + 2)
         << "\" y2=\"" << p.cy << "\" stroke=\"#999\" stroke-width=\"0.8\"/>\n";
     o << "<text class=\"point-label\" x=\"" << (right ? p.x0 : p.x1) << "\" y=\"" << p.cy + 4 << "\" text-anchor=\""
-      << (right ? "start" : "end") << "\" font-size=\"" << kLabelFont << "\">" << escape(l.text) << "</text>\n";
+      << (right ? "start" : "end") << "\" font-size=\"" << kLabelFont << "\">" << xml_escape(l.text) << "</text>\n";
   }
   for (std::size_t k = 0; k < legend.size(); ++k) {
     const LegendEntry& e = legend[k];
     if (!legend_pos.empty()) {
       legend_glyph(o, e, legend_pos[k].first, legend_pos[k].second);
-      o << "<text x=\"" << legend_pos[k].first + 26 << "\" y=\"" << legend_pos[k].second << "\">" << escape(e.label)
+      o << "<text x=\"" << legend_pos[k].first + 26 << "\" y=\"" << legend_pos[k].second << "\">" << xml_escape(e.label)
         << "</text>\n";
       continue;
     }
     const double ly = mt + 14 + 16.0 * static_cast<double>(k);
     legend_glyph(o, e, ml + 10, ly);
-    o << "<text x=\"" << ml + 36 << "\" y=\"" << ly << "\">" << escape(e.label) << "</text>\n";
+    o << "<text x=\"" << ml + 36 << "\" y=\"" << ly << "\">" << xml_escape(e.label) << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();
@@ -400,6 +388,18 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
 void write_svg_line_plot(const std::filesystem::path& path, const std::vector<SvgSeries>& series,
                          const SvgPlotOptions& options) {
   write_atomic(path, svg_line_plot(series, options));
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
 }
 
 }  // namespace selfmodel

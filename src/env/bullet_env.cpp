@@ -62,4 +62,6 @@ void BulletEnv::read(RobotReading& out) const {
   w.applied_torques(out.torques);
 }
 
+void BulletEnv::link_poses(std::vector<Pose>& out) const { impl_->world.link_poses(out); }
+
 }  // namespace selfmodel

@@ -116,24 +116,38 @@ double sum(const std::vector<double>& v) {
 
 }  // namespace
 
+std::vector<PairedEpisode> run_policy_episodes(std::shared_ptr<const RobotModel> robot,
+                                               const BulletEnvOptions& env, std::shared_ptr<const Task> task,
+                                               const GaussianPolicy& policy, int episodes, std::uint64_t seed) {
+  if (episodes < 1)
+    throw ConfigError("expected episodes >= 1, found " + std::to_string(episodes));
+  if (!robot || !task) throw std::invalid_argument("run_policy_episodes: robot or task is null");
+  BulletEnvOptions eo = env;
+  eo.num_envs = episodes;
+  BulletVecEnv real(robot, eo, task);
+  if (policy.obs_dim() != real.obs_dim() || policy.action_dim() != real.action_dim())
+    throw ConfigError("the policy takes " + std::to_string(policy.obs_dim()) + " state values and gives " +
+                      std::to_string(policy.action_dim()) + " actions; robot '" + robot->name() + "' has " +
+                      std::to_string(real.obs_dim()) + " and " + std::to_string(real.action_dim()));
+  GaussianPolicy p = policy;
+  p.normalizer().set_frozen(true);
+  std::vector<PairedEpisode> out(static_cast<std::size_t>(episodes));
+  run_real(real, p, seed, out);
+  return out;
+}
+
 TransferDiagnosis diagnose_transfer(std::shared_ptr<const RobotModel> robot,
                                     const BulletEnvOptions& env, std::shared_ptr<const Task> task,
                                     std::shared_ptr<const SelfModel> model, const ModelEnvData& data,
                                     const ModelEnvOptions& model_env, const GaussianPolicy& policy,
                                     int episodes, std::uint64_t seed) {
-  if (episodes < 1)
-    throw ConfigError("diagnose_transfer: expected episodes >= 1, found " + std::to_string(episodes));
-  if (!robot || !task || !model) throw std::invalid_argument("diagnose_transfer: robot, task or model is null");
-  BulletEnvOptions eo = env;
-  eo.num_envs = episodes;
-  BulletVecEnv real(robot, eo, task);
-  model->check_layout(real.layout().signature(), "the real env");
+  if (!model) throw std::invalid_argument("diagnose_transfer: model is null");
+  if (robot && task) model->check_layout(StateLayout(*robot, env.state).signature(), "the real env");
   GaussianPolicy p = policy;
   p.normalizer().set_frozen(true);
   TransferDiagnosis d;
-  d.state_names = real.layout().value_names();
-  d.episodes.resize(static_cast<std::size_t>(episodes));
-  run_real(real, p, seed, d.episodes);
+  d.episodes = run_policy_episodes(robot, env, task, p, episodes, seed);
+  d.state_names = StateLayout(*robot, env.state).value_names();
   for (PairedEpisode& e : d.episodes) {
     model_errors(*model, e);
     run_imagined(model, task, data, model_env, p, seed, e);

@@ -1,5 +1,6 @@
 // Robot loading: robot YAML (yaml-cpp) + URDF (urdfdom), validated before anything reaches Bullet.
 #include "selfmodel/sim/robot_model.hpp"
+#include "selfmodel/sim/link_geometry.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -264,10 +265,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
       if (B["position"]) impl->base_position = get_vec3(yaml_file, B["position"], "base.position");
       if (B["rpy"]) {
         const auto r = get_vec3(yaml_file, B["rpy"], "base.rpy");
-        Eigen::Quaterniond q = Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX());
-        impl->base_orientation = {q.x(), q.y(), q.z(), q.w()};
+        impl->base_orientation = quaternion_from_rpy(r[0], r[1], r[2]);
       }
     }
     if (root["reset_noise"]) {

@@ -326,4 +326,17 @@ void World::link_positions(std::vector<std::array<double, 3>>& out) const {
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = {I.com_world[k].x(), I.com_world[k].y(), I.com_world[k].z()};
 }
 
+void World::link_poses(std::vector<Pose>& out) const {
+  const auto& I = *impl_;
+  out.resize(I.com_world.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const LinkDesc& d = I.model->link_desc[k];
+    const btTransform com(I.world_to_local[k].inverse(), I.com_world[k]);
+    const btTransform link = com * btTransform(bq(d.inertial_quat), bv(d.inertial_xyz)).inverse();
+    const btVector3& p = link.getOrigin();
+    const btQuaternion q = link.getRotation();
+    out[k] = {{p.x(), p.y(), p.z()}, {q.x(), q.y(), q.z(), q.w()}};
+  }
+}
+
 }  // namespace selfmodel

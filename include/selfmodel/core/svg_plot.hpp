@@ -62,6 +62,9 @@ struct SvgPlotOptions {
   bool legend_above = false;
 };
 
+/// `s` with <, >, & and " replaced by XML entities (for SVG and HTML text and attributes).
+std::string xml_escape(const std::string& s);
+
 /// The plot as an SVG document. Throws std::invalid_argument for a series with x.size() !=
 /// y.size() or error bars of another size than x, or a band whose x, lo and hi differ in size.
 std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOptions& options);

@@ -11,6 +11,7 @@
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/state_layout.hpp"
 #include "selfmodel/env/world_options.hpp"
+#include "selfmodel/sim/link_geometry.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 namespace selfmodel {
@@ -54,6 +55,8 @@ class BulletEnv {
   /// The current torso pose and velocity, joints, contacts and torques into `out` (its vectors
   /// are sized on first use).
   void read(RobotReading& out) const;
+  /// The world pose of every link frame (RobotModel::links() order) into `out` (World::link_poses).
+  void link_poses(std::vector<Pose>& out) const;
 
  private:
   struct Impl;

@@ -13,6 +13,7 @@
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/transfer_diagnostics.hpp"
+#include "selfmodel/experiment/view_record.hpp"
 
 namespace selfmodel {
 
@@ -38,6 +39,7 @@ struct PolicyEvalRun {
   RealEvalResult result;     ///< the evaluation and, if recorded, the trajectories
   std::string title;         ///< "<robot> / <task>", for plots
   std::optional<TransferDiagnosis> diagnosis;  ///< with request.model
+  std::optional<ViewScene> view;  ///< with request.model: the diagnosed episodes, real and imagined, for view.html
 };
 
 /// Evaluates request.policy (or request.baseline) on the real robot. The state, physics and
@@ -49,7 +51,7 @@ struct PolicyEvalRun {
 PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& request);
 
 /// Writes `run_result` into `run`: trajectories.csv, the trajectory plots, the transfer
-/// diagnosis (if any) and summary.json (run.json is the caller's). Throws IoError if a file
+/// diagnosis and view.html (the 3D replay of the diagnosed episodes, if any) and summary.json (run.json is the caller's). Throws IoError if a file
 /// cannot be written.
 void write_policy_eval(const RunDir& run, const PolicyEvalRun& run_result);
 /// selfmodel-eval's --out: creates the run directory out.path (RunDir::create_with_run_info:

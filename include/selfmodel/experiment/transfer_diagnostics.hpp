@@ -46,6 +46,15 @@ struct TransferDiagnosis {
   double real_return = 0.0, imagined_return = 0.0;  ///< means over the episodes
 };
 
+/// The real half only: `episodes` deterministic (mean-action) episodes of `policy` on
+/// BulletVecEnv(robot, env with num_envs = episodes, task), resets drawn with `seed` (env i is
+/// reset with Rng(seed).derive("env").derive(i)); fills real_states, real_actions and
+/// real_rewards of each episode. Throws ConfigError for episodes < 1 or a policy of other
+/// dimensions, std::invalid_argument for a null robot or task.
+std::vector<PairedEpisode> run_policy_episodes(std::shared_ptr<const RobotModel> robot,
+                                               const BulletEnvOptions& env, std::shared_ptr<const Task> task,
+                                               const GaussianPolicy& policy, int episodes, std::uint64_t seed);
+
 /// Runs `episodes` deterministic (mean-action) episodes of `policy` on BulletVecEnv(robot, env,
 /// task), resets drawn with `seed`; for each, the same policy closed-loop in ModelVecEnv(model,
 /// task) from the same start state (member_mode and guards from `model_env`, num_envs and start

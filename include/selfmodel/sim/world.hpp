@@ -11,6 +11,7 @@
 
 #include "selfmodel/core/config.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/sim/link_geometry.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 namespace selfmodel {
@@ -113,6 +114,9 @@ class World {
   std::array<double, 2> parts_mean_xy() const;
   /// World COM position of every link (links() order), for trajectories and plots.
   void link_positions(std::vector<std::array<double, 3>>& out) const;
+  /// World pose of every link frame (URDF link origin, links() order), for viewers: the link's
+  /// centre-of-mass frame as simulated, moved back by its URDF inertial origin.
+  void link_poses(std::vector<Pose>& out) const;
 
  private:
   struct Impl;
