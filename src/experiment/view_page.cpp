@@ -103,6 +103,11 @@ void put_track(std::string& o, const ViewTrack& t) {
     }
     o += ']';
   }
+  o += "],\"torso\":[";
+  for (std::size_t f = 0; f < t.torso.size(); ++f) {
+    if (f) o += ',';
+    put_list(o, std::array<double, 3>{t.torso[f][0], t.torso[f][1], t.torso[f][2]}, 4);
+  }
   o += "],\"returns\":";
   put_list(o, t.returns, 4);
   o += ",\"contacts\":[";

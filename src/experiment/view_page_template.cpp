@@ -11,11 +11,12 @@ const char* const kPageTemplate = R"SMVIEW(<!DOCTYPE html>
 html,body{margin:0;height:100%;font:13px sans-serif;background:#f4f6f8;color:#222}
 body{display:flex;flex-direction:column}
 #head{padding:4px 8px;font-weight:bold}
-#view{flex:1;min-height:200px;position:relative}
+#view{flex:1;min-height:200px;position:relative;overflow:hidden}
+#view canvas{display:block}
 #bar{display:flex;gap:6px;align-items:center;padding:4px 8px}
 #timeline{flex:1}
 #curve{height:70px;width:100%;display:block}
-#info{padding:2px 8px;white-space:pre;font-family:monospace;font-size:12px;max-height:120px;overflow:auto}
+#info{padding:2px 8px;white-space:pre;font-family:monospace;font-size:12px;height:64px;overflow:auto}
 #state{display:none}
 </style></head><body>
 <div id="head">@TITLE@</div>
@@ -91,7 +92,7 @@ sel.value=st.episode;
 function visible(){return actors.filter(function(a){return a.t.episode===st.episode;});}
 function frames(){var n=1;visible().forEach(function(a){n=Math.max(n,a.t.poses.length);});return n;}
 var tl=document.getElementById('timeline');
-function baseOf(a,k){var f=a.t.poses[Math.min(k,a.t.poses.length-1)],b=7*D.torso_link;return new THREE.Vector3(f[b],f[b+1]+laneY(a.t.group),f[b+2]);}
+function baseOf(a,k){var p=a.t.torso[Math.min(k,a.t.torso.length-1)];return new THREE.Vector3(p[0],p[1]+laneY(a.t.group),p[2]);}
 var lastTarget=null;
 function place(){
   var k=st.frame;meshes=0;linksDrawn=0;
@@ -139,7 +140,8 @@ function report(){
     tracks_shown:visible().length,links_drawn:linksDrawn,meshes:meshes,base_screen:base,errors:SELFMODEL_ERRORS});
 }
 function resize(){var w=view.clientWidth,h=view.clientHeight;renderer.setSize(w,h);camera.aspect=w/Math.max(h,1);camera.updateProjectionMatrix();}
-function show(k){st.frame=Math.max(0,Math.min(k,frames()-1));tl.max=frames()-1;tl.value=st.frame;place();renderer.render(scene,camera);info();drawCurve();report();}
+function fit(){var w=view.clientWidth,h=view.clientHeight,c=renderer.domElement;if(c.clientWidth!==w||c.clientHeight!==h)resize();}
+function show(k){fit();st.frame=Math.max(0,Math.min(k,frames()-1));tl.max=frames()-1;tl.value=st.frame;place();renderer.render(scene,camera);info();drawCurve();report();}
 tl.addEventListener('input',function(){st.playing=false;play.textContent='play';show(+tl.value);});
 var play=document.getElementById('play');play.addEventListener('click',function(){st.playing=!st.playing;play.textContent=st.playing?'pause':'play';if(st.frame>=frames()-1)show(0);});
 document.getElementById('speed').addEventListener('change',function(e){st.speed=+e.target.value;});

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "selfmodel/core/error.hpp"
+#include "sim/shapes.hpp"
 #include "sim/world_impl.hpp"
 
 namespace selfmodel {

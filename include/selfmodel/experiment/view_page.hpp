@@ -17,7 +17,8 @@ std::filesystem::path three_js_directory();
 
 /// The page's scene data as JSON text: title, dt, link and foot names, shapes, and per track
 /// its label, group, episode, imagined flag, poses (7 numbers x, y, z, qx, qy, qz, qw per link
-/// and frame, 5 decimals), torso, returns, contacts and error (null where undefined).
+/// and frame, 5 decimals), torso centre of mass (x, y, z per frame), returns, contacts and error
+/// (null where undefined).
 std::string view_scene_json(const ViewScene& scene);
 
 /// The whole page for `scene` with three.js read from three_js_directory(). The page draws the
@@ -26,7 +27,8 @@ std::string view_scene_json(const ViewScene& scene);
 /// &follow=0|1&view=side|orbit` sets the start), the step, return so far and contacts of every
 /// track, imagined tracks as translucent ghosts with their error curve under the timeline. It
 /// reports its state (frame, links drawn, projected base positions, script errors) as JSON in
-/// the element #state for tests. Throws IoError naming the missing three.js file.
+/// the element #state for tests
+/// (base_screen: the torso centre of mass of each shown track in page pixels). Throws IoError naming the missing three.js file.
 std::string view_html(const ViewScene& scene);
 
 /// Writes view_html(scene) to `path` atomically. Throws IoError.
