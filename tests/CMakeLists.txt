@@ -87,3 +87,9 @@ if(TARGET selfmodel-sweep)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment/sweep_app_test.cmake)
   set_tests_properties(sweep_app_mpi PROPERTIES LABELS integration TIMEOUT 600)
 endif()
+
+# The viewer's browser test decodes Chromium's screenshots with libpng.
+if(TARGET test_experiment_viewer_browser_itest)
+  find_package(PNG REQUIRED)
+  target_link_libraries(test_experiment_viewer_browser_itest PRIVATE PNG::PNG)
+endif()

@@ -139,6 +139,8 @@ function report(){
   document.getElementById('state').textContent=JSON.stringify({ready:true,frame:st.frame,frames:frames(),episode:st.episode,
     tracks_shown:visible().length,links_drawn:linksDrawn,meshes:meshes,base_screen:base,errors:SELFMODEL_ERRORS});
 }
+var fixed=H.size?H.size.split('x').map(Number):null;
+if(fixed){view.style.flex='none';view.style.width=fixed[0]+'px';view.style.height=fixed[1]+'px';}
 function resize(){var w=view.clientWidth,h=view.clientHeight;renderer.setSize(w,h);camera.aspect=w/Math.max(h,1);camera.updateProjectionMatrix();}
 function fit(){var w=view.clientWidth,h=view.clientHeight,c=renderer.domElement;if(c.clientWidth!==w||c.clientHeight!==h)resize();}
 function show(k){fit();st.frame=Math.max(0,Math.min(k,frames()-1));tl.max=frames()-1;tl.value=st.frame;place();renderer.render(scene,camera);info();drawCurve();report();}

@@ -135,7 +135,13 @@ void save_self_model(const std::filesystem::path& path, const SelfModel& model) 
 
 SelfModel load_self_model(const std::filesystem::path& path, const StateLayout* expected_layout) {
   SelfModel m = SelfModel::deserialize(read_file(path), path.string());
-  if (expected_layout) m.check_layout(*expected_layout);
+  if (expected_layout) {
+    try {
+      m.check_layout(*expected_layout);
+    } catch (const ConfigError& e) {
+      throw ConfigError(path.string() + ": " + e.what());
+    }
+  }
   return m;
 }
 

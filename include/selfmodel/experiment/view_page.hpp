@@ -24,7 +24,8 @@ std::string view_scene_json(const ViewScene& scene);
 /// The whole page for `scene` with three.js read from three_js_directory(). The page draws the
 /// robot's links from their collision shapes, a ground grid with 1 m marks, orbit controls, a
 /// camera following the base, play/pause, speed, a timeline (the URL fragment `#t=STEP&e=EPISODE
-/// &follow=0|1&view=side|orbit` sets the start), the step, return so far and contacts of every
+/// &follow=0|1&view=side|orbit&size=WxH` sets the start; size fixes the 3D view's pixels, for
+/// reproducible screenshots), the step, return so far and contacts of every
 /// track, imagined tracks as translucent ghosts with their error curve under the timeline. It
 /// reports its state (frame, links drawn, projected base positions, script errors) as JSON in
 /// the element #state for tests

@@ -339,7 +339,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
 /// Writes model.serialize() to `path` atomically (IoError on failure).
 void save_self_model(const std::filesystem::path& path, const SelfModel& model);
 /// Reads a model file (IoError if unreadable, FormatError naming the path if corrupt). If
-/// `expected_layout` is given, ConfigError unless the model was trained on that layout.
+/// `expected_layout` is given, ConfigError (naming the path) unless the model was trained on that layout.
 SelfModel load_self_model(const std::filesystem::path& path,
                           const StateLayout* expected_layout = nullptr);
 
