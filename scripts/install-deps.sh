@@ -12,6 +12,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin
   libassimp-dev libtinyxml-dev
   doxygen
+  libjs-three chromium libpng-dev   # the 3D viewer page (three.js), its browser test and screenshots
 )
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update

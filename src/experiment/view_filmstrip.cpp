@@ -138,14 +138,15 @@ std::string filmstrip_svg(const ViewScene& scene, int every) {
   const double head = 40, foot = 34;
   std::ostringstream o;
   o.precision(5);
-  const double width = pw * static_cast<double>(panels.size()), height = head + ph + foot;
+  const bool any_imagined = std::any_of(tracks.begin(), tracks.end(), [](const ViewTrack* t) { return t->imagined; });
+  const std::string title = scene.title + ": side view every " + std::to_string(every) + " steps" +
+                            (any_imagined ? " (solid: real, dashed blue: imagined)" : "");
+  const double width = std::max(pw * static_cast<double>(panels.size()), 16 + svg_text_width(title, 14)),
+               height = head + ph + foot;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
     << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n<text x=\"8\" y=\"18\" font-size=\"14\">"
-    << xml_escape(scene.title) << ": side view every " << every << " steps"
-    << (std::any_of(tracks.begin(), tracks.end(), [](const ViewTrack* t) { return t->imagined; })
-            ? " (solid: real, dashed blue: imagined)"
-            : "")
+    << xml_escape(title)
     << "</text>\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const double x0 = pw * static_cast<double>(i);

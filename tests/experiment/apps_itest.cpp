@@ -247,8 +247,9 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
                                            q(run / "model.smself") + " --data " + q(data) +
                                            " --episodes 2 --seed 0 -q --out " + q(diag));
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"diagnostics.csv", "paired_trajectories.csv", "errors.svg", "returns.svg"})
+  for (const char* f : {"diagnostics.csv", "paired_trajectories.csv", "errors.svg", "returns.svg", "view.html"})
     EXPECT_TRUE(fs::exists(diag / f)) << f;
+  EXPECT_NE(selfmodel::test_support::slurp(diag / "view.html").find("\"imagined\":true"), std::string::npos);
   EXPECT_NE(r.out.find("\"diagnosis\""), std::string::npos) << r.out;
   r = run_app_binary("selfmodel-eval", "--policy " + q(run / "policy.smpol") + " --model " +
                                            q(run / "model.smself") + " --episodes 2 -q");
