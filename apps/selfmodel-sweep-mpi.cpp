@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
           if (idx < 0) --active;
         }
       }
-      const nlohmann::json summary = merge_sweep(config, out);
+      const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
       app::print_repro_line(summary);
     } else {

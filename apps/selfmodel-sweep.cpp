@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "merge") {
-      const nlohmann::json summary = merge_sweep(config, out);
+      const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
       app::print_repro_line(summary);
       return 0;
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     std::cout << "ran " << s.finished << " cells, skipped " << s.skipped << " finished, " << s.failed
               << " failed, in " << s.wall_s << " s\n";
     if (ro.shard_count == 1) {
-      const nlohmann::json summary = merge_sweep(config, out);
+      const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
       app::print_repro_line(summary);
     } else {

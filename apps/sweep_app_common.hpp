@@ -9,6 +9,7 @@
 
 #include "app_common.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 #include "selfmodel/sweep_embedded_configs.hpp"
 
 namespace selfmodel::app {
@@ -23,21 +24,8 @@ inline SweepConfig load_sweep_from_flags(const CommonFlags& flags) {
                                 flags.sets);
 }
 
-/// Prints the primary regression against the paper's R² = 0.90.
-inline void print_repro_line(const nlohmann::json& summary) {
-  const nlohmann::json& r = summary.at("repro");
-  auto num = [](const nlohmann::json& j) { return j.is_number() ? std::to_string(j.get<double>()) : std::string("n/a"); };
-  auto ci = [&](const char* key) { return r.contains(key) && !r[key].is_null() ? r[key].dump() : std::string("n/a"); };
-  // Which regression is checked: the arm and robot axis when the config names them (protocol v2).
-  std::string which;
-  if (r.contains("arm")) which += ", arm " + r["arm"].get<std::string>();
-  if (r.contains("axis") && !r["axis"].get<std::string>().empty()) which += ", axis " + r["axis"].get<std::string>();
-  std::cout << "benefit (" << r.value("metric", std::string()) << which << ") vs DoF: slope " << num(r["slope"])
-            << " (bootstrap 95% CI " << ci("slope_ci95") << "), R^2 " << num(r["r2"]) << " (bootstrap 95% CI "
-            << ci("r2_ci95") << "), p " << num(r["p_value"]) << "; paper R^2 = 0.90; claim (slope > "
-            << r["min_slope"].dump() << ", R^2 >= " << r["min_r2"].dump() << ") "
-            << (r["claim_met"].get<bool>() ? "met" : "NOT met") << (r.value("enforce", true) ? "" : " (not enforced)")
-            << "\n";
-}
+/// Prints the repro check's claim line: the checked regression against the paper's R² = 0.90
+/// and every condition of the claim with whether it holds.
+inline void print_repro_line(const SweepSummary& summary) { std::cout << summary.repro.claim_line() << "\n"; }
 
 }  // namespace selfmodel::app

@@ -19,7 +19,7 @@ void run_one(benchmark::State& state, const char* arm, std::int64_t imagined) {
   SweepConfig c = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/ci.yaml");
   c.robots = {kRobots[state.range(0)]};
   c.seeds = 1;
-  c.arms = {enum_from_string<Arm>(arm)};
+  c.arms = {arm};
   c.dyna.ppo.total_steps = imagined;
   const auto cells = enumerate_cells(c);
   const fs::path out = fs::temp_directory_path() / "selfmodel_bench_sweep";

@@ -43,3 +43,4 @@
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"

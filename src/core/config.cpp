@@ -342,6 +342,24 @@ std::string Config::scalar(std::string_view path) const {
   return n->scalar;
 }
 
+bool Config::erase(std::string_view path) {
+  auto parts = split_path(path);
+  if (parts.empty()) return false;
+  const std::string last = parts.back();
+  parts.pop_back();
+  std::string parent;
+  for (const auto& p : parts) parent = parent.empty() ? p : parent + "." + p;
+  Node* n = const_cast<Node*>(find(*root_, parent));
+  if (!n || n->type != Node::Type::kMap) return false;
+  for (std::size_t i = 0; i < n->keys.size(); ++i)
+    if (n->keys[i] == last) {
+      n->keys.erase(n->keys.begin() + static_cast<std::ptrdiff_t>(i));
+      n->values.erase(n->values.begin() + static_cast<std::ptrdiff_t>(i));
+      return true;
+    }
+  return false;
+}
+
 void Config::check_keys(std::string_view path, const std::vector<std::string>& allowed) const {
   const Node* n = find(*root_, path);
   if (!n || n->type != Node::Type::kMap) return;

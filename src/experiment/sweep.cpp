@@ -67,6 +67,37 @@ void check_unique(const std::vector<std::string>& xs, const std::string& field) 
     if (!seen.insert(x).second) throw ConfigError(field + ": '" + x + "' is listed twice");
 }
 
+// The `variants` mapping: name → {arm: <base arm>, set: {dotted.key: value, ...}}.
+std::vector<ArmVariant> read_variants(const Config& cfg) {
+  std::vector<ArmVariant> out;
+  if (!cfg.has("variants")) return out;
+  if (!cfg.is_section("variants"))
+    throw ConfigError("variants: expected a mapping of arm names to {arm, set}, at " + cfg.origin("variants").describe());
+  const std::vector<Config::Entry> entries = cfg.entries();
+  for (const auto& name : cfg.keys("variants")) {
+    const std::string p = "variants." + name;
+    if (!cfg.is_section(p))
+      throw ConfigError(p + ": expected {arm: <base arm>, set: {key: value}}, at " + cfg.origin(p).describe());
+    cfg.check_keys(p, {"arm", "set"});
+    if (!cfg.has(p + ".arm"))
+      throw ConfigError(p + ".arm: expected the base arm (self_model, self_model_iterative, model_free or random), "
+                        "found none, at " + cfg.origin(p).describe());
+    ArmVariant v;
+    v.name = name;
+    const std::string base = cfg.scalar(p + ".arm");
+    const std::optional<Arm> arm = sweep_detail::arm_of(base);
+    if (!arm) throw ConfigError(p + ".arm: " + sweep_detail::bad_arm_message(base) + ", at " + cfg.origin(p + ".arm").describe());
+    v.arm = *arm;
+    if (cfg.has(p + ".set") && !cfg.is_section(p + ".set"))
+      throw ConfigError(p + ".set: expected a mapping of dotted keys to values, at " + cfg.origin(p + ".set").describe());
+    const std::string prefix = p + ".set.";
+    for (const auto& e : entries)
+      if (e.path.compare(0, prefix.size(), prefix) == 0) v.set.push_back(e.path.substr(prefix.size()) + "=" + e.value);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides,
                       const std::function<Config(const std::string&)>& load_reference) {
   // The reference file fills `reference` first; the config's own values and --set win.
@@ -80,34 +111,23 @@ SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides,
       load_options(ref, "reference", out.reference);
     }
   }
+  std::vector<ArmVariant> variants = read_variants(cfg);
+  cfg.erase("variants");  // read above: the reflection has no mappings
   load_options(cfg, "", out);
+  out.variants = std::move(variants);
+  for (std::size_t i = 0; i < out.arms.size(); ++i)  // named here, where the file position is known
+    if (!sweep_detail::arm_of(out.arms[i]) && !out.variant(out.arms[i]))
+      throw ConfigError("arms[" + std::to_string(i) +
+                        "]: expected one of {self_model, self_model_iterative, model_free, random} or a name of "
+                        "variants, found \"" + out.arms[i] + "\" at " + cfg.origin("arms").describe());
   out.validate();
   return out;
 }
 
+// The sections an arm may overlay.
+constexpr const char* kArmSections[] = {"env", "task", "model", "dyna", "model_free"};
+
 }  // namespace
-
-namespace sweep_detail {
-
-TaskOptions cell_task_options(const SweepConfig& c, const SweepCell& cell) {
-  TaskOptions t = c.task;
-  t.name = cell.task;
-  t.walk.episode_steps = c.episode_steps;
-  t.jump.episode_steps = c.episode_steps;
-  return t;
-}
-
-BulletEnvOptions cell_env_options(const SweepConfig& c, int num_envs) {
-  BulletEnvOptions e = c.env;
-  e.num_envs = num_envs;
-  e.threads = 1;  // a cell is single-threaded: results must not depend on the machine's load
-  return e;
-}
-
-}  // namespace sweep_detail
-
-using sweep_detail::cell_env_options;
-using sweep_detail::cell_task_options;
 
 // ---------------------------------------------------------------------------------------------
 // Config
@@ -131,15 +151,129 @@ std::vector<std::pair<std::string, std::vector<std::string>>> AxesOptions::named
   return out;
 }
 
+const std::vector<std::string>& AxesOptions::members(RobotAxis axis) const {
+  static const std::vector<std::string> kEvery;
+  return axis == RobotAxis::kMorphology ? morphology : axis == RobotAxis::kSameBody ? same_body : kEvery;
+}
+
+std::string axis_name(RobotAxis axis) {
+  return axis == RobotAxis::kMorphology ? "morphology" : axis == RobotAxis::kSameBody ? "same_body" : "all";
+}
+
+const ArmVariant* SweepConfig::variant(const std::string& name) const {
+  for (const auto& v : variants)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+Arm SweepConfig::arm_kind(const std::string& name) const {
+  if (const std::optional<Arm> a = sweep_detail::arm_of(name)) return *a;
+  if (const ArmVariant* v = variant(name)) return v->arm;
+  throw ConfigError("arms: '" + name + "' is neither a base arm (self_model, self_model_iterative, model_free, "
+                    "random) nor a name of `variants`");
+}
+
+ArmSettings SweepConfig::arm_settings(const std::string& name) const {
+  ArmSettings s{env, task, model, dyna, model_free};
+  const ArmVariant* v = variant(name);
+  if (!v || v->set.empty()) return s;
+  // The overlays go through the config machinery (as --set would), so that a variant's values
+  // are parsed, range-checked and refused with the key's name exactly as the config's own.
+  const std::string where = "variants." + name + ".set";
+  Config c = Config::from_string(to_yaml(env, "env") + to_yaml(task, "task") + to_yaml(model, "model") +
+                                     to_yaml(dyna, "dyna") + to_yaml(model_free, "model_free"),
+                                 where);
+  for (const auto& a : v->set) {
+    const std::string key = a.substr(0, a.find('='));
+    const std::string section = key.substr(0, key.find('.'));
+    if (std::find(std::begin(kArmSections), std::end(kArmSections), section) == std::end(kArmSections) ||
+        key == section)
+      throw ConfigError(where + ": '" + key + "' is not a per-arm setting (expected a key under env, task, model, "
+                        "dyna or model_free)");
+    c.set(a, where + " (" + a + ")");
+  }
+  load_options(c, "env", s.env);
+  load_options(c, "task", s.task);
+  load_options(c, "model", s.model);
+  load_options(c, "dyna", s.dyna);
+  load_options(c, "model_free", s.model_free);
+  try {
+    s.env.validate();
+    s.model.validate();
+    s.dyna.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(where + ": " + e.what());
+  }
+  return s;
+}
+
+std::vector<std::string> SweepConfig::self_model_arms() const {
+  std::vector<std::string> out;
+  for (const auto& a : arms)
+    if (is_self_model_arm(arm_kind(a))) out.push_back(a);
+  return out;
+}
+
+std::string variants_yaml(const std::vector<ArmVariant>& variants) {
+  if (variants.empty()) return "";
+  std::string out =
+      "\n# Named arms: a base arm run with overlays (dotted keys) of env, task, model, dyna, model_free\nvariants:\n";
+  for (const auto& v : variants) {
+    out += "  " + v.name + ":\n    arm: " + arm_name(v.arm) + "\n    set:" + (v.set.empty() ? " {}\n" : "\n");
+    for (const auto& a : v.set) {
+      const std::size_t eq = a.find('=');
+      out += "      " + a.substr(0, eq) + ": " + a.substr(eq + 1) + "\n";
+    }
+  }
+  return out;
+}
+
+namespace {
+
+bool valid_arm_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char ch : s)
+    if (!(std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '_'))
+      return false;
+  return true;
+}
+
+// The arms and variants of a config: names, base arms, settings per arm.
+void validate_arms(const SweepConfig& c) {
+  if (c.arms.empty()) throw ConfigError("arms: expected at least one arm, found an empty list");
+  check_unique(c.arms, "arms");
+  std::set<std::string> names;
+  for (const auto& v : c.variants) {
+    if (!valid_arm_name(v.name))
+      throw ConfigError("variants: expected an arm name of lower-case letters, digits and '_', found '" + v.name + "'");
+    if (sweep_detail::arm_of(v.name))
+      throw ConfigError("variants." + v.name + ": the name of a base arm cannot name a variant");
+    if (!names.insert(v.name).second) throw ConfigError("variants: '" + v.name + "' is defined twice");
+  }
+  for (const auto& a : c.arms) {
+    const Arm kind = c.arm_kind(a);  // throws for an unknown name
+    const ArmSettings s = c.arm_settings(a);
+    if (kind == Arm::kSelfModelIterative && s.dyna.iterative.rounds < 1)
+      throw ConfigError("dyna.iterative.rounds: the arm " + a + " (self_model_iterative) needs at least 1 round, found " +
+                        std::to_string(s.dyna.iterative.rounds));
+    if (kind != Arm::kModelFree) continue;
+    for (int d : c.data_sizes)
+      if (d % s.model_free.num_envs != 0)
+        throw ConfigError("data_sizes: |D| = " + std::to_string(d) + " is not a multiple of model_free.num_envs = " +
+                          std::to_string(s.model_free.num_envs) + (a == "model_free" ? "" : " of arm " + a) +
+                          " (the model-free arm takes exactly |D| real steps)");
+  }
+}
+
+}  // namespace
+
 void SweepConfig::validate() const {
   selfmodel::validate(*this);
   if (robots.empty()) throw ConfigError("robots: expected at least one robot, found an empty list");
   if (data_sizes.empty()) throw ConfigError("data_sizes: expected at least one |D|, found an empty list");
   if (tasks.empty()) throw ConfigError("tasks: expected at least one task, found an empty list");
-  if (arms.empty()) throw ConfigError("arms: expected at least one arm, found an empty list");
   check_unique(robots, "robots");
   check_unique(names_of(tasks), "tasks");
-  check_unique(names_of(arms), "arms");
   {
     std::set<int> seen;
     for (int d : data_sizes)
@@ -153,10 +287,6 @@ void SweepConfig::validate() const {
     if (t != TaskName::kWalk && t != TaskName::kJump)
       throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" +
                         enum_to_string(t) + "'");
-  const bool iterative_arm = std::find(arms.begin(), arms.end(), Arm::kSelfModelIterative) != arms.end();
-  if (iterative_arm && dyna.iterative.rounds < 1)
-    throw ConfigError("dyna.iterative.rounds: the arm self_model_iterative needs at least 1 round, found " +
-                      std::to_string(dyna.iterative.rounds));
   for (const auto& [name, members] : axes.named()) {
     if (members.size() < 2)
       throw ConfigError("axes." + name + ": expected at least 2 robots for a regression, found " +
@@ -166,30 +296,19 @@ void SweepConfig::validate() const {
       if (std::find(robots.begin(), robots.end(), r) == robots.end())
         throw ConfigError("axes." + name + ": '" + r + "' is not one of the sweep's robots");
   }
+  validate_arms(*this);
   if (!is_self_model_arm(repro.arm))
     throw ConfigError("repro.arm: expected self_model or self_model_iterative, found '" + arm_name(repro.arm) + "'");
   // (A sweep without the self_model arm stays valid: its paper check then reports no figures.)
-  if (repro.arm != Arm::kSelfModel && std::find(arms.begin(), arms.end(), repro.arm) == arms.end())
+  if (repro.arm != Arm::kSelfModel && std::find(arms.begin(), arms.end(), arm_name(repro.arm)) == arms.end())
     throw ConfigError("repro.arm: '" + arm_name(repro.arm) + "' is not one of the sweep's arms");
-  if (!repro.axis.empty()) {
-    if (repro.axis != "morphology" && repro.axis != "same_body")
-      throw ConfigError("repro.axis: expected empty, morphology or same_body, found '" + repro.axis + "'");
-    const auto& members = repro.axis == "morphology" ? axes.morphology : axes.same_body;
-    if (members.empty())
-      throw ConfigError("repro.axis: '" + repro.axis + "' names an axis that axes." + repro.axis + " does not set");
-  }
-  for (int d : data_sizes) {
-    if (d % model_free.num_envs != 0)
-      throw ConfigError("data_sizes: |D| = " + std::to_string(d) +
-                        " is not a multiple of model_free.num_envs = " +
-                        std::to_string(model_free.num_envs) + " (the model-free arm takes exactly |D| real steps)");
+  if (repro.axis != RobotAxis::kAll && axes.members(repro.axis).empty())
+    throw ConfigError("repro.axis: '" + axis_name(repro.axis) + "' names an axis that axes." + axis_name(repro.axis) +
+                      " does not set");
+  for (int d : data_sizes)
     if (d < 2 * episode_steps)
       throw ConfigError("data_sizes: |D| = " + std::to_string(d) + " gives fewer than 2 episodes of " +
                         std::to_string(episode_steps) + " steps (the self-model needs a hold-out episode)");
-  }
-  if (repro.metric != "improvement_pct" && repro.metric != "diff_m" && repro.metric != "normalised_gain")
-    throw ConfigError("repro.metric: expected improvement_pct, diff_m or normalised_gain, found '" +
-                      repro.metric + "'");
   env.validate();
   model.validate();
   dyna.validate();
@@ -220,8 +339,10 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
 // ---------------------------------------------------------------------------------------------
 // Cells
 
+const std::string& SweepCell::label() const { return arm_label.empty() ? arm_name(arm) : arm_label; }
+
 std::string SweepCell::key() const {
-  return robot + "/" + enum_to_string(task) + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + arm_name(arm);
+  return robot + "/" + enum_to_string(task) + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + label();
 }
 
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
@@ -231,7 +352,7 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
     for (TaskName task : config.tasks)
       for (int d : config.data_sizes)
         for (int s = 0; s < config.seeds; ++s)
-          for (Arm arm : config.arms) {
+          for (const std::string& arm : config.arms) {
             SweepCell c;
             c.index = cells.size();
             c.robot = robot;
@@ -239,7 +360,8 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
             c.task = task;
             c.data_size = d;
             c.seed = s;
-            c.arm = arm;
+            c.arm = config.arm_kind(arm);
+            c.arm_label = arm;
             cells.push_back(c);
           }
   }
@@ -276,7 +398,8 @@ nlohmann::json CellResult::to_json() const {
   r["task"] = enum_to_string(cell.task);
   r["data_size"] = cell.data_size;
   r["seed"] = cell.seed;
-  r["arm"] = arm_name(cell.arm);
+  r["arm"] = cell.label();
+  if (cell.label() != arm_name(cell.arm)) r["base_arm"] = arm_name(cell.arm);  // a named variant
   r["real_training_steps"] = real_training_steps;
   r["mean_return"] = mean_return;
   r["real_eval"] = {{"episodes", real_eval.episodes},
@@ -292,8 +415,8 @@ nlohmann::json CellResult::to_json() const {
 
 CellResult CellResult::from_json(const nlohmann::json& j) {
   static const std::set<std::string> kKnown = {"key", "config_hash", "robot", "dof", "task", "data_size", "seed",
-                                               "arm", "real_training_steps", "mean_return", "real_eval",
-                                               "timing", "config"};
+                                               "arm", "base_arm", "real_training_steps", "mean_return",
+                                               "real_eval", "timing", "config"};
   CellResult c;
   try {
     c.cell.robot = j.value("robot", std::string());
@@ -309,11 +432,16 @@ CellResult CellResult::from_json(const nlohmann::json& j) {
     c.cell.data_size = j.value("data_size", 0);
     c.cell.seed = j.value("seed", 0);
     if (j.contains("arm")) {
+      // A named variant keeps its name in `arm` and the arm it runs in `base_arm`.
       const std::string name = j["arm"].get<std::string>();
-      const std::optional<Arm> arm = sweep_detail::arm_of(name);
+      const bool variant = j.contains("base_arm");
+      const std::string base = variant ? j["base_arm"].get<std::string>() : name;
+      const std::optional<Arm> arm = sweep_detail::arm_of(base);
       if (!arm)
-        throw FormatError("cell result: arm: " + sweep_detail::bad_arm_message(name));
+        throw FormatError(std::string("cell result: ") + (variant ? "base_arm: " : "arm: ") +
+                          sweep_detail::bad_arm_message(base));
       c.cell.arm = *arm;
+      c.cell.arm_label = name;
     }
     c.config_hash = j.at("config_hash").get<std::string>();
     c.mean_return = number_or_nan(j.at("mean_return"));
@@ -346,38 +474,81 @@ CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell) {
   return s;
 }
 
-nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell) {
-  const CellSeeds s = cell_seeds(config, cell);
+CellPlan cell_plan(const SweepConfig& config, const SweepCell& cell) {
+  const ArmSettings arm = config.arm_settings(cell.label());
+  CellPlan p;
+  p.cell = cell;
+  p.seeds = cell_seeds(config, cell);
+  p.config_seed = config.seed;
+  p.episode_steps = config.episode_steps;
+  p.eval_episodes = config.eval_episodes;
+  auto env_with = [&](int num_envs) {
+    BulletEnvOptions e = arm.env;
+    e.num_envs = num_envs;
+    e.threads = 1;  // a cell is single-threaded: results must not depend on the machine's load
+    return e;
+  };
+  p.eval_env = env_with(config.eval_episodes);
+  p.task = arm.task;
+  p.task.name = cell.task;
+  p.task.walk.episode_steps = config.episode_steps;
+  p.task.jump.episode_steps = config.episode_steps;
+  // The random-motion collection: exactly |D| transitions in the evaluation env's state,
+  // physics and resets, single-threaded.
+  p.collect.steps = cell.data_size;
+  p.collect.episode_steps = config.episode_steps;
+  p.collect.threads = 1;
+  p.collect.state = p.eval_env.state;
+  p.collect.physics = p.eval_env.physics;
+  p.collect.reset_mode = p.eval_env.reset_mode;
+  p.model = arm.model;
+  p.model.transitions = 0;  // the cell's collection is exactly |D|
+  p.dyna = arm.dyna;
+  if (cell.arm == Arm::kSelfModel) p.dyna.iterative = IterativeOptions();  // plain Dyna ignores it
+  if (cell.arm == Arm::kSelfModelIterative) p.train_env = env_with(1);
+  if (cell.arm == Arm::kModelFree) {
+    p.train_env = env_with(arm.model_free.num_envs);
+    p.ppo = ppo_options_for_budget(cell.data_size, arm.model_free.num_envs);
+  }
+  return p;
+}
+
+nlohmann::json CellPlan::to_json() const {
+  // The keys of the first format; a named variant adds `base_arm` (its key and `arm` carry its
+  // name). The collection and train env are functions of what is listed, so not listed.
   nlohmann::json j;
   j["format"] = 1;
   j["key"] = cell.key();
   j["robot"] = cell.robot;
   j["dof"] = cell.dof;
-  j["task"] = to_json(cell_task_options(config, cell));
+  j["task"] = selfmodel::to_json(task);
   j["data_size"] = cell.data_size;
   j["seed"] = cell.seed;
-  j["arm"] = arm_name(cell.arm);
-  j["config_seed"] = config.seed;
-  j["seeds"] = {{"data", s.data}, {"train", s.train}, {"eval", s.eval}};
-  j["episode_steps"] = config.episode_steps;
-  j["eval_episodes"] = config.eval_episodes;
-  j["env"] = to_json(cell_env_options(config, config.eval_episodes));
+  j["arm"] = cell.label();
+  if (cell.label() != arm_name(cell.arm)) j["base_arm"] = arm_name(cell.arm);
+  j["config_seed"] = config_seed;
+  j["seeds"] = {{"data", seeds.data}, {"train", seeds.train}, {"eval", seeds.eval}};
+  j["episode_steps"] = episode_steps;
+  j["eval_episodes"] = eval_episodes;
+  j["env"] = selfmodel::to_json(eval_env);
   if (is_self_model_arm(cell.arm)) {
-    SelfModelOptions m = config.model;
-    m.transitions = 0;
-    j["model"] = to_json(m);
-    DynaOptions dyna = config.dyna;
-    if (cell.arm == Arm::kSelfModel) dyna.iterative = IterativeOptions();  // plain Dyna ignores it
-    j["dyna"] = to_json(dyna);
+    j["model"] = selfmodel::to_json(model);
+    j["dyna"] = selfmodel::to_json(dyna);
   } else if (cell.arm == Arm::kModelFree) {
-    j["model_free_num_envs"] = config.model_free.num_envs;
-    j["ppo"] = to_json(ppo_options_for_budget(cell.data_size, config.model_free.num_envs));
+    j["model_free_num_envs"] = train_env.num_envs;
+    j["ppo"] = selfmodel::to_json(ppo);
   }
   return j;
 }
 
+nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell) {
+  return cell_plan(config, cell).to_json();
+}
+
+std::string sweep_detail::plan_hash(const nlohmann::json& plan) { return hex16(fnv1a64(plan.dump())); }
+
 std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell) {
-  return hex16(fnv1a64(cell_config_json(config, cell).dump()));
+  return sweep_detail::plan_hash(cell_config_json(config, cell));
 }
 
 }  // namespace selfmodel

@@ -1,8 +1,9 @@
 #pragma once
-// Private: what the sweep's files share. sweep.cpp: config, cells (enumerate, seeds, resolved
-// config and hash); sweep_run.cpp: one cell's run, the parallel/sharded driver, status;
-// sweep_merge.cpp: merge (statistics on the rows), report (markdown, CSV), repro check;
-// sweep_plots.cpp: the report's SVG figures, drawn from a PlotGroup the merge fills.
+// Private: what the sweep's files share. sweep.cpp: config, arms and variants, cells
+// (enumerate, seeds, plan and hash); sweep_run.cpp: one cell's run, the parallel/sharded
+// driver, status; sweep_merge.cpp: the summary (statistics on the rows), repro check;
+// sweep_arm_table.cpp: the per-arm table; sweep_report.cpp: the writers (CSV, JSON, Markdown,
+// claim line); sweep_plots.cpp: the report's SVG figures, drawn from the summary.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/stats.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 
 namespace selfmodel::sweep_detail {
 
@@ -38,7 +40,6 @@ inline std::string bad_arm_message(std::string_view name) {
     m += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i].second;
   return m + ", found '" + std::string(name) + "'";
 }
-inline const char* const kMetrics[] = {"improvement_pct", "diff_m", "normalised_gain"};
 
 /// A number as JSON, or null if it is not finite.
 inline nlohmann::json num_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
@@ -56,33 +57,18 @@ inline std::filesystem::path cell_dir(const std::filesystem::path& out, const Sw
   return out / "cells" / cell.key();
 }
 
-/// One robot's figures in the plots of one (task, |D|) group.
-struct PlotRobot {
-  std::string robot;
-  int dof = 0;  ///< from the robot's results (0: no finished cell, not drawn)
-  /// arm → mean real return over seeds with its 95 % Student-t CI (NaN: none)
-  std::map<std::string, ConfidenceInterval> returns;
-  /// self-model arm → metric (kMetrics) → benefit over model_free, 95 % bootstrap CI over seeds
-  std::map<std::string, std::map<std::string, ConfidenceInterval>> benefit;
-};
-
-/// One regression of a benefit metric on DoF as the plots draw it: the fit, its bootstrap
-/// figures (as in summary.json) and the (intercept, slope) of each bootstrap replicate with a
-/// finite fit, from the same resamples of the seeds as slope_ci.
-struct PlotFit {
-  LinearFit fit;
-  ConfidenceInterval slope_ci, r2_ci;
-  std::vector<std::pair<double, double>> replicates;
-};
-
-/// What the figures of one (task, |D|) group show.
-struct PlotGroup {
-  std::string task;
-  int data_size = 0;
-  std::vector<PlotRobot> robots;  ///< ordered by DoF, then name; robots without results last
-  /// (arm, axis, metric) → the regression; axis "all" (every robot) or a name of config.axes.
-  std::map<std::tuple<std::string, std::string, std::string>, PlotFit> fits;
-};
+/// The finite entries of `xs`, in order.
+inline std::vector<double> finite_only(const std::vector<double>& xs) {
+  std::vector<double> f;
+  for (double x : xs)
+    if (std::isfinite(x)) f.push_back(x);
+  return f;
+}
+/// The mean of the finite entries of `xs` (NaN if none).
+inline double finite_mean(const std::vector<double>& xs) {
+  const std::vector<double> f = finite_only(xs);
+  return f.empty() ? NAN : mean(f);
+}
 
 /// Writes the figures of `group` into out_dir, for each axis ("all", then config.axes.named()):
 /// benefit of every self-model arm against DoF per metric (labelled points, CI bars, the fitted
@@ -90,12 +76,20 @@ struct PlotGroup {
 /// points). A benefit figure without a finite value is not written (and one of that name left by
 /// an earlier merge is removed). Returns the report's paragraph naming the files. IoError if a
 /// file cannot be written.
-std::string write_sweep_plots(const SweepConfig& config, const PlotGroup& group,
+std::string write_sweep_plots(const SweepConfig& config, const GroupSummary& group,
                               const std::filesystem::path& out_dir);
 
-/// The task options of a cell (its task name, the sweep's episode length).
-TaskOptions cell_task_options(const SweepConfig& c, const SweepCell& cell);
-/// The Bullet env options of a cell with `num_envs` envs, single-threaded.
-BulletEnvOptions cell_env_options(const SweepConfig& c, int num_envs);
+/// The per-arm table of `group` from the finished cells `rows` (sweep_arm_table.cpp): for each
+/// robot (name order) and arm (config order) the real return, normalised score, paired
+/// differences against random, model_free and self_model, imagined return and its gap.
+std::vector<ArmRow> arm_table(const SweepConfig& config, const GroupSummary& group,
+                              const std::vector<CellResult>& rows);
+/// The per-arm table as Markdown (rows, then the mean normalised score per arm over robots).
+std::string arm_table_markdown(const GroupSummary& group);
+/// The per-arm table as JSON (one object per row).
+nlohmann::json arm_table_json(const GroupSummary& group);
+
+/// 16 hex digits: FNV-1a 64 of a plan's JSON text (cell_config_hash).
+std::string plan_hash(const nlohmann::json& plan);
 
 }  // namespace selfmodel::sweep_detail

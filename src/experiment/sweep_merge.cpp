@@ -1,34 +1,20 @@
-// The sweep's merge: the finished cells' rows, per-robot benefit with bootstrap CIs, the
-// regression on DoF, and the report (results.csv, summary.json, report.md; the SVG figures are
-// drawn by sweep_plots.cpp from the PlotGroup filled here).
-#include "selfmodel/experiment/sweep.hpp"
+// The sweep's merge as data (experiment/sweep_summary.hpp): the finished cells' rows, per-robot
+// returns and benefits with bootstrap CIs, the regressions on DoF, the per-arm table and the
+// repro check, computed once. The writers are in sweep_report.cpp and sweep_plots.cpp.
+#include "selfmodel/experiment/sweep_summary.hpp"
 #include "experiment/sweep_internal.hpp"
 
-#include <time.h>
-
-#include <Eigen/Core>
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <set>
-#include <sstream>
-#include <thread>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "selfmodel/core/error.hpp"
-#include "selfmodel/core/io.hpp"
-#include "selfmodel/core/log.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/stats.hpp"
+#include "selfmodel/core/version.hpp"
 
 namespace selfmodel {
 
@@ -36,36 +22,41 @@ namespace fs = std::filesystem;
 
 using namespace sweep_detail;
 
-// ---------------------------------------------------------------------------------------------
-// Merge
+double normalised_return(double difference, double r_rand, std::optional<double> r_ref) {
+  if (!r_ref) return NAN;
+  const double v = difference / (*r_ref - r_rand);
+  return std::isfinite(v) ? v : NAN;
+}
+
+double BenefitFigures::of(BenefitMetric metric) const {
+  switch (metric) {
+    case BenefitMetric::kImprovementPct: return improvement_pct;
+    case BenefitMetric::kDiffM: return diff_m;
+    case BenefitMetric::kNormalisedGain: return normalised_gain;
+  }
+  return NAN;
+}
 
 BenefitFigures benefit_figures(const std::vector<double>& sm, const std::vector<double>& mf,
                                const std::vector<double>& rand, std::optional<double> r_ref) {
-  auto finite_mean = [](const std::vector<double>& xs) {
-    std::vector<double> f;
-    for (double x : xs)
-      if (std::isfinite(x)) f.push_back(x);
-    return f.empty() ? NAN : mean(f);
-  };
   BenefitFigures b;
   b.r_sm = finite_mean(sm);
   b.r_mf = finite_mean(mf);
   b.r_rand = finite_mean(rand);
   b.diff_m = b.r_sm - b.r_mf;
   b.improvement_pct = 100.0 * b.diff_m / std::abs(b.r_mf);
-  b.normalised_gain = r_ref ? b.diff_m / (*r_ref - b.r_rand) : NAN;
+  b.normalised_gain = normalised_return(b.diff_m, b.r_rand, r_ref);
   if (!std::isfinite(b.improvement_pct)) b.improvement_pct = NAN;
-  if (!std::isfinite(b.normalised_gain)) b.normalised_gain = NAN;
   return b;
 }
 
-namespace {
-
-double metric_of(const BenefitFigures& b, const std::string& m) {
-  if (m == "improvement_pct") return b.improvement_pct;
-  if (m == "diff_m") return b.diff_m;
-  return b.normalised_gain;
+const RegressionSummary* GroupSummary::regression(const std::string& arm, RobotAxis axis) const {
+  for (const auto& r : regressions)
+    if (r.arm == arm && r.axis == axis) return &r;
+  return nullptr;
 }
+
+namespace {
 
 struct RobotRows {
   std::string robot;
@@ -80,6 +71,12 @@ std::vector<double> pick(const std::vector<double>& xs, const std::vector<std::s
   return out;
 }
 
+std::vector<std::size_t> identity(std::size_t n) {
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  return idx;
+}
+
 // The benefit of self-model arm `sm_arm` over model_free on the seeds `idx`.
 BenefitFigures figures_for(const RobotRows& r, const SweepConfig& c, const std::vector<std::size_t>& idx,
                            const std::string& sm_arm = "self_model") {
@@ -91,11 +88,10 @@ BenefitFigures figures_for(const RobotRows& r, const SweepConfig& c, const std::
 }
 
 LinearFit fit_metric(const std::vector<RobotRows>& robots, const SweepConfig& c,
-                     const std::vector<std::size_t>& idx, const std::string& metric,
-                     const std::string& sm_arm = "self_model") {
+                     const std::vector<std::size_t>& idx, BenefitMetric metric, const std::string& sm_arm) {
   std::vector<double> x, y;
   for (const auto& r : robots) {
-    const double v = metric_of(figures_for(r, c, idx, sm_arm), metric);
+    const double v = figures_for(r, c, idx, sm_arm).of(metric);
     if (std::isfinite(v)) {
       x.push_back(r.dof);
       y.push_back(v);
@@ -110,88 +106,88 @@ LinearFit fit_metric(const std::vector<RobotRows>& robots, const SweepConfig& c,
   return linear_fit(x, y);
 }
 
-nlohmann::json ci_json(const ConfidenceInterval& ci) { return {num_or_null(ci.lo), num_or_null(ci.hi)}; }
-
 // A regression of one metric of `sm_arm`'s benefit on DoF over `robots`, with bootstrap CIs of
-// its slope and R² (the same resamples of the seeds for both, drawn from `rng`).
-struct Regression {
-  LinearFit fit;
-  ConfidenceInterval slope_ci, r2_ci;
-  nlohmann::json to_json() const {
-    return {{"n", fit.n},
-            {"slope", num_or_null(fit.slope)},
-            {"intercept", num_or_null(fit.intercept)},
-            {"r2", num_or_null(fit.r_squared)},
-            {"p_value", num_or_null(fit.p_value)},
-            {"slope_ci95", ci_json(slope_ci)},
-            {"r2_ci95", ci_json(r2_ci)}};
-  }
-};
-
-// With `plot`, also the fit, its CIs and the (intercept, slope) of each replicate of the slope's
-// bootstrap (the same resamples, replayed from the same stream) for the figure's band.
-Regression regress(const std::vector<RobotRows>& robots, const SweepConfig& c, const std::string& metric,
-                   const std::string& sm_arm, Rng rng, PlotFit* plot = nullptr) {
+// its slope and R² (the same resamples of the seeds for both, drawn from `rng`), and the
+// (intercept, slope) of each replicate of the slope's bootstrap (the same resamples, replayed
+// from the same stream) for the figures' bands.
+RegressionFit regress(const std::vector<RobotRows>& robots, const SweepConfig& c, BenefitMetric metric,
+                      const std::string& sm_arm, Rng rng) {
   const std::size_t n_seeds = static_cast<std::size_t>(c.seeds);
-  std::vector<std::size_t> identity(n_seeds);
-  for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
-  Regression out;
-  out.fit = fit_metric(robots, c, identity, metric, sm_arm);
+  RegressionFit out;
+  out.fit = fit_metric(robots, c, identity(n_seeds), metric, sm_arm);
   Rng r2 = rng;  // the same resamples for R² and slope
-  if (plot) {
-    Rng r3 = rng;
-    for_each_bootstrap_resample(n_seeds, r3, c.bootstrap_resamples, [&](const std::vector<std::size_t>& idx) {
-      const LinearFit f = fit_metric(robots, c, idx, metric, sm_arm);
-      if (std::isfinite(f.slope) && std::isfinite(f.intercept)) plot->replicates.emplace_back(f.intercept, f.slope);
-    });
-  }
+  Rng r3 = rng;
+  for_each_bootstrap_resample(n_seeds, r3, c.bootstrap_resamples, [&](const std::vector<std::size_t>& idx) {
+    const LinearFit f = fit_metric(robots, c, idx, metric, sm_arm);
+    if (std::isfinite(f.slope) && std::isfinite(f.intercept)) out.replicates.emplace_back(f.intercept, f.slope);
+  });
   out.r2_ci = bootstrap_ci(
       n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).r_squared; },
       rng, c.bootstrap_resamples);
   out.slope_ci = bootstrap_ci(
       n_seeds, [&](const std::vector<std::size_t>& idx) { return fit_metric(robots, c, idx, metric, sm_arm).slope; },
       r2, c.bootstrap_resamples);
-  if (plot) {
-    plot->fit = out.fit;
-    plot->slope_ci = out.slope_ci;
-    plot->r2_ci = out.r2_ci;
-  }
   return out;
 }
 
-// The regressions beyond the paper's (self_model on every robot): each further self-model arm
-// on every robot, and every self-model arm on each axis of c.axes. Empty if there are none.
-// Each regression's fit and replicates also go to plots.fits.
-nlohmann::json further_regressions(const std::vector<RobotRows>& rows, const SweepConfig& c,
-                                   const Rng& group_rng, std::ostringstream& md, PlotGroup& plots) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> subsets{{"", {}}};
-  for (const auto& a : c.axes.named()) subsets.push_back(a);
-  nlohmann::json out = nlohmann::json::array();
-  for (Arm a : c.arms) {
-    if (!is_self_model_arm(a)) continue;
-    const std::string& arm = arm_name(a);
-    for (const auto& [axis, members] : subsets) {
-      if (arm == "self_model" && axis.empty()) continue;  // the paper's regression, reported above
-      const std::string axis_name = axis.empty() ? "all" : axis;
+// Every regression of a group: self_model on every robot first (the paper's), then each
+// further self-model arm on every robot and every self-model arm on each axis of c.axes.
+std::vector<RegressionSummary> group_regressions(const std::vector<RobotRows>& rows, const SweepConfig& c,
+                                                 const Rng& group_rng) {
+  std::vector<RegressionSummary> out;
+  RegressionSummary& paper = out.emplace_back();
+  paper.arm = "self_model";
+  for (const auto& r : rows) paper.robots.push_back(r.robot);
+  for (const auto& [metric, name] : enum_names(BenefitMetric{}))
+    paper.by_metric[metric] = regress(rows, c, metric, "self_model", group_rng);
+  std::vector<RobotAxis> axes{RobotAxis::kAll};
+  if (!c.axes.morphology.empty()) axes.push_back(RobotAxis::kMorphology);
+  if (!c.axes.same_body.empty()) axes.push_back(RobotAxis::kSameBody);
+  for (const std::string& arm : c.self_model_arms())
+    for (RobotAxis axis : axes) {
+      if (arm == "self_model" && axis == RobotAxis::kAll) continue;  // the paper's, above
+      const std::vector<std::string>& members = c.axes.members(axis);
       std::vector<RobotRows> sub;
       for (const auto& r : rows)
-        if (axis.empty() || std::find(members.begin(), members.end(), r.robot) != members.end()) sub.push_back(r);
-      nlohmann::json e;
-      e["arm"] = arm;
-      e["axis"] = axis_name;
-      nlohmann::json robots = nlohmann::json::array();
-      for (const auto& r : sub) robots.push_back(r.robot);
-      e["robots"] = robots;
-      for (const char* metric : kMetrics) {
-        const Regression g = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + axis_name),
-                                     &plots.fits[{arm, axis_name, metric}]);
-        e[metric] = g.to_json();
-        md << "| " << arm << " | " << axis_name << " | " << metric << " | " << g.fit.n << " | "
-           << fmt(g.fit.slope) << " (" << fmt(g.slope_ci.lo) << ", " << fmt(g.slope_ci.hi) << ") | "
-           << fmt(g.fit.r_squared) << " (" << fmt(g.r2_ci.lo) << ", " << fmt(g.r2_ci.hi) << ") | "
-           << fmt(g.fit.p_value, 4) << " |\n";
-      }
-      out.push_back(e);
+        if (axis == RobotAxis::kAll || std::find(members.begin(), members.end(), r.robot) != members.end())
+          sub.push_back(r);
+      RegressionSummary& g = out.emplace_back();
+      g.arm = arm;
+      g.axis = axis;
+      for (const auto& r : sub) g.robots.push_back(r.robot);
+      for (const auto& [metric, name] : enum_names(BenefitMetric{}))
+        g.by_metric[metric] = regress(sub, c, metric, arm, group_rng.derive(arm + "/" + axis_name(axis)));
+    }
+  return out;
+}
+
+// One robot's returns per arm and benefits per self-model arm with their bootstrap CIs (paired:
+// the same seed resamples, from `rb`, for every arm and metric).
+RobotSummary robot_summary(const RobotRows& rr, const SweepConfig& c, const Rng& rb) {
+  const std::size_t n_seeds = static_cast<std::size_t>(c.seeds);
+  RobotSummary out;
+  out.robot = rr.robot;
+  out.dof = rr.dof;
+  out.reference = c.reference.get(rr.robot);
+  for (const auto& [arm, xs] : rr.per_seed) {
+    ArmReturns& a = out.arms[arm];
+    a.per_seed = xs;
+    const std::vector<double> f = finite_only(xs);
+    a.ci = f.empty() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : t_confidence_interval(f);
+    a.seeds = static_cast<int>(f.size());
+  }
+  out.figures = figures_for(rr, c, identity(n_seeds));
+  std::vector<std::string> arms{"self_model"};  // always reported (NaN without the arm)
+  for (const std::string& a : c.self_model_arms())
+    if (a != "self_model") arms.push_back(a);
+  for (const std::string& arm : arms) {
+    const BenefitFigures b = figures_for(rr, c, identity(n_seeds), arm);
+    for (const auto& [metric, name] : enum_names(BenefitMetric{})) {
+      Rng r = rb;  // the same resamples for every arm and metric
+      const ConfidenceInterval ci = bootstrap_ci(
+          n_seeds, [&](const std::vector<std::size_t>& idx) { return figures_for(rr, c, idx, arm).of(metric); }, r,
+          c.bootstrap_resamples);
+      out.benefit[arm][metric] = {b.of(metric), ci.lo, ci.hi, 0.95};
     }
   }
   return out;
@@ -212,50 +208,42 @@ CellResult read_cell_result(const fs::path& file) {
   }
 }
 
-}  // namespace
+using GroupRows = std::map<std::pair<std::string, int>, std::vector<RobotRows>>;  // (task, |D|) → robots
 
-nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
-  config.validate();
+// The finished cells' results into `s` (rows, missing, stale) and `groups` (per-seed returns).
+void read_cells(const SweepConfig& config, const fs::path& out_dir, SweepSummary& s, GroupRows& groups) {
   const std::vector<SweepCell> cells = enumerate_cells(config);
-  std::ostringstream csv;
-  csv << "key,robot,dof,task,data_size,seed,arm,mean_return,ci95_lo,ci95_hi,stddev,episodes,real_training_steps,config_hash\n";
-  nlohmann::json missing = nlohmann::json::array();
-  // (task, |D|) → robot → rows
-  std::map<std::pair<std::string, int>, std::vector<RobotRows>> groups;
+  s.cells = cells.size();
   const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
   for (TaskName task : config.tasks)
     for (int d : config.data_sizes)
       for (const auto& robot : config.robots) {
         RobotRows rr;
         rr.robot = robot;
-        for (Arm a : config.arms) rr.per_seed[arm_name(a)] = std::vector<double>(n_seeds, NAN);
+        for (const auto& a : config.arms) rr.per_seed[a] = std::vector<double>(n_seeds, NAN);
         groups[{enum_to_string(task), d}].push_back(rr);  // keyed by name: the report's order
       }
-  std::ostringstream timing;
-  timing << "key,wall_s,cpu_s\n";
   std::map<std::string, std::pair<int, fs::path>> dof_source;  // robot → (DoF, the first result giving it)
   for (const auto& c : cells) {
-    if (cell_state(config, c, out_dir) != CellState::kFinished) {
-      missing.push_back(c.key());
+    const CellState state = cell_state(config, c, out_dir);
+    if (state != CellState::kFinished) {
+      s.missing.push_back(c.key());
+      if (state == CellState::kStale) ++s.stale;
       continue;
     }
     const fs::path file = cell_dir(out_dir, c) / "result.json";
-    const CellResult r = read_cell_result(file);
-    const double m = r.mean_return;
-    char line[1024];
-    std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
-                  c.robot.c_str(), r.cell.dof, enum_to_string(c.task).c_str(), c.data_size, c.seed, arm_name(c.arm).c_str(), m,
-                  r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
-                  static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
-    csv << line;
-    if (r.timing) timing << c.key() << "," << r.timing->wall_s << "," << r.timing->cpu_s << "\n";
+    CellResult r = read_cell_result(file);
     auto known = dof_source.emplace(c.robot, std::make_pair(r.cell.dof, file));
     if (known.first->second.first != r.cell.dof)
       throw FormatError(file.string() + ": key 'dof': " + std::to_string(r.cell.dof) + ", but " +
                         known.first->second.second.string() + " has " + std::to_string(known.first->second.first) +
                         " for robot " + c.robot);
     for (auto& rr : groups[{enum_to_string(c.task), c.data_size}])
-      if (rr.robot == c.robot) rr.per_seed[arm_name(c.arm)][static_cast<std::size_t>(c.seed)] = m;
+      if (rr.robot == c.robot) rr.per_seed[c.label()][static_cast<std::size_t>(c.seed)] = r.mean_return;
+    const int dof = r.cell.dof;
+    r.cell = c;  // the enumerated identity, with the DoF the result records
+    r.cell.dof = dof;
+    s.rows.push_back(std::move(r));
   }
   // Each robot's DoF from its results (every group: the robot is the same body in each).
   for (auto& [k, rows] : groups)
@@ -263,205 +251,82 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
       auto it = dof_source.find(rr.robot);
       if (it != dof_source.end()) rr.dof = it->second.first;
     }
+}
 
-  std::vector<std::size_t> identity(n_seeds);
-  for (std::size_t i = 0; i < n_seeds; ++i) identity[i] = i;
+}  // namespace
+
+SweepSummary summarise_sweep(const SweepConfig& config, const fs::path& out_dir) {
+  config.validate();
+  SweepSummary s;
+  s.seeds = config.seeds;
+  GroupRows groups;
+  read_cells(config, out_dir, s, groups);
   const Rng boot_root = Rng(config.seed).derive("bootstrap");
-
-  nlohmann::json summary;
-  summary["paper_r2"] = kPaperR2;
-  summary["seeds"] = config.seeds;
-  summary["cells"] = cells.size();
-  summary["finished"] = cells.size() - missing.size();
-  summary["missing"] = missing;
-  summary["groups"] = nlohmann::json::array();
-  std::ostringstream md;
-  md << "# DoF-versus-benefit sweep\n\n"
-     << "Seeds 0.." << config.seeds - 1 << ", " << config.eval_episodes
-     << " deterministic real evaluation episodes per policy, " << config.episode_steps
-     << "-step episodes. Benefit = improvement % = 100 (R_sm − R_mf) / |R_mf| with R the mean real "
-        "return over seeds (the paper's \"performance as a percentage of the baseline\"). "
-     << (cells.size() - missing.size()) << " of " << cells.size() << " cells finished.\n\n";
-
-  for (auto& group : groups) {
-    // Not a structured binding: lambdas below capture `rows` (C++17 forbids capturing a binding;
-    // clang rejects it, which the fuzzing build needs).
-    const auto& gk = group.first;
-    auto& rows = group.second;
+  for (auto& [gk, rows] : groups) {
     const std::string& task = gk.first;
     const int d = gk.second;
     std::sort(rows.begin(), rows.end(), [](const RobotRows& a, const RobotRows& b) {
       if ((a.dof == 0) != (b.dof == 0)) return b.dof == 0;  // robots without results last
       return a.dof != b.dof ? a.dof < b.dof : a.robot < b.robot;
     });
-    PlotGroup plots;
-    plots.task = task;
-    plots.data_size = d;
-    nlohmann::json g;
-    g["task"] = task;
-    g["data_size"] = d;
-    g["robots"] = nlohmann::json::array();
-    md << "## " << task << ", |D| = " << d << "\n\n"
-       << "| robot | DoF | R_sm (95% CI) | R_mf (95% CI) | R_rand (95% CI) | R_ref | improvement % (95% CI) | R_sm − R_mf (m) | normalised gain |\n"
-       << "|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& rr : rows) {
-      nlohmann::json rj;
-      rj["robot"] = rr.robot;
-      rj["dof"] = rr.dof > 0 ? nlohmann::json(rr.dof) : nlohmann::json();  // null: no result gave it
-      PlotRobot& pr = plots.robots.emplace_back();
-      pr.robot = rr.robot;
-      pr.dof = rr.dof;
-      nlohmann::json arms = nlohmann::json::object();
-      std::map<std::string, ConfidenceInterval> cis;
-      for (const auto& [arm, xs] : rr.per_seed) {
-        std::vector<double> f;
-        for (double x : xs)
-          if (std::isfinite(x)) f.push_back(x);
-        ConfidenceInterval ci = f.empty() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : t_confidence_interval(f);
-        cis[arm] = ci;
-        pr.returns[arm] = ci;
-        nlohmann::json per = nlohmann::json::array();
-        for (double x : xs) per.push_back(num_or_null(x));
-        arms[arm] = {{"mean", num_or_null(ci.estimate)}, {"ci95", ci_json(ci)}, {"seeds", f.size()}, {"per_seed", per}};
-      }
-      rj["arms"] = arms;
-      const BenefitFigures b = figures_for(rr, config, identity);
-      const std::optional<double> ref = config.reference.get(rr.robot);
-      rj["reference_return"] = ref ? nlohmann::json(*ref) : nlohmann::json();
-      rj["improvement_pct"] = num_or_null(b.improvement_pct);
-      rj["diff_m"] = num_or_null(b.diff_m);
-      rj["normalised_gain"] = num_or_null(b.normalised_gain);
-      // Per-robot bootstrap over seeds (paired: the same seed indices for every arm).
-      const Rng rb = boot_root.derive("robot").derive(rr.robot + "/" + task + "/d" + std::to_string(d));
-      std::map<std::string, ConfidenceInterval> metric_ci;
-      for (const char* metric : kMetrics) {
-        Rng r = rb;  // the same resamples for every metric
-        const ConfidenceInterval mci = bootstrap_ci(
-            n_seeds, [&](const std::vector<std::size_t>& idx) { return metric_of(figures_for(rr, config, idx), metric); },
-            r, config.bootstrap_resamples);
-        metric_ci[metric] = mci;
-        rj[std::string(metric) + "_ci95"] = ci_json(mci);
-        pr.benefit["self_model"][metric] = {metric_of(b, metric), mci.lo, mci.hi, 0.95};
-      }
-      const ConfidenceInterval& imp_ci = metric_ci["improvement_pct"];
-      // The benefit of each further self-model arm (the same seed resamples as above).
-      nlohmann::json further = nlohmann::json::object();
-      for (Arm a : config.arms) {
-        if (!is_self_model_arm(a) || a == Arm::kSelfModel) continue;
-        const std::string& arm = arm_name(a);
-        const BenefitFigures fb = figures_for(rr, config, identity, arm);
-        nlohmann::json fj;
-        for (const char* metric : kMetrics) {
-          Rng r = rb;
-          const ConfidenceInterval mci = bootstrap_ci(
-              n_seeds, [&](const std::vector<std::size_t>& idx) { return metric_of(figures_for(rr, config, idx, arm), metric); },
-              r, config.bootstrap_resamples);
-          fj[metric] = num_or_null(metric_of(fb, metric));
-          fj[std::string(metric) + "_ci95"] = ci_json(mci);
-          pr.benefit[arm][metric] = {metric_of(fb, metric), mci.lo, mci.hi, 0.95};
-        }
-        further[arm] = fj;
-      }
-      if (!further.empty()) rj["benefit_by_arm"] = further;
-      g["robots"].push_back(rj);
-      auto cell_txt = [&](const std::string& a) {
-        auto it = cis.find(a);
-        if (it == cis.end()) return std::string("—");
-        return fmt(it->second.estimate) + " (" + fmt(it->second.lo) + ", " + fmt(it->second.hi) + ")";
-      };
-      md << "| " << rr.robot << " | " << (rr.dof > 0 ? std::to_string(rr.dof) : std::string("n/a")) << " | "
-         << cell_txt("self_model") << " | " << cell_txt("model_free")
-         << " | " << cell_txt("random") << " | " << (ref ? fmt(*ref) : std::string("n/a")) << " | "
-         << fmt(b.improvement_pct, 1) << " (" << fmt(imp_ci.lo, 1) << ", " << fmt(imp_ci.hi, 1) << ") | "
-         << fmt(b.diff_m) << " | " << fmt(b.normalised_gain) << " |\n";
-    }
-    // Regression of each metric on DoF, with bootstrap CIs over seeds.
-    nlohmann::json reg = nlohmann::json::object();
-    md << "\nRegression of the benefit on DoF (bootstrap 95% CIs resampling seeds, " << config.bootstrap_resamples
-       << " replicates):\n\n| metric | n | slope (95% CI) | intercept | R² (95% CI) | p-value | paper R² |\n|---|---|---|---|---|---|---|\n";
-    const Rng group_rng = boot_root.derive("regression").derive(task + "/d" + std::to_string(d));
-    for (const char* metric : kMetrics) {
-      const Regression rg = regress(rows, config, metric, "self_model", group_rng,
-                                    &plots.fits[{"self_model", "all", metric}]);
-      const LinearFit& f = rg.fit;
-      reg[metric] = rg.to_json();
-      md << "| " << metric << " | " << f.n << " | " << fmt(f.slope) << " (" << fmt(rg.slope_ci.lo) << ", "
-         << fmt(rg.slope_ci.hi) << ") | " << fmt(f.intercept) << " | " << fmt(f.r_squared) << " (" << fmt(rg.r2_ci.lo)
-         << ", " << fmt(rg.r2_ci.hi) << ") | " << fmt(f.p_value, 4) << " | "
-         << (std::string(metric) == "improvement_pct" ? "0.90" : "—") << " |\n";
-    }
-    g["regression"] = reg;
-    {
-      std::ostringstream further_md;
-      const nlohmann::json further = further_regressions(rows, config, group_rng, further_md, plots);
-      if (!further.empty()) {
-        g["regressions"] = further;
-        md << "\nFurther regressions on DoF (each self-model arm against model_free; axes of `axes`):\n\n"
-           << "| arm | robots | metric | n | slope (95% CI) | R² (95% CI) | p-value |\n|---|---|---|---|---|---|---|\n"
-           << further_md.str();
-      }
-    }
-    summary["groups"].push_back(g);
-    md << "\n";
-
-    md << write_sweep_plots(config, plots, out_dir);
+    GroupSummary& g = s.groups.emplace_back();
+    g.task = enum_from_string<TaskName>(task);
+    g.data_size = d;
+    const std::string stem = task + "/d" + std::to_string(d);
+    for (const auto& rr : rows)
+      g.robots.push_back(robot_summary(rr, config, boot_root.derive("robot").derive(rr.robot + "/" + stem)));
+    g.regressions = group_regressions(rows, config, boot_root.derive("regression").derive(stem));
+    if (!config.variants.empty()) g.arm_rows = arm_table(config, g, s.rows);
   }
-  const nlohmann::json repro = repro_check(config, summary);
-  summary["repro"] = repro;
-  auto jnum = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
-  md << "## Reproduction check\n\nMetric " << config.repro.metric << ": slope " << fmt(jnum(repro["slope"]))
-     << ", R² " << fmt(jnum(repro["r2"])) << " (paper 0.90; claim: slope > " << config.repro.min_slope
-     << " and R² ≥ " << config.repro.min_r2 << "): " << (repro["claim_met"].get<bool>() ? "met" : "NOT met")
-     << (config.repro.enforce ? " (enforced)" : " (repro.enforce is false: reported only)") << ".\n";
-  if (!missing.empty()) md << "\n" << missing.size() << " cells are missing; see summary.json \"missing\".\n";
-  write_atomic(out_dir / "results.csv", csv.str());
-  write_atomic(out_dir / "timing.csv", timing.str());
-  write_json(out_dir / "summary.json", summary);
-  write_atomic(out_dir / "report.md", md.str());
-  return summary;
+  s.repro = repro_check(config, s.groups);
+  return s;
 }
 
-nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary) {
-  nlohmann::json out;
-  out["metric"] = config.repro.metric;
-  out["paper_r2"] = kPaperR2;
-  out["enforce"] = config.repro.enforce;
-  out["min_r2"] = config.repro.min_r2;
-  out["min_slope"] = config.repro.min_slope;
-  double slope = NAN, r2 = NAN, p = NAN, slope_lo = NAN;
-  if (summary.contains("groups") && !summary["groups"].empty()) {
-    const nlohmann::json& g = summary["groups"][0];
-    out["task"] = g["task"];
-    out["data_size"] = g["data_size"];
-    nlohmann::json m = nlohmann::json::object();
-    const std::string axis = config.repro.axis.empty() ? "all" : config.repro.axis;
-    const std::string& repro_arm = arm_name(config.repro.arm);
-    if (config.repro.arm == Arm::kSelfModel && axis == "all") {
-      m = g["regression"][config.repro.metric];
-    } else if (g.contains("regressions")) {
-      for (const nlohmann::json& e : g["regressions"])
-        if (e["arm"] == repro_arm && e["axis"] == axis) m = e[config.repro.metric];
+ReproResult repro_check(const SweepConfig& config, const std::vector<GroupSummary>& groups) {
+  ReproResult out;
+  out.options = config.repro;
+  out.fit.intercept = out.fit.slope = out.fit.r_squared = out.fit.p_value = NAN;
+  if (!groups.empty()) {
+    const GroupSummary& g = groups.front();
+    out.has_group = true;
+    out.task = g.task;
+    out.data_size = g.data_size;
+    if (const RegressionSummary* r = g.regression(arm_name(config.repro.arm), config.repro.axis)) {
+      const RegressionFit& f = r->by_metric.at(config.repro.metric);
+      out.fit = f.fit;
+      out.slope_ci = f.slope_ci;
+      out.r2_ci = f.r2_ci;
     }
-    if (config.repro.arm != Arm::kSelfModel || axis != "all") {  // the paper's check keeps its keys
-      out["arm"] = repro_arm;
-      out["axis"] = axis;
-    }
-    auto num = [](const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; };
-    slope = num(m["slope"]);
-    r2 = num(m["r2"]);
-    p = num(m["p_value"]);
-    out["r2_ci95"] = m.value("r2_ci95", nlohmann::json());
-    out["slope_ci95"] = m.value("slope_ci95", nlohmann::json());
-    if (m.contains("slope_ci95") && m["slope_ci95"].is_array() && m["slope_ci95"][0].is_number())
-      slope_lo = m["slope_ci95"][0].get<double>();
   }
-  out["slope"] = num_or_null(slope);
-  out["r2"] = num_or_null(r2);
-  out["p_value"] = num_or_null(p);
-  out["claim_met"] = std::isfinite(slope) && std::isfinite(r2) && slope > config.repro.min_slope &&
-                     r2 >= config.repro.min_r2 &&
-                     (!config.repro.slope_ci_above || (std::isfinite(slope_lo) && slope_lo > config.repro.min_slope));
+  const ReproOptions& o = config.repro;
+  out.slope_ok = std::isfinite(out.fit.slope) && out.fit.slope > o.min_slope;
+  out.r2_ok = std::isfinite(out.fit.r_squared) && out.fit.r_squared >= o.min_r2;
+  out.slope_ci_ok = std::isfinite(out.slope_ci.lo) && out.slope_ci.lo > o.min_slope;
+  out.claim_met = out.slope_ok && out.r2_ok && (!o.slope_ci_above || out.slope_ci_ok);
   return out;
+}
+
+SweepSummary merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
+  SweepSummary s = summarise_sweep(config, out_dir);
+  const fs::path previous = out_dir / "summary.json";
+  if (s.finished() == 0 && fs::is_regular_file(previous)) {
+    std::size_t before = 0;
+    try {
+      const nlohmann::json j = read_json(previous);
+      if (j.is_object() && j.contains("finished") && j["finished"].is_number_unsigned())
+        before = j["finished"].get<std::size_t>();
+    } catch (const Error&) {
+    }
+    if (before > 0)
+      throw IoError("merge: 0 of the " + std::to_string(s.cells) + " cells of this config are finished in " +
+                    out_dir.string() + " (" + std::to_string(s.stale) +
+                    " have a result.json of another config hash or results revision; this build's revision is " +
+                    results_revision() + "), but " + previous.string() + " is a merge of " + std::to_string(before) +
+                    " finished cells: refusing to replace it with an empty merge (nothing written). Merge with the "
+                    "build and config that ran the cells, or run them with this one.");
+  }
+  write_sweep_report(config, s, out_dir);
+  return s;
 }
 
 }  // namespace selfmodel

@@ -1,6 +1,6 @@
 // The sweep report's figures (write_sweep_plots): for each axis, the benefit of every self-model
 // arm against DoF (one figure per metric) and the real returns per arm per robot, drawn from the
-// PlotGroup that merge_sweep fills. Pure functions of that data: same results, same bytes.
+// GroupSummary that the merge computed. Pure functions of that data: same results, same bytes.
 #include "experiment/sweep_internal.hpp"
 
 #include <algorithm>
@@ -31,34 +31,43 @@ std::string legend_num(double x) {
   return buf;
 }
 
-std::string arm_color(const std::string& arm) {
+const char* const kVariantColors[] = {"#d62728", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};  // c.variants order
+
+std::string arm_color(const SweepConfig& c, const std::string& arm) {
   const EnumNames<Arm>& names = enum_names(Arm{});
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i].second == arm) return kArmColors[i % std::size(kArmColors)];
+  for (std::size_t i = 0; i < c.variants.size(); ++i)
+    if (c.variants[i].name == arm) return kVariantColors[i % std::size(kVariantColors)];
   return "#7f7f7f";
 }
 
+RobotAxis axis_of(const std::string& axis) {
+  return axis == "morphology" ? RobotAxis::kMorphology : axis == "same_body" ? RobotAxis::kSameBody : RobotAxis::kAll;
+}
+
 // The robots of an axis (members empty: every robot) that have results, in the group's order.
-std::vector<const PlotRobot*> axis_robots(const PlotGroup& g, const std::vector<std::string>& members) {
-  std::vector<const PlotRobot*> out;
-  for (const PlotRobot& r : g.robots)
+std::vector<const RobotSummary*> axis_robots(const GroupSummary& g, const std::vector<std::string>& members) {
+  std::vector<const RobotSummary*> out;
+  for (const RobotSummary& r : g.robots)
     if (r.dof > 0 && (members.empty() || std::find(members.begin(), members.end(), r.robot) != members.end()))
       out.push_back(&r);
   return out;
 }
 
-std::string metric_y_label(const std::string& m) {
-  return m == "improvement_pct" ? "improvement over model-free PPO (%)"
-         : m == "diff_m"        ? "R_sm - R_mf (m)"
-                                : "(R_sm - R_mf) / (R_ref - R_rand)";
+std::string metric_y_label(BenefitMetric m) {
+  return m == BenefitMetric::kImprovementPct ? "improvement over model-free PPO (%)"
+         : m == BenefitMetric::kDiffM        ? "R_sm - R_mf (m)"
+                                             : "(R_sm - R_mf) / (R_ref - R_rand)";
 }
 
-std::string benefit_file(const std::string& metric, const std::string& stem) {
-  return (metric == "improvement_pct" ? "benefit_vs_dof_" : "benefit_" + metric + "_vs_dof_") + stem + ".svg";
+std::string benefit_file(BenefitMetric metric, const std::string& stem) {
+  return (metric == BenefitMetric::kImprovementPct ? "benefit_vs_dof_" : "benefit_" + enum_to_string(metric) + "_vs_dof_") +
+         stem + ".svg";
 }
 
-std::string group_title(const PlotGroup& g, const std::string& axis) {
-  return g.task + ", |D| = " + std::to_string(g.data_size) + (axis == "all" ? "" : ", " + axis + " axis");
+std::string group_title(const GroupSummary& g, const std::string& axis) {
+  return enum_to_string(g.task) + ", |D| = " + std::to_string(g.data_size) + (axis == "all" ? "" : ", " + axis + " axis");
 }
 
 // The pointwise 95 % band of the fitted line at each x: the fitted value ± 1.96 bootstrap
@@ -83,20 +92,18 @@ void fit_band(const LinearFit& fit, const std::vector<std::pair<double, double>>
 
 // Benefit of each self-model arm against DoF for one axis and metric; false (nothing written)
 // if no robot of the axis has a finite value.
-bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& axis,
-                  const std::vector<const PlotRobot*>& robots, const std::string& metric, const fs::path& file) {
-  std::vector<std::string> arms;
-  for (Arm a : c.arms)
-    if (is_self_model_arm(a)) arms.push_back(arm_name(a));
-  auto value = [&](const PlotRobot& r, const std::string& arm) {
+bool benefit_plot(const SweepConfig& c, const GroupSummary& g, const std::string& axis,
+                  const std::vector<const RobotSummary*>& robots, BenefitMetric metric, const fs::path& file) {
+  const std::vector<std::string> arms = c.self_model_arms();
+  auto value = [&](const RobotSummary& r, const std::string& arm) {
     auto a = r.benefit.find(arm);
     if (a == r.benefit.end()) return ConfidenceInterval{NAN, NAN, NAN, 0.95};
     auto m = a->second.find(metric);
     return m == a->second.end() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : m->second;
   };
   // The robots with a point, and how many share each DoF (their points are set side by side).
-  std::vector<const PlotRobot*> shown;
-  for (const PlotRobot* r : robots)
+  std::vector<const RobotSummary*> shown;
+  for (const RobotSummary* r : robots)
     if (std::any_of(arms.begin(), arms.end(), [&](const std::string& a) { return std::isfinite(value(*r, a).estimate); }))
       shown.push_back(r);
   if (shown.empty()) return false;
@@ -108,12 +115,12 @@ bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
   for (std::size_t a = 0; a < arms.size(); ++a) {
     SvgSeries s;
     s.label = arms[a] + " (95% bootstrap CI over seeds)";
-    s.color = arm_color(arms[a]);
+    s.color = arm_color(c, arms[a]);
     s.markers = true;
     s.line = false;
     double xa = INFINITY, xb = -INFINITY;  // the DoF range of this arm's points: the fit's
     for (std::size_t i = 0; i < shown.size(); ++i) {
-      const PlotRobot& r = *shown[i];
+      const RobotSummary& r = *shown[i];
       const ConfidenceInterval v = value(r, arms[a]);
       if (!std::isfinite(v.estimate)) continue;
       std::size_t same = 0, before = 0;  // robots at this DoF, and those of them listed before r
@@ -134,9 +141,9 @@ bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
       xb = std::max(xb, static_cast<double>(r.dof));
     }
     series.push_back(s);
-    auto f = g.fits.find({arms[a], axis, metric});
-    if (f == g.fits.end() || !std::isfinite(f->second.fit.slope) || !(xb > xa)) continue;
-    const PlotFit& pf = f->second;
+    const RegressionSummary* reg = g.regression(arms[a], axis_of(axis));
+    if (!reg || !std::isfinite(reg->by_metric.at(metric).fit.slope) || !(xb > xa)) continue;
+    const RegressionFit& pf = reg->by_metric.at(metric);
     std::vector<double> xs(kBandPoints), lo, hi;
     for (int k = 0; k < kBandPoints; ++k) xs[k] = xa + (xb - xa) * k / (kBandPoints - 1);
     fit_band(pf.fit, pf.replicates, xs, lo, hi);
@@ -144,7 +151,7 @@ bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
     series.push_back({arms[a] + " fit: slope " + legend_num(pf.fit.slope) + " per DoF (95% CI " +
                           legend_num(pf.slope_ci.lo) + ", " + legend_num(pf.slope_ci.hi) + "), R² " +
                           fmt(pf.fit.r_squared, 2) +
-                          (metric == "improvement_pct" ? " (paper 0.90)" : ""),
+                          (metric == BenefitMetric::kImprovementPct ? " (paper 0.90)" : ""),
                       {xa, xb},
                       {pf.fit.intercept + pf.fit.slope * xa, pf.fit.intercept + pf.fit.slope * xb},
                       s.color,
@@ -166,24 +173,26 @@ bool benefit_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
 }
 
 // Real returns per arm (side by side) per robot (categories in DoF order).
-void returns_plot(const SweepConfig& c, const PlotGroup& g, const std::string& axis,
-                  const std::vector<const PlotRobot*>& robots, const fs::path& file) {
-  std::vector<std::string> arms;  // enum order, as the colours
+void returns_plot(const SweepConfig& c, const GroupSummary& g, const std::string& axis,
+                  const std::vector<const RobotSummary*>& robots, const fs::path& file) {
+  std::vector<std::string> arms;  // enum order, as the colours, then the variants in config order
   for (const auto& [arm, name] : enum_names(Arm{}))
-    if (std::find(c.arms.begin(), c.arms.end(), arm) != c.arms.end()) arms.push_back(name);
+    if (std::find(c.arms.begin(), c.arms.end(), name) != c.arms.end()) arms.push_back(name);
+  for (const auto& a : c.arms)
+    if (c.variant(a)) arms.push_back(a);
   SvgPlotOptions po;
-  for (const PlotRobot* r : robots) po.x_categories.push_back(r->robot + "\n" + std::to_string(r->dof) + " DoF");
+  for (const RobotSummary* r : robots) po.x_categories.push_back(r->robot + "\n" + std::to_string(r->dof) + " DoF");
   std::vector<SvgSeries> series;
   for (std::size_t a = 0; a < arms.size(); ++a) {
     SvgSeries s;
     s.label = arms[a];
-    s.color = arm_color(arms[a]);
+    s.color = arm_color(c, arms[a]);
     s.markers = true;
     s.line = false;
     const double off = (static_cast<double>(a) - 0.5 * static_cast<double>(arms.size() - 1)) * kReturnsDodge;
     for (std::size_t k = 0; k < robots.size(); ++k) {
-      auto it = robots[k]->returns.find(arms[a]);
-      const ConfidenceInterval ci = it == robots[k]->returns.end() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : it->second;
+      auto it = robots[k]->arms.find(arms[a]);
+      const ConfidenceInterval ci = it == robots[k]->arms.end() ? ConfidenceInterval{NAN, NAN, NAN, 0.95} : it->second.ci;
       s.x.push_back(static_cast<double>(k) + off);
       s.y.push_back(ci.estimate);
       s.y_lo.push_back(ci.lo);
@@ -204,7 +213,7 @@ void returns_plot(const SweepConfig& c, const PlotGroup& g, const std::string& a
 
 }  // namespace
 
-std::string write_sweep_plots(const SweepConfig& config, const PlotGroup& group, const fs::path& out_dir) {
+std::string write_sweep_plots(const SweepConfig& config, const GroupSummary& group, const fs::path& out_dir) {
   std::vector<std::pair<std::string, std::vector<std::string>>> axes{{"all", {}}};
   for (const auto& a : config.axes.named()) axes.push_back(a);
   std::ostringstream md;
@@ -215,16 +224,16 @@ std::string write_sweep_plots(const SweepConfig& config, const PlotGroup& group,
         "as the slope's CI. Returns: the mean real return "
         "per arm per robot, robots in order of DoF, bars the 95% Student-t CI over seeds.\n\n"
      << "| axis | robots | benefit vs DoF | returns |\n|---|---|---|---|\n";
-  const std::string stem = group.task + "_d" + std::to_string(group.data_size);
+  const std::string stem = enum_to_string(group.task) + "_d" + std::to_string(group.data_size);
   for (const auto& [axis, members] : axes) {
-    const std::vector<const PlotRobot*> robots = axis_robots(group, members);
+    const std::vector<const RobotSummary*> robots = axis_robots(group, members);
     const std::string axis_stem = stem + (axis == "all" ? "" : "_" + axis);
     std::string names, benefit;
-    for (const PlotRobot* r : robots) names += (names.empty() ? "" : ", ") + r->robot;
-    for (const char* metric : kMetrics) {
+    for (const RobotSummary* r : robots) names += (names.empty() ? "" : ", ") + r->robot;
+    for (const auto& [metric, metric_name] : enum_names(BenefitMetric{})) {
       const std::string f = benefit_file(metric, axis_stem);
       if (benefit_plot(config, group, axis, robots, metric, out_dir / f)) {
-        benefit += (benefit.empty() ? "`" : ", `") + f + "` (" + metric + ")";
+        benefit += (benefit.empty() ? "`" : ", `") + f + "` (" + metric_name + ")";
       } else {  // not a figure of these results: one left by an earlier merge would mislead
         std::error_code ignored;
         fs::remove(out_dir / f, ignored);

@@ -48,46 +48,27 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The random-motion collection of a self-model cell: |D| transitions in the evaluation env's
-// state, physics and resets, single-threaded.
-CollectOptions random_motion_options(const SweepConfig& config, const SweepCell& cell,
-                                     const BulletEnvOptions& env) {
-  CollectOptions co;
-  co.steps = cell.data_size;
-  co.episode_steps = config.episode_steps;
-  co.threads = 1;
-  co.state = env.state;
-  co.physics = env.physics;
-  co.reset_mode = env.reset_mode;
-  return co;
-}
-
-// The cell's arm with the cell's seeds, checked to have used exactly |D| real steps.
-ArmResult run_arm(const SweepConfig& config, const SweepCell& cell, const ArmContext& context,
-                  const CellSeeds& seeds) {
-  const BulletEnvOptions& eval_env = context.evaluation->env;
-  SelfModelOptions mo = config.model;
-  mo.transitions = 0;  // the cell's collection is exactly |D|
+// The plan's arm with the plan's seeds, checked to have used exactly |D| real steps.
+ArmResult run_arm(const CellPlan& plan, const ArmContext& context) {
+  const SweepCell& cell = plan.cell;
   switch (cell.arm) {
     case Arm::kSelfModel: {
-      const Dataset data = collect_random_motion(context.robot, random_motion_options(config, cell, eval_env), seeds.data);
-      return run_self_model_arm(context, eval_env, data, mo, config.dyna, seeds.train);
+      const Dataset data = collect_random_motion(context.robot, plan.collect, plan.seeds.data);
+      return run_self_model_arm(context, plan.eval_env, data, plan.model, plan.dyna, plan.seeds.train);
     }
     case Arm::kSelfModelIterative: {
       // The same |D| random-motion data as the self_model arm (seeds.data); the iterative mode
       // uses its first share and spends the rest on real episodes of its policy.
-      const Dataset data = collect_random_motion(context.robot, random_motion_options(config, cell, eval_env), seeds.data);
-      ArmResult r = run_iterative_arm(context, cell_env_options(config, 1), data, cell.data_size, mo, config.dyna,
-                                      seeds.train);
+      const Dataset data = collect_random_motion(context.robot, plan.collect, plan.seeds.data);
+      ArmResult r = run_iterative_arm(context, plan.train_env, data, cell.data_size, plan.model, plan.dyna,
+                                      plan.seeds.train);
       if (r.real_transitions != cell.data_size)
         throw Error("self_model_iterative arm of " + cell.key() + " used " + std::to_string(r.real_transitions) +
                     " real transitions, expected exactly |D| = " + std::to_string(cell.data_size));
       return r;
     }
     case Arm::kModelFree: {
-      const int n = config.model_free.num_envs;
-      ArmResult r = run_model_free_arm(context, cell_env_options(config, n), ppo_options_for_budget(cell.data_size, n),
-                                       seeds.train);
+      ArmResult r = run_model_free_arm(context, plan.train_env, plan.ppo, plan.seeds.train);
       if (r.real_transitions != cell.data_size)
         throw Error("model-free arm of " + cell.key() + " took " + std::to_string(r.real_transitions) +
                     " real steps, expected exactly |D| = " + std::to_string(cell.data_size));
@@ -113,27 +94,26 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
 #endif
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_seconds();
-  const CellSeeds seeds = cell_seeds(config, cell);
+  const CellPlan plan = cell_plan(config, cell);  // what is hashed is what runs
   auto robot = load_robot(cell.robot);
-  const BulletEnvOptions eval_env = cell_env_options(config, config.eval_episodes);
-  const StateLayout layout(*robot, eval_env.state);
-  const TaskOptions task_options = cell_task_options(config, cell);
+  const StateLayout layout(*robot, plan.eval_env.state);
   ArmContext context;
   context.robot = robot;
-  context.task = make_task(*robot, layout, eval_env.physics.control_dt, task_options);
+  context.task = make_task(*robot, layout, plan.eval_env.physics.control_dt, plan.task);
   ArmEvaluation& ev = context.evaluation.emplace();
-  ev.env = eval_env;
-  ev.task = task_options;
-  ev.options.episodes = config.eval_episodes;
-  ev.options.num_envs = config.eval_episodes;
+  ev.env = plan.eval_env;
+  ev.task = plan.task;
+  ev.options.episodes = plan.eval_episodes;
+  ev.options.num_envs = plan.eval_episodes;
   ev.options.threads = 1;
   ev.options.deterministic = true;
-  ev.seed = seeds.eval;
-  const ArmResult arm = run_arm(config, cell, context, seeds);
+  ev.seed = plan.seeds.eval;
+  const ArmResult arm = run_arm(plan, context);
 
   CellResult result;
   result.cell = cell;
-  result.config_hash = cell_config_hash(config, cell);
+  const nlohmann::json plan_json = plan.to_json();
+  result.config_hash = plan_hash(plan_json);
   result.real_training_steps = arm.real_transitions;
   nlohmann::json& r = result.details;
   // The code that computed it (core/version.hpp): kept out of config_hash, so results.csv
@@ -159,7 +139,7 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   // Timing is kept apart from the results (it differs between runs).
   result.timing = CellTiming{std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                              thread_cpu_seconds() - c0};
-  result.config = cell_config_json(config, cell);
+  result.config = plan_json;
   const nlohmann::json rj = result.to_json();
   const fs::path dir = cell_dir(out_dir, cell);
   fs::create_directories(dir);
@@ -210,7 +190,8 @@ std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const fs::path& 
   fs::create_directories(out_dir / "cells");
   SweepConfig resolved = config;
   resolved.reference_file.clear();  // its values are inlined in `reference`
-  write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + to_yaml(resolved));
+  write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + to_yaml(resolved) +
+                                           variants_yaml(resolved.variants));
   // Provenance of this invocation (each shard or rank rewrites it atomically; the cells keep
   // their own run.json).
   write_json(out_dir / "run.json", make_run_info(config.seed, {"shard", std::to_string(shard_index),

@@ -8,6 +8,7 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 
 namespace selfmodel {
 namespace {
@@ -154,7 +155,7 @@ TEST(SweepIterativeItest, SpendsExactlyDAndIsDeterministic) {
   c.robots = {"hopper"};
   c.seeds = 1;
   c.data_sizes = {400};  // 200 random transitions (2 episodes: a hold-out one), 2 rounds of 100
-  c.arms = {Arm::kSelfModelIterative, Arm::kModelFree};
+  c.arms = {"self_model_iterative", "model_free"};
   c.dyna.iterative.rounds = 2;
   c.validate();
   const fs::path a = temp_dir("iter_a"), b = temp_dir("iter_b");

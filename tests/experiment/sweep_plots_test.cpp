@@ -15,6 +15,7 @@
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/core/version.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 #include "support/svg_test_util.hpp"
 
 namespace selfmodel {
@@ -169,7 +170,7 @@ TEST(SweepPlotsTest, DofIsTakenFromTheResultsOnly) {
   const auto cells = enumerate_cells(c);
   // Results that say hopper has 5 DoF (its URDF has 3): the report follows the results.
   for (const auto& cell : cells) fake_result(c, cell, out, 0.1 * cell.seed, cell.robot == "hopper" ? 5 : cell.dof);
-  const nlohmann::json s = merge_sweep(c, out);
+  const nlohmann::json s = merge_sweep(c, out).to_json(c);
   EXPECT_EQ(s["groups"][0]["robots"][0]["robot"], "hopper");
   EXPECT_EQ(s["groups"][0]["robots"][0]["dof"].get<int>(), 5);
   EXPECT_NE(read_file(out / "results.csv").find("hopper/walk/d1000/s0/self_model,hopper,5,"), std::string::npos);
@@ -206,7 +207,7 @@ TEST(SweepPlotsTest, MissingCellsAndNaNIntervalsAreDrawnWithoutThem) {
     if (cell.robot == "hopper" && is_self_model_arm(cell.arm)) continue;  // no benefit
     fake_result(c, cell, out, synthetic_return(cell), cell.dof);
   }
-  const nlohmann::json s = merge_sweep(c, out);
+  const nlohmann::json s = merge_sweep(c, out).to_json(c);
   const nlohmann::json& robots = s["groups"][0]["robots"];
   ASSERT_EQ(robots.size(), 6u);
   EXPECT_TRUE(robots[4]["dof"].is_null());  // robots without results: last, DoF unknown
@@ -231,6 +232,25 @@ TEST(SweepPlotsTest, MissingCellsAndNaNIntervalsAreDrawnWithoutThem) {
   merge_sweep(c, none);
   ASSERT_TRUE(fs::exists(none / "benefit_vs_dof_walk_d1000.svg"));
   fs::remove_all(none / "cells");
+  // A merge of 0 finished cells does not replace a merge of some: it refuses, naming both
+  // counts, and leaves every file as it was.
+  const std::string summary_before = read_file(none / "summary.json");
+  const std::string report_before = read_file(none / "report.md");
+  try {
+    merge_sweep(c, none);
+    ADD_FAILURE() << "expected IoError";
+  } catch (const IoError& e) {
+    const std::string m = e.what();
+    const std::string n = std::to_string(enumerate_cells(c).size());
+    EXPECT_NE(m.find("0 of the " + n + " cells"), std::string::npos) << m;
+    EXPECT_NE(m.find("is a merge of " + n + " finished cells"), std::string::npos) << m;
+    EXPECT_NE(m.find("nothing written"), std::string::npos) << m;
+  }
+  EXPECT_EQ(read_file(none / "summary.json"), summary_before);
+  EXPECT_EQ(read_file(none / "report.md"), report_before);
+  ASSERT_TRUE(fs::exists(none / "benefit_vs_dof_walk_d1000.svg"));
+  // Without the earlier summary (removed on purpose) the empty merge is written.
+  fs::remove(none / "summary.json");
   merge_sweep(c, none);
   EXPECT_TRUE(fs::exists(none / "returns_walk_d1000.svg"));
   EXPECT_FALSE(fs::exists(none / "benefit_vs_dof_walk_d1000.svg"));

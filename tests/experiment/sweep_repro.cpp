@@ -16,6 +16,7 @@
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 
 namespace selfmodel {
 namespace {
@@ -36,14 +37,10 @@ void run_and_check(const std::string& config_name, const std::string& out_name) 
   std::cout << config_name << ": " << run.finished << " cells in " << run.wall_s << " s wall with " << o.jobs
             << " jobs\n";
   ASSERT_EQ(run.failed, 0);
-  const nlohmann::json summary = merge_sweep(c, out);
-  const nlohmann::json& r = summary["repro"];
+  const SweepSummary merged = merge_sweep(c, out);
+  const nlohmann::json r = merged.repro.to_json();
   std::cout << read_file(out / "report.md") << "\n";
-  std::cout << "repro (" << arm_name(c.repro.arm) << ", " << r["metric"].get<std::string>() << ", axis "
-            << (c.repro.axis.empty() ? "all" : c.repro.axis) << "): slope " << r["slope"].dump() << " (95% CI "
-            << r["slope_ci95"].dump() << "), R^2 " << r["r2"].dump() << " (95% CI " << r["r2_ci95"].dump()
-            << "), p " << r["p_value"].dump() << "; claim " << (r["claim_met"].get<bool>() ? "met" : "NOT met")
-            << (c.repro.enforce ? " (enforced)" : " (repro.enforce: false, reported only)") << "\n";
+  std::cout << "repro: " << merged.repro.claim_line() << "\n";
   ASSERT_TRUE(r["slope"].is_number());
   ASSERT_TRUE(r["r2"].is_number());
   if (c.repro.enforce) {

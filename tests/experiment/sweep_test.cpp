@@ -1,6 +1,7 @@
 // Unit tests of the sweep machinery that need no training: enumeration, keys, seeds, hashes,
 // config errors, the benefit arithmetic and merge on hand-written cell results.
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +43,7 @@ TEST(SweepConfigTest, DefaultsFollowTheProtocol) {
   EXPECT_EQ(c.data_sizes, std::vector<int>{1000});
   EXPECT_EQ(c.eval_episodes, 10);
   EXPECT_EQ(c.episode_steps, 100);
-  EXPECT_EQ(c.arms, (std::vector<Arm>{Arm::kSelfModel, Arm::kModelFree, Arm::kRandom}));
+  EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "model_free", "random"}));
 }
 
 TEST(SweepConfigTest, ShippedConfigsLoad) {
@@ -69,11 +70,11 @@ TEST(SweepConfigTest, ProtocolV2ConfigsUseTheTransferChoice) {
     SCOPED_TRACE(name);
     const SweepConfig c = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs" / name);
     EXPECT_EQ(c.robots.size(), 8u);
-    EXPECT_EQ(c.arms, (std::vector<Arm>{Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom}));
+    EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "self_model_iterative", "model_free", "random"}));
     EXPECT_EQ(c.dyna.iterative.rounds, rounds);
     EXPECT_EQ(c.axes.morphology.size(), 6u);
     EXPECT_EQ(c.axes.same_body, (std::vector<std::string>{"quadruped4", "quadruped8", "quadruped12"}));
-    EXPECT_EQ(c.repro.metric, "normalised_gain");
+    EXPECT_EQ(c.repro.metric, BenefitMetric::kNormalisedGain);
     EXPECT_EQ(c.repro.arm, Arm::kSelfModelIterative);
     EXPECT_TRUE(c.repro.slope_ci_above);
   }
@@ -106,8 +107,9 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("robots: [hopper, hopper]\n", "twice");
   // The key, the expected names and what was found.
   bad("arms: [self_model, oracle]\n",
-      "arms[1]: expected one of {self_model, self_model_iterative, model_free, random}, found \"oracle\" at <test>:1");
-  bad("arms: self_model\n", "arms: expected a list of names, each one of {self_model, self_model_iterative");
+      "arms[1]: expected one of {self_model, self_model_iterative, model_free, random} or a name of variants, "
+      "found \"oracle\" at <test>:1");
+  bad("arms: self_model\n", "arms: expected a list of strings");
   bad("tasks: [pybullet]\n", "tasks: expected walk or jump (tasks a self-model can score), found 'pybullet'");
   bad("tasks: [walk, fly]\n", "tasks[1]: expected one of {walk, jump, pybullet}, found \"fly\" at <test>:1");
   bad("tasks: [walk, walk]\n", "tasks: 'walk' is listed twice");
@@ -213,7 +215,7 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
   // Plain Dyna ignores dyna.iterative, so its cells keep their hash; the iterative arm's change.
   SweepConfig it = c;
-  it.arms = {Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom};
+  it.arms = {"self_model", "self_model_iterative", "model_free", "random"};
   it.dyna.iterative.rounds = 2;
   SweepConfig it3 = it;
   it3.dyna.iterative.rounds = 3;
@@ -323,7 +325,7 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
       {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
     fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
-  const nlohmann::json s = merge_sweep(c, out);
+  const nlohmann::json s = merge_sweep(c, out).to_json(c);
   ASSERT_EQ(s["groups"].size(), 1u);
   const nlohmann::json& g = s["groups"][0];
   ASSERT_EQ(g["robots"].size(), 3u);
@@ -360,12 +362,12 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
 
 TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
   SweepConfig c = three_robots();
-  c.arms = {Arm::kSelfModel, Arm::kSelfModelIterative, Arm::kModelFree, Arm::kRandom};
+  c.arms = {"self_model", "self_model_iterative", "model_free", "random"};
   c.dyna.iterative.rounds = 2;
   c.axes.same_body = {"walker2d", "ant"};
   c.repro.arm = Arm::kSelfModelIterative;
-  c.repro.axis = "same_body";
-  c.repro.metric = "diff_m";
+  c.repro.axis = RobotAxis::kSameBody;
+  c.repro.metric = BenefitMetric::kDiffM;
   c.repro.min_r2 = 0.0;
   c.validate();
   const fs::path out = temp_dir("merge_iter");
@@ -375,7 +377,8 @@ TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
       {"ant", {{"self_model", {1, 3}}, {"self_model_iterative", {5, 7}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
     fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
-  const nlohmann::json s = merge_sweep(c, out);
+  const SweepSummary merged = merge_sweep(c, out);
+  const nlohmann::json s = merged.to_json(c);
   const nlohmann::json& g = s["groups"][0];
   // The paper's figures are those of self_model, as without the further arm.
   EXPECT_DOUBLE_EQ(g["robots"][0]["improvement_pct"].get<double>(), 200.0);
@@ -411,12 +414,27 @@ TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {
   EXPECT_NEAR(s["repro"]["slope"].get<double>(), 3.5, 1e-12);
   EXPECT_TRUE(s["repro"]["claim_met"].get<bool>());
   // With slope_ci_above the claim also needs the slope's bootstrap CI above 0.
+  // The claim line names that condition and whether it holds.
   c.repro.slope_ci_above = true;
-  nlohmann::json strict = s;
-  strict["groups"][0]["regressions"][2]["diff_m"]["slope_ci95"] = {-0.5, 4.0};
-  EXPECT_FALSE(repro_check(c, strict)["claim_met"].get<bool>());
-  strict["groups"][0]["regressions"][2]["diff_m"]["slope_ci95"] = {0.5, 4.0};
-  EXPECT_TRUE(repro_check(c, strict)["claim_met"].get<bool>());
+  std::vector<GroupSummary> strict = merged.groups;
+  ASSERT_EQ(strict[0].regressions.size(), 4u);  // the paper's first, then the three above
+  ASSERT_EQ(strict[0].regressions[3].arm, "self_model_iterative");
+  ASSERT_EQ(strict[0].regressions[3].axis, RobotAxis::kSameBody);
+  ConfidenceInterval& ci = strict[0].regressions[3].by_metric.at(BenefitMetric::kDiffM).slope_ci;
+  ci = {3.5, -0.5, 4.0, 0.95};
+  const ReproResult no = repro_check(c, strict);
+  EXPECT_FALSE(no.claim_met);
+  EXPECT_TRUE(no.slope_ok && no.r2_ok);
+  EXPECT_FALSE(no.slope_ci_ok);
+  EXPECT_NE(no.claim_line().find("slope's 95% CI above 0 (no): NOT met"), std::string::npos) << no.claim_line();
+  ci.lo = 0.5;
+  const ReproResult yes = repro_check(c, strict);
+  EXPECT_TRUE(yes.claim_met);
+  EXPECT_NE(yes.claim_line().find("slope > 0 (yes), R^2 >= 0 (yes), slope's 95% CI above 0 (yes): met"),
+            std::string::npos)
+      << yes.claim_line();
+  // summary.json's repro object is the typed result's.
+  EXPECT_EQ(s["repro"], merged.repro.to_json());
   EXPECT_NE(read_file(out / "report.md").find("| self_model_iterative | same_body | diff_m | 2 |"), std::string::npos);
 }
 
@@ -445,7 +463,7 @@ TEST(SweepMergeTest, StatusListsMissingStaleAndFailed) {
   EXPECT_NE(st.find("finished hopper/walk/d1000/s0/self_model"), std::string::npos) << st;
   EXPECT_NE(st.find("failed hopper/walk/d1000/s0/model_free: boom"), std::string::npos) << st;
   EXPECT_NE(st.find("1 finished, 14 missing, 2 stale, 1 failed"), std::string::npos) << st;
-  const nlohmann::json s = merge_sweep(c, out);
+  const nlohmann::json s = merge_sweep(c, out).to_json(c);
   EXPECT_EQ(s["missing"].size(), 17u);
 }
 

@@ -338,6 +338,10 @@ class Config {
   /// Applies overrides in order. Throws ConfigError as set.
   void set_all(const std::vector<std::string>& assignments);
 
+  /// Removes the key at the dotted path (and everything under it); false if it was absent. For
+  /// a section that a caller reads by hand before load_options (which refuses unknown keys).
+  bool erase(std::string_view path);
+
   /// Whether the dotted path (e.g. "ppo.adam.beta1"; "" is the root) exists.
   bool has(std::string_view path) const;
   /// Whether the dotted path exists and is a mapping (the root always is).

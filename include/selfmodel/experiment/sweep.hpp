@@ -22,8 +22,10 @@
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/env/task.hpp"
 #include "selfmodel/experiment/arms.hpp"
+#include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 #include "selfmodel/model/self_model.hpp"
+#include "selfmodel/rl/ppo.hpp"
 
 namespace selfmodel {
 
@@ -49,19 +51,50 @@ struct ReferenceReturns {
   }
 };
 
+/// A benefit of a self-model arm over model_free, per robot (see BenefitFigures).
+enum class BenefitMetric {
+  kImprovementPct,  ///< improvement_pct: 100 (R_sm − R_mf) / |R_mf|
+  kDiffM,           ///< diff_m: R_sm − R_mf (m)
+  kNormalisedGain,  ///< normalised_gain: (R_sm − R_mf) / (R_ref − R_rand)
+};
+/// YAML/JSON names of the metrics, in report order: improvement_pct, diff_m, normalised_gain.
+inline const EnumNames<BenefitMetric>& enum_names(BenefitMetric) {
+  static const EnumNames<BenefitMetric> names{{BenefitMetric::kImprovementPct, "improvement_pct"},
+                                              {BenefitMetric::kDiffM, "diff_m"},
+                                              {BenefitMetric::kNormalisedGain, "normalised_gain"}};
+  return names;
+}
+
+/// The robots of a regression on DoF: every robot of the sweep, or an axis of AxesOptions.
+enum class RobotAxis {
+  kAll,         ///< every robot ("" in repro.axis, "all" in files)
+  kMorphology,  ///< axes.morphology
+  kSameBody,    ///< axes.same_body
+};
+/// Names of the axes: "" (and "all") for every robot, morphology, same_body. The first name of
+/// a value is the one written to YAML; axis_name gives the one written to reports.
+inline const EnumNames<RobotAxis>& enum_names(RobotAxis) {
+  static const EnumNames<RobotAxis> names{{RobotAxis::kAll, ""},
+                                          {RobotAxis::kAll, "all"},
+                                          {RobotAxis::kMorphology, "morphology"},
+                                          {RobotAxis::kSameBody, "same_body"}};
+  return names;
+}
+/// "all", "morphology" or "same_body": the axis as reports, summary.json and file names write it.
+std::string axis_name(RobotAxis axis);
+
 /// The CI reproduction check of the paper's claim on the primary metric.
 struct ReproOptions {
-  /// true: the repro test fails unless slope > min_slope and R² ≥ min_r2; false: it only prints.
+  /// true: the repro test fails unless the claim holds; false: it only prints.
   bool enforce = true;
   double min_r2 = 0.8;     ///< the claim: R² of the benefit on DoF at least this
   double min_slope = 0.0;  ///< the claim: slope strictly above this
-  std::string metric = "improvement_pct";  ///< improvement_pct, diff_m or normalised_gain
+  BenefitMetric metric = BenefitMetric::kImprovementPct;  ///< the benefit checked
   /// The self-model arm whose benefit over model_free is checked (self_model or
   /// self_model_iterative; it must be in `arms`).
   Arm arm = Arm::kSelfModel;
-  /// The robots of the regression: "" = every robot of the sweep, else an axis of `axes`
-  /// ("morphology" or "same_body").
-  std::string axis;
+  /// The robots of the regression: every robot of the sweep, or an axis of `axes`.
+  RobotAxis axis = RobotAxis::kAll;
   /// true: the claim also needs the slope's bootstrap 95 % CI to lie above min_slope.
   bool slope_ci_above = false;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
@@ -70,10 +103,12 @@ struct ReproOptions {
     v("enforce", enforce, "fail the repro test when the claim is not met (false: report only)");
     v("min_r2", min_r2, "R^2 threshold of the claim", Range::closed(0.0, 1.0));
     v("min_slope", min_slope, "the slope must be strictly above this");
-    v("metric", metric, "benefit metric checked: improvement_pct, diff_m or normalised_gain");
+    v("metric", metric, "benefit metric checked: improvement_pct, diff_m or normalised_gain",
+      EnumStyle::kQuoted);
     v("arm", arm, "self-model arm whose benefit is checked: self_model or self_model_iterative",
       EnumStyle::kQuoted);
-    v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body");
+    v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body",
+      EnumStyle::kQuoted);
     v("slope_ci_above", slope_ci_above, "the slope's bootstrap 95% CI must also lie above min_slope");
   }
 };
@@ -92,6 +127,8 @@ struct AxesOptions {
   }
   /// The axes that are set, as (name, robots) in the order morphology, same_body.
   std::vector<std::pair<std::string, std::vector<std::string>>> named() const;
+  /// The robots of `axis` (kAll: empty, meaning every robot).
+  const std::vector<std::string>& members(RobotAxis axis) const;
 };
 
 /// Model-free arm: PPO on BulletVecEnv with ppo_options_for_budget(|D|, num_envs).
@@ -105,6 +142,27 @@ struct ModelFreeOptions {
   }
 };
 
+/// A named arm of a sweep: a base arm run with overlays of the config's env, task, model, dyna
+/// and model_free sections. YAML: `variants: {halt: {arm: self_model, set:
+/// {dyna.model_env.halt_threshold: 0.5}}}` (keys of `set` dotted or nested), then `halt` in
+/// `arms`. Its cells are keyed, seeded and reported by its name.
+struct ArmVariant {
+  std::string name;           ///< the arm's name in `arms`, keys, files and tables
+  Arm arm = Arm::kSelfModel;  ///< the base arm it runs
+  /// Overlays "dotted.key=value" under env, task, model, dyna or model_free, applied in order
+  /// (as --set) over the config's sections.
+  std::vector<std::string> set;
+};
+
+/// The option sections an arm runs with: the config's, with a variant's overlays applied.
+struct ArmSettings {
+  BulletEnvOptions env;
+  TaskOptions task;
+  SelfModelOptions model;
+  DynaOptions dyna;
+  ModelFreeOptions model_free;
+};
+
 /// The whole sweep (config file root).
 struct SweepConfig {
   std::uint64_t seed = 0;  ///< root seed; every cell's streams derive from it and the cell key
@@ -114,9 +172,9 @@ struct SweepConfig {
   int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
   std::vector<int> data_sizes = {1000};  ///< |D| values (random-motion transitions)
   std::vector<TaskName> tasks = {TaskName::kWalk};  ///< tasks (walk, jump: a self-model can score them)
-  /// self_model (the paper's Dyna), self_model_iterative (dyna.iterative with its rounds under
-  /// the same |D|), model_free, random.
-  std::vector<Arm> arms = {Arm::kSelfModel, Arm::kModelFree, Arm::kRandom};
+  /// Arm names: self_model (the paper's Dyna), self_model_iterative (dyna.iterative with its
+  /// rounds under the same |D|), model_free, random, or a name of `variants`.
+  std::vector<std::string> arms = {"self_model", "model_free", "random"};
   int episode_steps = 100;  ///< steps per episode: collection, training and evaluation
   int eval_episodes = 10;   ///< deterministic real episodes per policy
   BulletEnvOptions env;     ///< real env (state, physics, reset); num_envs/threads set per use
@@ -133,9 +191,21 @@ struct SweepConfig {
   ReproOptions repro;
   AxesOptions axes;                ///< robot subsets with their own regression on DoF
   int bootstrap_resamples = 2000;  ///< bootstrap replicates of the regression CIs
+  /// Named arms (YAML `variants`, a mapping; not visited: the reflection has no maps). Empty in
+  /// the shipped sweeps of the paper's protocol.
+  std::vector<ArmVariant> variants;
   /// Throws ConfigError naming the bad field (unknown robot/arm/task, duplicates, |D| not a
-  /// multiple of model_free.num_envs, ...).
+  /// multiple of model_free.num_envs, a variant overlay that does not load, ...).
   void validate() const;
+  /// The base arm of `name` (a base arm's name or a variant's). Throws ConfigError otherwise.
+  Arm arm_kind(const std::string& name) const;
+  /// The variant called `name`, or nullptr for a base arm's name.
+  const ArmVariant* variant(const std::string& name) const;
+  /// The sections arm `name` runs with: the config's, with a variant's overlays. Throws
+  /// ConfigError naming the variant and key for an overlay that does not load or validate.
+  ArmSettings arm_settings(const std::string& name) const;
+  /// The names in `arms` whose base arm trains in a self-model, in config order.
+  std::vector<std::string> self_model_arms() const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -144,7 +214,8 @@ struct SweepConfig {
     v("seeds", seeds, "seeds 0..n-1 per robot", Range::at_least(1));
     v("data_sizes", data_sizes, "|D| values: random-motion transitions", Range::at_least(1));
     v("tasks", tasks, "task names: walk, jump", EnumStyle::kQuoted);
-    v("arms", arms, "arms: self_model, self_model_iterative, model_free, random", EnumStyle::kQuoted);
+    // (The help text is as before variants: sweep.yaml, which carries it, keeps its bytes.)
+    v("arms", arms, "arms: self_model, self_model_iterative, model_free, random");
     v("episode_steps", episode_steps, "steps per episode (collection, training, evaluation)",
       Range::at_least(1));
     v("eval_episodes", eval_episodes, "deterministic real evaluation episodes per policy",
@@ -162,6 +233,10 @@ struct SweepConfig {
       Range::at_least(10));
   }
 };
+
+/// The `variants` section as YAML (empty for no variants), the form load_sweep_config reads;
+/// sweep.yaml appends it to to_yaml(config).
+std::string variants_yaml(const std::vector<ArmVariant>& variants);
 
 /// Loads a sweep config: the YAML file (empty path: defaults), then `overrides` (--set). The
 /// `reference_file` (relative to the config file) is read first into the `reference` section;
@@ -183,8 +258,12 @@ struct SweepCell {
   TaskName task = TaskName::kWalk;  ///< the task (its name in keys and files: enum_to_string)
   int data_size = 0;      ///< |D|
   int seed = 0;           ///< seed index 0..n−1
-  Arm arm = Arm::kSelfModel;  ///< which arm (its name in files: arm_name)
-  /// "robot/task/d<|D|>/s<seed>/arm", e.g. "ant/walk/d1000/s3/self_model".
+  Arm arm = Arm::kSelfModel;  ///< the base arm it runs
+  /// The arm's name in the sweep (a variant's name; empty: arm_name(arm)).
+  std::string arm_label;
+  /// The arm's name in keys, files and tables: arm_label, or arm_name(arm) if that is empty.
+  const std::string& label() const;
+  /// "robot/task/d<|D|>/s<seed>/<label>", e.g. "ant/walk/d1000/s3/self_model".
   std::string key() const;
 };
 
@@ -205,7 +284,33 @@ struct CellSeeds {
 /// See CellSeeds.
 CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell);
 
-/// The resolved configuration of one cell (everything that can change its result) as JSON.
+/// Everything one cell runs with, resolved once from the config and the cell's arm (a
+/// variant's overlays applied): cell_config_hash is the hash of its JSON and run_cell executes
+/// it, so what is hashed is what runs.
+struct CellPlan {
+  SweepCell cell;
+  CellSeeds seeds;
+  std::uint64_t config_seed = 0;  ///< SweepConfig::seed
+  int episode_steps = 0;          ///< steps per episode (collection, training, evaluation)
+  int eval_episodes = 0;          ///< deterministic real evaluation episodes
+  BulletEnvOptions eval_env;      ///< the evaluation env: eval_episodes envs, single-threaded
+  TaskOptions task;               ///< the cell's task with the sweep's episode length
+  /// Self-model arms: the random-motion collection of exactly |D| transitions in eval_env's
+  /// state, physics and resets.
+  CollectOptions collect;
+  SelfModelOptions model;         ///< self-model arms: the fit (transitions 0: all of |D|)
+  DynaOptions dyna;               ///< self-model arms (self_model: dyna.iterative at defaults)
+  /// The env the arm trains in: self_model_iterative 1 env, model_free model_free.num_envs.
+  BulletEnvOptions train_env;
+  PpoOptions ppo;                 ///< model_free: ppo_options_for_budget(|D|, num_envs)
+  /// The plan as JSON (the cell's resolved configuration; what result.json keeps as `config`).
+  nlohmann::json to_json() const;
+};
+/// The plan of `cell` (one of enumerate_cells(config)). Throws ConfigError for an arm name
+/// the config does not define or a variant overlay that does not load.
+CellPlan cell_plan(const SweepConfig& config, const SweepCell& cell);
+
+/// cell_plan(config, cell).to_json().
 nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell);
 /// 16 hex digits: FNV-1a 64 of cell_config_json(...).dump().
 std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell);
@@ -312,38 +417,8 @@ CellState run_cell_recorded(const SweepConfig& config, const SweepCell& cell,
 std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shard_index,
                                    int shard_count);
 
-/// Merges the finished cells into out_dir/results.csv, summary.json, report.md and the plots:
-/// for every robot, then for each axis of config.axes (suffix _<axis>),
-/// benefit_vs_dof_<task>_d<|D|>.svg (improvement %), benefit_diff_m_vs_dof_…,
-/// benefit_normalised_gain_vs_dof_… (each self-model arm against DoF: labelled points, bootstrap
-/// CI bars, the fitted line with its pointwise bootstrap band; left out without a finite
-/// value) and returns_<task>_d<|D|>.svg (returns per arm per robot). Each robot's DoF is the
-/// `dof` its results record (URDFs are not read for it). Missing cells are left out (and listed
-/// in summary.json "missing"; a robot without any has DoF null). Returns summary.json's
-/// content. Throws ConfigError for an invalid config, FormatError naming the file for a
-/// finished cell's unreadable result.json, one without a positive integer `dof`, or two results
-/// of a robot that disagree on it, IoError if a file cannot be written.
-nlohmann::json merge_sweep(const SweepConfig& config, const std::filesystem::path& out_dir);
-
-/// Per-robot benefit figures from the seeds' mean returns (index = seed; NaN = missing).
-struct BenefitFigures {
-  double r_sm = 0, r_mf = 0, r_rand = 0;  ///< means over the seeds present
-  double improvement_pct = 0;  ///< 100 (R_sm − R_mf) / |R_mf|
-  double diff_m = 0;           ///< R_sm − R_mf (m)
-  double normalised_gain = 0;  ///< (R_sm − R_mf) / (R_ref − R_rand); NaN without R_ref
-};
-/// The benefit figures of one robot from per-seed returns of the three arms (equal length; NaN
-/// entries are skipped) and R_ref (nullopt: normalised gain NaN).
-BenefitFigures benefit_figures(const std::vector<double>& sm, const std::vector<double>& mf,
-                               const std::vector<double>& rand, std::optional<double> r_ref);
-
 /// One line per cell of `config`: "state key" (state = missing, finished, stale, failed), and a
 /// final count line. Throws IoError if a failed cell's error.txt cannot be read.
 std::string sweep_status(const SweepConfig& config, const std::filesystem::path& out_dir);
-
-/// The repro check on summary.json (merge_sweep's result) for the first task and |D|: the
-/// figures of config.repro.metric and whether the claim holds. {"metric", "slope", "r2",
-/// "p_value", "paper_r2": 0.90, "claim_met", "enforce"}.
-nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary);
 
 }  // namespace selfmodel
