@@ -134,6 +134,7 @@ struct SweepSummary {
   std::vector<CellResult> rows;       ///< the finished cells, in enumerate_cells order
   std::vector<GroupSummary> groups;   ///< (task, |D|) in name, then size order
   ReproResult repro;
+  /// Cells finished (cells − missing).
   std::size_t finished() const { return cells - missing.size(); }
   /// summary.json's content.
   nlohmann::json to_json(const SweepConfig& config) const;
