@@ -14,7 +14,9 @@
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/experiment/arms.hpp"
 #include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/experiment/policy_eval.hpp"
 #include "support/hopper_model_fixture.hpp"
 
@@ -307,4 +309,53 @@ TEST(Baselines, ZeroAndRandomActionsInTheRealEnv) {
   baseline_actions(Baseline::kRandom, 0)(obs, act);
   EXPECT_LE(act.cwiseAbs().maxCoeff(), 1.0);
   EXPECT_FALSE(act.isZero());
+}
+
+TEST(DynaAutoRollout, BranchesForTheModelsTrustedHorizon) {
+  const auto& f = hopper();
+  auto stamped = std::make_shared<SelfModel>(*f.model);
+  stamped->info()["trusted_horizon"] = 7;
+  DynaOptions o = tiny();
+  o.rollout_length_auto = true;
+  const DynaResult r = train_dyna(f.robot, BulletEnvOptions{}, task("walk", 20), stamped, model_env_data(f.data), o, 3);
+  EXPECT_EQ(r.rollout_length, 7);
+  // The same as a fixed k = 7, to the byte.
+  DynaOptions fixed = tiny();
+  fixed.rollout_length = 7;
+  const DynaResult k7 = train_dyna(f.robot, BulletEnvOptions{}, task("walk", 20), stamped, model_env_data(f.data), fixed, 3);
+  EXPECT_EQ(r.ppo.policy.serialize(), k7.ppo.policy.serialize());
+  // h* = 0 (not even one step better than linear) still branches one step.
+  stamped->info()["trusted_horizon"] = 0;
+  EXPECT_EQ(train_dyna(f.robot, BulletEnvOptions{}, task("walk", 20), stamped, model_env_data(f.data), o, 3).rollout_length, 1);
+}
+
+TEST(DynaAutoRollout, NeedsARecordedHorizonAndNoFixedLength) {
+  const auto& f = hopper();
+  DynaOptions o = tiny();
+  o.rollout_length_auto = true;
+  EXPECT_NE(config_error([&] { run(o, 1); }).find("records no trusted horizon"), std::string::npos);
+  o.rollout_length = 5;
+  EXPECT_NE(config_error([&] { o.validate(); }).find("rollout_length_auto"), std::string::npos);
+  (void)f;
+}
+
+TEST(DynaAutoRollout, TheArmMeasuresHStarOnItsOwnHoldout) {
+  // End to end: the self_model arm fits, measures h* on the fit's hold-out episodes, records it
+  // and trains PPO on branches of that length.
+  const auto& f = hopper();
+  SelfModelOptions mo;
+  mo.hidden = {32};
+  mo.ensemble = 2;
+  mo.max_epochs = 5;
+  DynaOptions o = tiny();
+  o.rollout_length_auto = true;
+  ArmContext c;
+  c.robot = f.robot;
+  c.task = task("walk", 20);
+  const ArmResult r = run_self_model_arm(c, BulletEnvOptions{}, f.data, mo, o, 4);
+  ASSERT_TRUE(r.model->info().contains("trusted_horizon"));
+  const int h = r.model->info()["trusted_horizon"].get<int>();
+  const DatasetSplit split = split_for_fit(f.data, mo, 4);
+  EXPECT_EQ(h, measure_trusted_horizon(*r.model, split));
+  EXPECT_EQ(trusted_rollout_length(*r.model), std::max(1, h));
 }
