@@ -10,7 +10,7 @@ robots: [hopper, walker2d, half_cheetah, ant, quadruped12]
 seeds: 3
 data_sizes: [10000]
 tasks: [walk]
-arms: [self_model_iterative, iter_auto, iter_ms, iter_ms_auto, iter_ms_k10, model_free, random]
+arms: [self_model_iterative, iter_auto, iter_r4, iter_ms, iter_ms_auto, iter_ms_k10, model_free, random]
 episode_steps: 100
 eval_episodes: 10
 dyna:
@@ -22,6 +22,7 @@ dyna:
 reference_file: reference_returns.yaml
 variants:
   iter_auto: {arm: self_model_iterative, set: {dyna.rollout_length_auto: true}}
+  iter_r4: {arm: self_model_iterative, set: {dyna.iterative.rounds: 4}}
   iter_ms:
     arm: self_model_iterative
     set:
