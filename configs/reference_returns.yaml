@@ -12,13 +12,15 @@
 #   walker2d: 2.472 3.340 3.197 -> 3.003 ± 1.156 (95 % t)
 #   half_cheetah: 4.550 3.772 4.219 -> 4.180 ± 0.970 (95 % t)
 #   ant: 3.142 3.291 3.032 -> 3.155 ± 0.323 (95 % t)
-#   quadruped12: session 9 (2026-12-22, git 35472a8, `bash scripts/reference_returns.sh
-#   /work/runs/reference quadruped12`, about 2.5 CPU-minutes per seed):
-#   quadruped12: 1.934 2.685 2.496 -> 2.372 ± 0.971 (95 % t)
-#   quadruped4, quadruped8, humanoid: session 8 (2026-12-18, git f36da3d, about 1.5 CPU-minutes
-#   per quadruped run and 2.6 per humanoid run):
-#   quadruped4: 0.906 0.893 0.946 -> 0.915 ± 0.069 (95 % t)
-#   quadruped8: 2.594 2.865 2.963 -> 2.807 ± 0.474 (95 % t)
+#   quadruped4, quadruped8, quadruped12 on MG996R position servos (the actuator revision,
+#   git d43bf26, `bash scripts/reference_returns.sh /work/runs/reference quadruped4 quadruped8
+#   quadruped12`, 2-3 CPU-minutes per run):
+#   quadruped4: 0.510 0.690 0.608 -> 0.603 ± 0.225 (95 % t)
+#   quadruped8: 1.147 1.163 1.203 -> 1.171 ± 0.071 (95 % t)
+#   quadruped12: 1.089 1.229 1.099 -> 1.139 ± 0.193 (95 % t)
+#   (as torque sources of 1.5 N m, git 35472a8 / f36da3d: quadruped4 0.915, quadruped8 2.807,
+#   quadruped12 2.372)
+#   humanoid: session 8 (2026-12-18, git f36da3d, about 2.6 CPU-minutes per run):
 #   humanoid: 2.888 2.125 3.114 -> 2.709 ± 1.287 (95 % t)
 # History (session 5 build, superseded): hopper 4.499, walker2d 3.270, half_cheetah 4.132,
 # ant 3.252, quadruped12 2.053 (docs/results.md, "History").
@@ -27,7 +29,7 @@ reference:
   walker2d: 3.003
   half_cheetah: 4.1803333333333335
   ant: 3.155
-  quadruped4: 0.9148624033830712
-  quadruped8: 2.80718592987378
-  quadruped12: 2.3719931488036177
+  quadruped4: 0.6026122895009521
+  quadruped8: 1.17095714117181
+  quadruped12: 1.1388944293169996
   humanoid: 2.7090104112197992
