@@ -248,7 +248,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     u = parse_urdf(urdf_file, options);
     impl->name = urdf_file.stem().string();
     for (const auto& j : u.joints)
-      if (j.type != JointType::kFixed) impl->motors.push_back({j.name, -1, 1.0});
+      if (j.type != JointType::kFixed) impl->motors.push_back({j.name, -1, 1.0, ActuatorInfo{}});
     impl->torso = u.links[0].name;
     impl->self_collision = false;
   } else {
