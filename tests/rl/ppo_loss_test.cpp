@@ -174,6 +174,93 @@ TEST(PpoLoss, FirstMinibatchInvariants) {
 }
 
 
+// A policy whose nets output constants: all weights zero, so the actor's mean is its output
+// bias (here 0) and the critic's value is its output bias (here 0) for every observation.
+GaussianPolicy constant_policy(int obs_dim, int act_dim) {
+  GaussianPolicy p = make_policy(1, obs_dim, act_dim);
+  p.actor().params().setZero();
+  p.critic().params().setZero();
+  return p;
+}
+
+// Three samples with ratios chosen by hand, one in each branch of the surrogate, and old values
+// and returns chosen so that the value loss takes both of its branches. σ = (1, e^−0.5), actions
+// at the mean (z = 0), so log π = −Σ log σ_k − K·½ log 2π for every sample and the old
+// log-probs fix the ratios r = (1.5, 1.5, 0.9). clip ε = 0.2, V = 0.
+//   j  r    A     −A·r    −A·clip(r)  max      branch
+//   0  1.5  2.0   −3.0    −2.4        −2.4     clipped (gradient 0)
+//   1  1.5  −1.0  1.5     1.2         1.5      unclipped although r is outside [0.8, 1.2]
+//   2  0.9  0.5   −0.45   −0.45       −0.45    inside the interval
+// policy loss = (−2.4 + 1.5 − 0.45) / 3 = −0.45; clip fraction 2/3;
+// approx KL = mean((r − 1) − log r) = 0.0648101…, old approx KL = mean(−log r) = −0.2351899…
+// Value: V_old = (1, 1, 0.1), R = (0.5, 0, 1), V = 0:
+//   j  e1 = V − R   e2 = V_old + clip(V − V_old, ±0.2) − R   ½ max(e1², e2²)
+//   0  −0.5         0.8 − 0.5 = 0.3                          0.125 (unclipped)
+//   1  0            0.8 − 0 = 0.8                            0.32  (clipped, gradient 0)
+//   2  −1           0.1 − 0.1 − 1 = −1                       0.5   (equal: unclipped)
+// clipped value loss = 0.945 / 3 = 0.315; unclipped = (0.125 + 0 + 0.5) / 3 = 0.208333…
+// entropy = Σ_k (½ + ½ log 2π + log σ_k) = 2 · 1.4189385… − 0.5 = 2.3378771…
+PpoBatch hand_batch(const GaussianPolicy& p) {
+  PpoBatch b;
+  b.resize(p.obs_dim(), p.action_dim(), 3);
+  b.obs.setConstant(0.7);  // any value: the nets are constant
+  b.actions.setZero();
+  const double lp = -p.log_std().sum() - p.action_dim() * kHalfLog2Pi;
+  const double ratio[3] = {1.5, 1.5, 0.9}, adv[3] = {2.0, -1.0, 0.5};
+  const double v_old[3] = {1.0, 1.0, 0.1}, ret[3] = {0.5, 0.0, 1.0};
+  for (int j = 0; j < 3; ++j) {
+    b.log_probs[j] = lp - std::log(ratio[j]);
+    b.advantages[j] = adv[j];
+    b.values[j] = v_old[j];
+    b.returns[j] = ret[j];
+  }
+  return b;
+}
+
+TEST(PpoLoss, HandComputedThreeSampleBatch) {
+  GaussianPolicy p = constant_policy(4, 2);
+  p.log_std() << 0.0, -0.5;
+  const PpoBatch b = hand_batch(p);
+  PpoOptions o;
+  o.norm_adv = false;
+  o.ent_coef = 0.01;
+  o.vf_coef = 0.5;
+  PpoLossWorkspace ws;
+  PpoGradients g;
+  g.reset(p);
+  const PpoLossTerms t = ppo_loss(p, b, o, ws, &g);
+  const double entropy = 2.0 * (0.5 + kHalfLog2Pi) - 0.5;
+  EXPECT_NEAR(t.policy_loss, -0.45, 1e-12);
+  EXPECT_NEAR(t.value_loss, 0.315, 1e-12);
+  EXPECT_NEAR(t.entropy, entropy, 1e-12);
+  EXPECT_NEAR(t.loss, -0.45 - 0.01 * entropy + 0.5 * 0.315, 1e-12);
+  EXPECT_NEAR(t.clip_fraction, 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(t.approx_kl, (2 * (0.5 - std::log(1.5)) + (-0.1 - std::log(0.9))) / 3, 1e-12);
+  EXPECT_NEAR(t.old_approx_kl, (-2 * std::log(1.5) - std::log(0.9)) / 3, 1e-12);
+  // Gradients by hand. ∂ log π / ∂ log σ_k = z² − 1 = −1 for every sample; ∂ loss / ∂ log π_j
+  // = (0, −A₁r₁, −A₂r₂) / 3 = (0, 1.5, −0.45) / 3 (the clipped sample has none), so
+  // ∂ loss / ∂ log σ_k = (−1.5 + 0.45) / 3 − ent_coef = −0.36.
+  EXPECT_NEAR(g.log_std[0], -0.36, 1e-12);
+  EXPECT_NEAR(g.log_std[1], -0.36, 1e-12);
+  // ∂ loss / ∂ V_j = vf_coef · (e1₀, 0, e1₂) / 3 (the clipped sample has none): the critic's
+  // output bias gets their sum, 0.5 · (−0.5 − 1) / 3 = −0.25; z = 0 leaves the actor's at 0.
+  const MlpSpec& cs = p.critic().spec();
+  EXPECT_NEAR(g.critic[cs.bias_offset(cs.num_layers() - 1)], -0.25, 1e-12);
+  EXPECT_NEAR(g.actor.cwiseAbs().maxCoeff(), 0.0, 1e-15);
+
+  // Without value clipping: every sample's ½ e1², and the advantage normalisation off as above.
+  PpoOptions plain = o;
+  plain.clip_value_loss = false;
+  EXPECT_NEAR(ppo_loss(p, b, plain, ws, nullptr).value_loss, 0.625 / 3, 1e-12);
+
+  // With advantage normalisation: A = (2, −1, 0.5) has mean 0.5 and (n − 1) standard deviation
+  // 1.5, so Â = (1, −1, 0) (up to the 1e-8 guard): the surrogate is (−1.2 + 1.5 + 0) / 3 = 0.1
+  // (sample 0 clipped at −1.2, sample 1 unclipped at 1.5).
+  PpoOptions norm = o;
+  norm.norm_adv = true;
+  EXPECT_NEAR(ppo_loss(p, b, norm, ws, nullptr).policy_loss, 0.1, 1e-8);
+}
+
 TEST(PpoLoss, FloatNetsMatchTheDoubleLoss) {
   // The float update runs the same loss code with float nets: its terms and gradients agree with
   // the (finite-difference-checked) double ones to float precision.
