@@ -37,6 +37,12 @@ repro:
   # p = 0.81; the figures, the per-robot table and the analysis are in docs/results.md. The test
   # still runs the sweep and prints the figures. Seeds, metric and budgets were not changed.
   enforce: false
+  # Sanity claim (issue 30), always enforced by the repro case, written here before its first
+  # run (2026-12-24, on top of git f739d01): the self-model arm walks further than random
+  # actions on the real robot: per seed, R_sm − R_rand averaged over the six robots (both
+  # evaluated on the same start states), with a bootstrap 95 % CI over the 5 seeds above 0.
+  # A pipeline whose self-model policies are no better than random actions fails it.
+  above_random: [self_model]
   min_r2: 0.8
   min_slope: 0.0
   metric: improvement_pct

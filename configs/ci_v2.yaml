@@ -47,6 +47,11 @@ repro:
   # [-0.0113, 0.0095]. At paper scale (configs/paper_v2.yaml, 10 seeds, 300k imagined) the same
   # claim is met: 0.0089 [0.0029, 0.0152], R^2 0.293.
   enforce: false
+  # Sanity claims (issue 30), always enforced by the repro case, written here before their first
+  # run (2026-12-24, on top of git f739d01): both self-model arms walk further than random
+  # actions on the real robot: per seed, R_arm − R_rand averaged over the eight robots (both
+  # evaluated on the same start states), with a bootstrap 95 % CI over the 5 seeds above 0.
+  above_random: [self_model, self_model_iterative]
   metric: normalised_gain
   arm: self_model_iterative
   axis: morphology

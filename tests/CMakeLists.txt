@@ -21,8 +21,17 @@ function(selfmodel_add_test_file src label)
     SELFMODEL_TEST_DATA_DIR="${SELFMODEL_TEST_DATA_DIR}"
     SELFMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SELFMODEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label} ENVIRONMENT "SELFMODEL_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  if(label STREQUAL "repro")
+    # Registered from the source at configure time (not discovered at build time), so that the
+    # cases of one sweep can be tied together below (fixtures) by name.
+    gtest_add_tests(TARGET ${target} SOURCES ${src} TEST_LIST repro_tests)
+    set_tests_properties(${repro_tests} PROPERTIES LABELS ${label}
+                         ENVIRONMENT "SELFMODEL_BINARY_DIR=${CMAKE_BINARY_DIR}"
+                         SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${label} ENVIRONMENT "SELFMODEL_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  endif()
 endfunction()
 
 file(GLOB SELFMODEL_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -43,6 +52,13 @@ foreach(d ${SELFMODEL_TEST_DIRS})
     selfmodel_add_test_file(${s} repro)
   endforeach()
 endforeach()
+
+# Each CI sweep runs once: its sanity case (a fresh run) sets up the fixture that its DoF-claim
+# case requires, which resumes the finished cells and only merges (ctest -R of either runs both).
+set_tests_properties(SweepRepro.CiV1SweepSelfModelArmAboveRandom PROPERTIES FIXTURES_SETUP sweep_ci_v1)
+set_tests_properties(SweepRepro.CiV1BenefitGrowsWithDofClaim PROPERTIES FIXTURES_REQUIRED sweep_ci_v1)
+set_tests_properties(SweepRepro.CiV2SweepSelfModelArmsAboveRandom PROPERTIES FIXTURES_SETUP sweep_ci_v2)
+set_tests_properties(SweepRepro.CiV2IterativeGainGrowsWithDofClaim PROPERTIES FIXTURES_REQUIRED sweep_ci_v2)
 
 # The modules include only the modules below them, the apps only core/ and experiment/, and the
 # env interface, model/ and rl/ do not reach sim/world.hpp (cmake/check_layering.cmake).

@@ -171,6 +171,12 @@ void SweepConfig::validate() const {
   // (A sweep without the self_model arm stays valid: its paper check then reports no figures.)
   if (repro.arm != Arm::kSelfModel && std::find(arms.begin(), arms.end(), repro.arm) == arms.end())
     throw ConfigError("repro.arm: '" + arm_name(repro.arm) + "' is not one of the sweep's arms");
+  for (Arm a : repro.above_random) {
+    if (a == Arm::kRandom) throw ConfigError("repro.above_random: 'random' cannot be compared with itself");
+    for (Arm need : {a, Arm::kRandom})
+      if (std::find(arms.begin(), arms.end(), need) == arms.end())
+        throw ConfigError("repro.above_random: '" + arm_name(need) + "' is not one of the sweep's arms");
+  }
   if (!repro.axis.empty()) {
     if (repro.axis != "morphology" && repro.axis != "same_body")
       throw ConfigError("repro.axis: expected empty, morphology or same_body, found '" + repro.axis + "'");

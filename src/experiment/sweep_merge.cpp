@@ -413,6 +413,11 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
      << ", R² " << fmt(jnum(repro["r2"])) << " (paper 0.90; claim: slope > " << config.repro.min_slope
      << " and R² ≥ " << config.repro.min_r2 << "): " << (repro["claim_met"].get<bool>() ? "met" : "NOT met")
      << (config.repro.enforce ? " (enforced)" : " (repro.enforce is false: reported only)") << ".\n";
+  for (const nlohmann::json& e : repro["sanity"])
+    md << "\nSanity claim (always enforced): " << e["arm"].get<std::string>()
+       << " above random actions: R_arm − R_rand, mean over robots and seeds, " << fmt(jnum(e["mean_diff"]))
+       << ", bootstrap 95% CI over seeds (" << fmt(jnum(e["ci95"][0])) << ", " << fmt(jnum(e["ci95"][1])) << "): "
+       << (e["met"].get<bool>() ? "met" : "NOT met") << ".\n";
   if (!missing.empty()) md << "\n" << missing.size() << " cells are missing; see summary.json \"missing\".\n";
   write_atomic(out_dir / "results.csv", csv.str());
   write_atomic(out_dir / "timing.csv", timing.str());
@@ -420,6 +425,42 @@ nlohmann::json merge_sweep(const SweepConfig& config, const fs::path& out_dir) {
   write_atomic(out_dir / "report.md", md.str());
   return summary;
 }
+
+namespace {
+
+// One sanity claim of repro_check: `arm` against random actions, per seed the mean over the
+// group's robots of the difference of their mean real returns (paired: the same start states).
+nlohmann::json above_random_check(const SweepConfig& config, const nlohmann::json& group, const std::string& arm) {
+  const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
+  std::vector<double> sum(n_seeds, 0.0);
+  int robots = 0;
+  auto value = [](const nlohmann::json& per, std::size_t s) {
+    return s < per.size() && per[s].is_number() ? per[s].get<double>() : NAN;
+  };
+  for (const nlohmann::json& r : group["robots"]) {
+    if (!r["arms"].contains(arm) || !r["arms"].contains("random")) continue;
+    ++robots;
+    for (std::size_t s = 0; s < n_seeds; ++s)
+      sum[s] += value(r["arms"][arm]["per_seed"], s) - value(r["arms"]["random"]["per_seed"], s);
+  }
+  nlohmann::json per = nlohmann::json::array();
+  std::vector<double> complete;
+  for (double x : sum) {
+    const double d = robots > 0 ? x / robots : NAN;
+    per.push_back(num_or_null(d));
+    if (std::isfinite(d)) complete.push_back(d);
+  }
+  Rng rng = Rng(config.seed).derive("bootstrap").derive("sanity").derive(arm);
+  const ConfidenceInterval ci =
+      complete.empty() ? ConfidenceInterval{NAN, NAN, NAN, 0.95}
+                       : bootstrap_ci(complete, [](const std::vector<double>& xs) { return mean(xs); }, rng,
+                                      config.bootstrap_resamples);
+  return {{"arm", arm},          {"versus", "random"},        {"robots", robots},
+          {"per_seed", per},     {"mean_diff", num_or_null(ci.estimate)},
+          {"ci95", ci_json(ci)}, {"met", std::isfinite(ci.lo) && ci.lo > 0.0}};
+}
+
+}  // namespace
 
 nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary) {
   nlohmann::json out;
@@ -461,6 +502,19 @@ nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summ
   out["claim_met"] = std::isfinite(slope) && std::isfinite(r2) && slope > config.repro.min_slope &&
                      r2 >= config.repro.min_r2 &&
                      (!config.repro.slope_ci_above || (std::isfinite(slope_lo) && slope_lo > config.repro.min_slope));
+  nlohmann::json sanity = nlohmann::json::array();
+  bool sanity_met = true;
+  const bool has_group = summary.contains("groups") && !summary["groups"].empty();
+  for (Arm a : config.repro.above_random) {
+    const nlohmann::json e =
+        has_group ? above_random_check(config, summary["groups"][0], arm_name(a))
+                  : nlohmann::json{{"arm", arm_name(a)}, {"versus", "random"}, {"robots", 0}, {"per_seed", nlohmann::json::array()},
+                                   {"mean_diff", nullptr}, {"ci95", {nullptr, nullptr}}, {"met", false}};
+    sanity_met = sanity_met && e["met"].get<bool>();
+    sanity.push_back(e);
+  }
+  out["sanity"] = sanity;
+  out["sanity_met"] = sanity_met;
   return out;
 }
 

@@ -127,6 +127,10 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("repro:\n  arm: self_model_iterative\n", "not one of the sweep's arms");
   bad("repro:\n  axis: same_body\n", "does not set");
   bad("repro:\n  axis: dof\n", "repro.axis");
+  bad("repro:\n  above_random: [random]\n", "repro.above_random: 'random' cannot be compared with itself");
+  bad("repro:\n  above_random: [self_model_iterative]\n", "repro.above_random: 'self_model_iterative' is not one of");
+  bad("arms: [self_model, model_free]\nrepro:\n  above_random: [self_model]\n",
+      "repro.above_random: 'random' is not one of the sweep's arms");
 }
 
 TEST(SweepConfigTest, IterativeArmAndAxesLoad) {
@@ -344,6 +348,7 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
   EXPECT_EQ(g["regression"]["normalised_gain"]["n"].get<int>(), 2);
   EXPECT_EQ(g["robots"][0]["arms"]["self_model"]["mean"].get<double>(), 3.0);
   EXPECT_FALSE(s["repro"]["claim_met"].get<bool>());
+  EXPECT_TRUE(s["repro"]["sanity"].empty());  // the config states no sanity claim
   EXPECT_EQ(s["finished"].get<int>(), 18);
   for (const char* f : {"results.csv", "summary.json", "report.md", "benefit_vs_dof_walk_d1000.svg", "returns_walk_d1000.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -356,6 +361,52 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
   merge_sweep(c, out);
   EXPECT_EQ(read_file(out / "summary.json"), summary_bytes);
   EXPECT_EQ(read_file(out / "results.csv"), csv);
+}
+
+TEST(SweepMergeTest, AboveRandomSanityClaimByHand) {
+  SweepConfig c = three_robots();
+  c.repro.above_random = {Arm::kSelfModel, Arm::kModelFree};
+  c.validate();
+  const fs::path out = temp_dir("merge_sanity");
+  // Per seed, mean over the three robots of R − R_rand: self_model (2 + 3 + 1) / 3 = 2 and
+  // (3.8 + 3 + 3) / 3 = 3.2667; model_free (1 + 2 − 1) / 3 = 2/3 and (0.8 + 2 − 3) / 3 = −1/15.
+  const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
+      {"hopper", {{"self_model", {2, 4}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
+      {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
+      {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
+  for (const auto& cell : enumerate_cells(c))
+    fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
+  const nlohmann::json r = merge_sweep(c, out)["repro"];
+  ASSERT_EQ(r["sanity"].size(), 2u);
+  const nlohmann::json& sm = r["sanity"][0];
+  EXPECT_EQ(sm["arm"], "self_model");
+  EXPECT_EQ(sm["robots"].get<int>(), 3);
+  EXPECT_NEAR(sm["per_seed"][0].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(sm["per_seed"][1].get<double>(), 9.8 / 3, 1e-12);
+  EXPECT_NEAR(sm["mean_diff"].get<double>(), (2.0 + 9.8 / 3) / 2, 1e-12);
+  // Every resample of two seeds has a mean between the two: the CI lies within [2, 3.27].
+  EXPECT_GE(sm["ci95"][0].get<double>(), 2.0 - 1e-12);
+  EXPECT_LE(sm["ci95"][1].get<double>(), 9.8 / 3 + 1e-12);
+  EXPECT_TRUE(sm["met"].get<bool>());
+  // model_free: one seed below 0, so the CI's lower end is −1/15 and the claim fails.
+  const nlohmann::json& mf = r["sanity"][1];
+  EXPECT_NEAR(mf["ci95"][0].get<double>(), -1.0 / 15, 1e-12);
+  EXPECT_FALSE(mf["met"].get<bool>());
+  EXPECT_FALSE(r["sanity_met"].get<bool>());
+  EXPECT_NE(read_file(out / "report.md").find("Sanity claim (always enforced): model_free above random actions"),
+            std::string::npos);
+  // A broken pipeline whose self-model policies do only as well as random actions fails.
+  nlohmann::json summary = merge_sweep(c, out);
+  for (nlohmann::json& robot : summary["groups"][0]["robots"])
+    robot["arms"]["self_model"]["per_seed"] = robot["arms"]["random"]["per_seed"];
+  const nlohmann::json broken = repro_check(c, summary)["sanity"][0];
+  EXPECT_NEAR(broken["mean_diff"].get<double>(), 0.0, 1e-15);
+  EXPECT_FALSE(broken["met"].get<bool>());
+  // A seed some robot lacks is left out of the bootstrap (null per seed).
+  summary["groups"][0]["robots"][1]["arms"]["self_model"]["per_seed"][1] = nullptr;
+  const nlohmann::json partial = repro_check(c, summary)["sanity"][0];
+  EXPECT_TRUE(partial["per_seed"][1].is_null());
+  EXPECT_TRUE(partial["per_seed"][0].is_number());
 }
 
 TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {

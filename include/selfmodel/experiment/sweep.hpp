@@ -64,6 +64,11 @@ struct ReproOptions {
   std::string axis;
   /// true: the claim also needs the slope's bootstrap 95 % CI to lie above min_slope.
   bool slope_ci_above = false;
+  /// Sanity claims, enforced by the repro test whatever `enforce` says: for each arm listed,
+  /// R_arm − R_random per seed, averaged over the robots of the first (task, |D|) group (both
+  /// arms are evaluated on the same start states of a (robot, seed)), has a bootstrap 95 % CI
+  /// over seeds wholly above 0. Each arm must be in `arms`, and so must random.
+  std::vector<Arm> above_random;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -75,6 +80,9 @@ struct ReproOptions {
       EnumStyle::kQuoted);
     v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body");
     v("slope_ci_above", slope_ci_above, "the slope's bootstrap 95% CI must also lie above min_slope");
+    v("above_random", above_random,
+      "sanity claims: arms whose return minus random's (mean over robots, per seed) has a bootstrap CI above 0",
+      EnumStyle::kQuoted);
   }
 };
 
@@ -343,7 +351,10 @@ std::string sweep_status(const SweepConfig& config, const std::filesystem::path&
 
 /// The repro check on summary.json (merge_sweep's result) for the first task and |D|: the
 /// figures of config.repro.metric and whether the claim holds. {"metric", "slope", "r2",
-/// "p_value", "paper_r2": 0.90, "claim_met", "enforce"}.
+/// "p_value", "paper_r2": 0.90, "claim_met", "enforce", "sanity", "sanity_met"}; "sanity" has
+/// one entry per arm of config.repro.above_random: {"arm", "versus": "random", "robots" (n),
+/// "per_seed" (mean over robots of R_arm − R_random; null if a robot lacks the seed),
+/// "mean_diff", "ci95" (bootstrap over the complete seeds), "met" (ci95[0] > 0)}.
 nlohmann::json repro_check(const SweepConfig& config, const nlohmann::json& summary);
 
 }  // namespace selfmodel
