@@ -138,6 +138,31 @@ TEST_P(LaikagoFidelity, MatchesPyBulletWithinItsOwnSpread) {
       }
     }
   }
+  // B's outcome over the steps PyBullet's own run is followed to print precision (through step
+  // 40; it parts at step 41, where PyBullet's own spread under its 1e-6 perturbations is 0.71):
+  // the base height and every position-level value within the README's floor 1e-6 at every step,
+  // and the same toes touching the ground. Measured 2026-12-24: base height at most 5.0e-10,
+  // position level 4.9e-8, contacts identical (docs/robots.md). A's counterpart is the free fall.
+  if (seq == 'B') {
+    const auto feet = load_robot("laikago")->foot_links();
+    double dz = 0, dp = 0;
+    int contact_mismatches = 0;
+    for (std::size_t t = 1; t <= 40; ++t) {
+      dz = std::max(dz, std::abs(rows[t].z - ref.rows[t][3]));
+      dp = std::max(dp, rows[t].dpos);
+      for (std::size_t f = 0; f < feet.size(); ++f)
+        if ((rows[t].contact[f] > 0) != (ref.rows[t][ref.col("contact_" + feet[f])] > 0)) {
+          ++contact_mismatches;
+          ADD_FAILURE() << feet[f] << " contact at step " << t << ": " << rows[t].contact[f] << " vs PyBullet's "
+                        << ref.rows[t][ref.col("contact_" + feet[f])];
+        }
+    }
+    std::printf("[laikago] B steps 1-40: base height %.2e, position level %.2e (tol 1e-6), %d contact mismatches\n",
+                dz, dp, contact_mismatches);
+    ::testing::Test::RecordProperty("b_steps_1_40_base_height_dev", std::to_string(dz));
+    EXPECT_LE(dz, 1e-6) << "base height, steps 1-40";
+    EXPECT_LE(dp, 1e-6) << "position-level deviation, steps 1-40";
+  }
   // Outcomes at step 100: fallen (chassis below 0.2 m: A folds onto its body at 0.126) or not (B
   // stands at 0.30), resting height within max(0.05, 2 x PyBullet's z spread). "Fallen or not" is
   // an outcome only where PyBullet's own perturbed runs cannot cross the 0.2 m line, i.e. where
