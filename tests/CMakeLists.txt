@@ -1,5 +1,6 @@
 # Each tests/<module>/*_test.cpp is one GoogleTest executable labelled `unit`;
-# *_itest.cpp files are labelled `integration`; *_repro.cpp files `repro`.
+# *_itest.cpp files are labelled `integration`; *_repro.cpp files `repro`; *_science.cpp files
+# `science` (seeded claims too slow for the CI command, which leaves them out: -LE science).
 # Tests link selfmodel::selfmodel exactly as users do.
 set(SELFMODEL_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
@@ -42,6 +43,7 @@ foreach(d ${SELFMODEL_TEST_DIRS})
   file(GLOB unit_srcs CONFIGURE_DEPENDS ${d}/*_test.cpp)
   file(GLOB integ_srcs CONFIGURE_DEPENDS ${d}/*_itest.cpp)
   file(GLOB repro_srcs CONFIGURE_DEPENDS ${d}/*_repro.cpp)
+  file(GLOB science_srcs CONFIGURE_DEPENDS ${d}/*_science.cpp)
   foreach(s ${unit_srcs})
     selfmodel_add_test_file(${s} unit)
   endforeach()
@@ -50,6 +52,9 @@ foreach(d ${SELFMODEL_TEST_DIRS})
   endforeach()
   foreach(s ${repro_srcs})
     selfmodel_add_test_file(${s} repro)
+  endforeach()
+  foreach(s ${science_srcs})
+    selfmodel_add_test_file(${s} science)
   endforeach()
 endforeach()
 

@@ -12,29 +12,17 @@
 // [-0.04, 0.35] m and failed too: with the measured spreads the CI-overlap rule needs a ~0.6 m
 // difference at 10 episodes, ~0.13 m at 40, so the evaluation (not the training) was made 40
 // episodes per arm, decided before that run. The three runs are recorded in docs/dyna.md.
+// A one-seed smoke test (one data set, one fit, one PPO run; the interval covers evaluation
+// episodes only): the seeded claim over three training seeds is the `science` test
+// DynaScience.HalfCheetahBranchedDynaAboveRandomOverThreeSeeds.
 #include <gtest/gtest.h>
 
-#include "selfmodel/experiment/collect.hpp"
-#include "selfmodel/experiment/dyna.hpp"
-#include "selfmodel/experiment/policy_eval.hpp"
+#include "support/above_random_pipelines.hpp"
 #include "support/beats_random.hpp"
 
 using namespace selfmodel;
 
-TEST(DynaIntegration, HalfCheetahBranchedSelfModelPolicyBeatsRandomOnTheRealRobot) {
-  auto robot = load_robot("half_cheetah");
-  CollectOptions c;
-  c.steps = 5000;
-  const Dataset data = collect_random_motion(robot, c, 0);
-  auto model = std::make_shared<const SelfModel>(fit_self_model(data, SelfModelOptions{}, 0));
-  BulletEnvOptions real;
-  const StateLayout layout(*robot, real.state);
-  TaskOptions walk;  // 100-step episodes: the return is the distance walked (m)
-  auto task = make_task(*robot, layout, model->control_dt(), walk);
-  DynaOptions o;
-  o.ppo.total_steps = 200000;
-  o.rollout_length = 10;  // MBPO-style branches (sets model_env.start = dataset_states)
-  o.eval_episodes = 40;  // power: with 10 the CI-overlap rule needs a ~0.6 m difference here
-  const DynaResult r = train_dyna(robot, real, task, model, model_env_data(data), o, 0);
-  test_support::expect_beats_random(r, robot, real, walk, o.eval_episodes);
+TEST(DynaIntegration, HalfCheetahBranchedDynaOneSeedSmoke) {
+  const test_support::TrainedOnRobot t = test_support::train_half_cheetah_branched(0);
+  test_support::expect_above_random_smoke(t.result, t.robot, t.real, t.task, t.eval_episodes);
 }

@@ -6,41 +6,16 @@
 // episodes), the configuration's self-model (fit seed 0) and training (training seed 0), 40
 // deterministic real episodes for the policy and 40 for random actions (the power argument of
 // dyna_itest.cpp). The outcome of every run of this test is recorded in docs/dyna.md.
+// A one-seed smoke test (see dyna_itest.cpp): the seeded claim is the `science` test
+// TransferScience.HopperChosenConfigurationAboveRandomOverThreeSeeds.
 #include <gtest/gtest.h>
 
-#include "selfmodel/core/config.hpp"
-#include "selfmodel/experiment/collect.hpp"
-#include "selfmodel/experiment/dyna.hpp"
-#include "selfmodel/experiment/dyna_iterative.hpp"
-#include "selfmodel/experiment/policy_eval.hpp"
+#include "support/above_random_pipelines.hpp"
 #include "support/beats_random.hpp"
 
 using namespace selfmodel;
 
-TEST(TransferIntegration, HopperChosenConfigurationBeatsRandomOnTheRealRobot) {
-  const Config config = Config::from_file(std::string(SELFMODEL_SOURCE_DIR) + "/configs/transfer.yaml");
-  SelfModelOptions mo;
-  if (config.has("model")) load_options(config, "model", mo);
-  DynaOptions o;
-  load_options(config, "dyna", o);
-  o.eval_episodes = 40;
-  constexpr std::int64_t kBudget = 10000;
-  auto robot = load_robot("hopper");
-  CollectOptions c;
-  c.steps = kBudget;
-  const Dataset data = collect_random_motion(robot, c, 0);
-  BulletEnvOptions real;
-  const StateLayout layout(*robot, real.state);
-  TaskOptions walk;
-  auto task = make_task(*robot, layout, real.physics.control_dt, walk);
-  DynaResult r;
-  if (o.iterative.rounds > 0) {
-    IterativeResult ir = train_dyna_iterative(robot, real, task, data, kBudget, mo, o, 0);
-    ASSERT_EQ(ir.real_transitions(), kBudget);
-    r = std::move(ir.final);
-  } else {
-    auto model = std::make_shared<const SelfModel>(fit_self_model(data, mo, 0));
-    r = train_dyna(robot, real, task, model, model_env_data(data, kBudget, *model), o, 0);
-  }
-  test_support::expect_beats_random(r, robot, real, walk, o.eval_episodes);
+TEST(TransferIntegration, HopperChosenConfigurationOneSeedSmoke) {
+  const test_support::TrainedOnRobot t = test_support::train_hopper_transfer(0);
+  test_support::expect_above_random_smoke(t.result, t.robot, t.real, t.task, t.eval_episodes);
 }

@@ -1,0 +1,40 @@
+// The `science` tests (ctest -L science; not in the README's CI command, see tests/README.md):
+// the claims of the one-seed smoke tests in dyna_itest.cpp and transfer_itest.cpp, over three
+// training seeds. Fixed before the first run (2026-12-24): seeds 0, 1 and 2, each the seed of
+// the random-motion collection, the self-model fit and the PPO training; per seed the policy
+// and uniform random actions are evaluated for 40 deterministic real episodes with the same
+// evaluation seed (1000 + seed), i.e. from the same start states; the claim is that the 95 %
+// Student-t interval over the three seeds of (policy − random) lies above 0.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "support/above_random_pipelines.hpp"
+#include "support/beats_random.hpp"
+
+using namespace selfmodel;
+using test_support::SeedOutcome;
+using test_support::TrainedOnRobot;
+
+namespace {
+
+template <class Train>
+void check_over_seeds(Train train) {
+  std::vector<SeedOutcome> outcomes;
+  for (std::uint64_t seed : {0, 1, 2}) {
+    TrainedOnRobot t = train(seed);
+    outcomes.push_back(test_support::paired_outcome(seed, t.robot, t.real, t.task, t.result.ppo.policy,
+                                                    t.eval_episodes, 1000 + seed));
+  }
+  test_support::expect_above_random_over_seeds(outcomes);
+}
+
+}  // namespace
+
+TEST(DynaScience, HalfCheetahBranchedDynaAboveRandomOverThreeSeeds) {
+  check_over_seeds(test_support::train_half_cheetah_branched);
+}
+
+TEST(TransferScience, HopperChosenConfigurationAboveRandomOverThreeSeeds) {
+  check_over_seeds(test_support::train_hopper_transfer);
+}
