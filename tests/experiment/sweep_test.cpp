@@ -317,16 +317,22 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   write_json(out / "cells" / cell.key() / "result.json", r);
 }
 
-TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
-  const SweepConfig c = three_robots();
-  const fs::path out = temp_dir("merge");
-  // robot → arm → per-seed returns; hand-computed figures below.
+// Fake results of three_robots()' cells: robot → arm → per-seed returns (the hand-computed
+// figures are in the tests that use them).
+void write_three_robot_results(const SweepConfig& c, const fs::path& out) {
   const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
       {"hopper", {{"self_model", {2, 4}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
       {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
       {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
     fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
+}
+
+TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
+  const SweepConfig c = three_robots();
+  const fs::path out = temp_dir("merge");
+  // Hand-computed figures below (returns: write_three_robot_results).
+  write_three_robot_results(c, out);
   const nlohmann::json s = merge_sweep(c, out);
   ASSERT_EQ(s["groups"].size(), 1u);
   const nlohmann::json& g = s["groups"][0];
@@ -370,12 +376,7 @@ TEST(SweepMergeTest, AboveRandomSanityClaimByHand) {
   const fs::path out = temp_dir("merge_sanity");
   // Per seed, mean over the three robots of R − R_rand: self_model (2 + 3 + 1) / 3 = 2 and
   // (3.8 + 3 + 3) / 3 = 3.2667; model_free (1 + 2 − 1) / 3 = 2/3 and (0.8 + 2 − 3) / 3 = −1/15.
-  const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
-      {"hopper", {{"self_model", {2, 4}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
-      {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
-      {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
-  for (const auto& cell : enumerate_cells(c))
-    fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
+  write_three_robot_results(c, out);
   const nlohmann::json r = merge_sweep(c, out)["repro"];
   ASSERT_EQ(r["sanity"].size(), 2u);
   const nlohmann::json& sm = r["sanity"][0];

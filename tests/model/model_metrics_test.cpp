@@ -87,20 +87,31 @@ DatasetSplit hand_split() {
   return split;
 }
 
-}  // namespace
-
-TEST(ModelMetrics, BaselinesAgainstHandComputedValues) {
-  const DatasetSplit split = hand_split();
+// A small ensemble fitted on the hand-made split (its predictions are whatever the fit gives:
+// the tests below need only the baselines, or recompute the model's errors from predict()).
+SelfModel hand_model(const DatasetSplit& split) {
   SelfModelOptions o;
   o.hidden = {8};
   o.ensemble = 3;
   o.max_epochs = 20;
   o.batch_size = 4;
-  const SelfModel m = fit_self_model(split, o, 5);
+  return fit_self_model(split, o, 5);
+}
+
+// Open-loop horizons 1, 2, 3 from every step.
+MetricsOptions hand_metrics_options() {
   MetricsOptions mo;
   mo.horizons = {1, 2, 3};
   mo.start_stride = 1;
-  const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+  return mo;
+}
+
+}  // namespace
+
+TEST(ModelMetrics, BaselinesAgainstHandComputedValues) {
+  const DatasetSplit split = hand_split();
+  const SelfModel m = hand_model(split);
+  const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, hand_metrics_options());
   // The normalisers' variances, with their default floors (target_eps, input_eps).
   const double var_dy = 0.75 + 1e-8, var_s = 0.5 + 1e-6;
   // The linear fit carries a ridge of 1e-6 per transition: relative errors of ~1e-6.
@@ -130,16 +141,8 @@ TEST(ModelMetrics, ModelErrorsMatchAnIndependentLoopOverItsPredictions) {
   // and the disagreement statistics from each member's own prediction.
   const DatasetSplit split = hand_split();
   const Dataset& ev = split.holdout;
-  SelfModelOptions o;
-  o.hidden = {8};
-  o.ensemble = 3;
-  o.max_epochs = 20;
-  o.batch_size = 4;
-  const SelfModel m = fit_self_model(split, o, 5);
-  MetricsOptions mo;
-  mo.horizons = {1, 2, 3};
-  mo.start_stride = 1;
-  const ModelMetrics mm = evaluate_self_model(m, split.train, ev, mo);
+  const SelfModel m = hand_model(split);
+  const ModelMetrics mm = evaluate_self_model(m, split.train, ev, hand_metrics_options());
   const double sd_dy = std::sqrt(0.75 + 1e-8), sd_s = std::sqrt(0.5 + 1e-6), mu_dy = 0.5;
   auto one = [](double x) { return Eigen::MatrixXd::Constant(1, 1, x); };
   auto predict = [&](double s, double a, PredictMode mode = PredictMode::kMean, int k = 0) {
