@@ -33,7 +33,7 @@ void check_over_seeds(Train train, bool enforce) {
 
 }  // namespace
 
-// First run (2026-12-24, git 0905d8d): policy − random +0.408, +0.372, +0.152 m on seeds 0, 1, 2
+// First run (2026-12-24, git 8b811e2): policy − random +0.408, +0.372, +0.152 m on seeds 0, 1, 2
 // (every seed above random), mean 0.311 m, 95 % Student-t interval [−0.033, 0.655]: not met
 // (with three seeds the interval needs mean / sd > 2.48; it was 2.24).
 TEST(DynaScience, HalfCheetahBranchedDynaAboveRandomOverThreeSeeds) {
