@@ -15,11 +15,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/experiment/sweep_summary.hpp"
 
 namespace selfmodel {
 namespace {
@@ -27,8 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs the sweep of `config_name` into the build directory (from scratch when `fresh`, else
-// resuming its finished cells), merges it and returns summary.json's "repro".
-nlohmann::json run_and_merge(const SweepConfig& c, const std::string& config_name, const std::string& out_name,
+// resuming its finished cells), merges it and returns the repro check.
+ReproResult run_and_merge(const SweepConfig& c, const std::string& config_name, const std::string& out_name,
                              bool fresh) {
   const fs::path out = fs::path(SELFMODEL_BINARY_DIR) / out_name;
   if (fresh) fs::remove_all(out);  // finished cells of an older build must not be reused
@@ -42,9 +42,9 @@ nlohmann::json run_and_merge(const SweepConfig& c, const std::string& config_nam
   std::cout << config_name << ": " << run.finished << " cells run (" << run.skipped << " resumed) in " << run.wall_s << " s wall with " << o.jobs
             << " jobs\n";
   EXPECT_EQ(run.failed, 0);
-  const nlohmann::json summary = merge_sweep(c, out);
+  const SweepSummary summary = merge_sweep(c, out);
   if (fresh) std::cout << read_file(out / "report.md") << "\n";
-  return summary["repro"];
+  return summary.repro;
 }
 
 SweepConfig load(const std::string& config_name) {
@@ -55,7 +55,7 @@ SweepConfig load(const std::string& config_name) {
 void check_above_random(const std::string& config_name, const std::string& out_name) {
   const SweepConfig c = load(config_name);
   ASSERT_FALSE(c.repro.above_random.empty()) << config_name << " states no sanity claim";
-  const nlohmann::json r = run_and_merge(c, config_name, out_name, true);
+  const nlohmann::json r = run_and_merge(c, config_name, out_name, true).to_json();
   ASSERT_EQ(r["sanity"].size(), c.repro.above_random.size());
   for (const nlohmann::json& e : r["sanity"]) {
     std::cout << "sanity: " << e["arm"].get<std::string>() << " - random over " << e["robots"].dump()
@@ -71,18 +71,14 @@ void check_above_random(const std::string& config_name, const std::string& out_n
 // The DoF claim: enforced, or printed and reported as skipped while repro.enforce is false.
 void check_dof_claim(const std::string& config_name, const std::string& out_name) {
   const SweepConfig c = load(config_name);
-  const nlohmann::json r = run_and_merge(c, config_name, out_name, false);
-  std::ostringstream line;
-  line << "repro (" << arm_name(c.repro.arm) << ", " << r["metric"].get<std::string>() << ", axis "
-       << (c.repro.axis.empty() ? "all" : c.repro.axis) << "): slope " << r["slope"].dump() << " (95% CI "
-       << r["slope_ci95"].dump() << "), R^2 " << r["r2"].dump() << " (95% CI " << r["r2_ci95"].dump() << "), p "
-       << r["p_value"].dump() << "; claim slope > " << c.repro.min_slope << (c.repro.slope_ci_above ? " with its CI" : "")
-       << " and R^2 >= " << c.repro.min_r2 << ": " << (r["claim_met"].get<bool>() ? "met" : "NOT met");
-  std::cout << line.str() << "\n";
+  const ReproResult repro = run_and_merge(c, config_name, out_name, false);
+  const nlohmann::json r = repro.to_json();
+  const std::string line = "repro: " + repro.claim_line();
+  std::cout << line << "\n";
   ASSERT_TRUE(r["slope"].is_number());
   ASSERT_TRUE(r["r2"].is_number());
   if (!c.repro.enforce)
-    GTEST_SKIP() << "not enforced (repro.enforce: false in configs/" << config_name << "): " << line.str();
+    GTEST_SKIP() << "not enforced (repro.enforce: false in configs/" << config_name << "): " << line;
   EXPECT_GT(r["slope"].get<double>(), c.repro.min_slope);
   EXPECT_GE(r["r2"].get<double>(), c.repro.min_r2);
   if (c.repro.slope_ci_above) {
