@@ -282,6 +282,40 @@ SweepSummary summarise_sweep(const SweepConfig& config, const fs::path& out_dir)
   return s;
 }
 
+namespace {
+
+// One sanity claim of repro_check: `arm` against random actions, per seed the mean over the
+// group's robots of the difference of their mean real returns (paired: the same start states).
+SanityResult above_random_check(const SweepConfig& config, const GroupSummary& g, const std::string& arm) {
+  SanityResult out;
+  out.arm = arm;
+  const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
+  std::vector<double> sum(n_seeds, 0.0);
+  for (const RobotSummary& r : g.robots) {
+    auto a = r.arms.find(arm), rnd = r.arms.find("random");
+    if (a == r.arms.end() || rnd == r.arms.end()) continue;
+    ++out.robots;
+    for (std::size_t s = 0; s < n_seeds; ++s) {
+      auto at = [s](const std::vector<double>& xs) { return s < xs.size() ? xs[s] : NAN; };
+      sum[s] += at(a->second.per_seed) - at(rnd->second.per_seed);
+    }
+  }
+  std::vector<double> complete;
+  for (double x : sum) {
+    out.per_seed.push_back(out.robots > 0 ? x / out.robots : NAN);
+    if (std::isfinite(out.per_seed.back())) complete.push_back(out.per_seed.back());
+  }
+  if (!complete.empty()) {
+    Rng rng = Rng(config.seed).derive("bootstrap").derive("sanity").derive(arm);
+    out.ci = bootstrap_ci(complete, [](const std::vector<double>& xs) { return mean(xs); }, rng,
+                          config.bootstrap_resamples);
+  }
+  out.met = std::isfinite(out.ci.lo) && out.ci.lo > 0.0;
+  return out;
+}
+
+}  // namespace
+
 ReproResult repro_check(const SweepConfig& config, const std::vector<GroupSummary>& groups) {
   ReproResult out;
   out.options = config.repro;
@@ -303,6 +337,12 @@ ReproResult repro_check(const SweepConfig& config, const std::vector<GroupSummar
   out.r2_ok = std::isfinite(out.fit.r_squared) && out.fit.r_squared >= o.min_r2;
   out.slope_ci_ok = std::isfinite(out.slope_ci.lo) && out.slope_ci.lo > o.min_slope;
   out.claim_met = out.slope_ok && out.r2_ok && (!o.slope_ci_above || out.slope_ci_ok);
+  for (const std::string& arm : o.above_random) {
+    SanityResult s = groups.empty() ? SanityResult{} : above_random_check(config, groups.front(), arm);
+    s.arm = arm;
+    out.sanity_met = out.sanity_met && s.met;
+    out.sanity.push_back(std::move(s));
+  }
   return out;
 }
 

@@ -187,6 +187,20 @@ nlohmann::json ReproResult::to_json() const {
   out["r2"] = num_or_null(fit.r_squared);
   out["p_value"] = num_or_null(fit.p_value);
   out["claim_met"] = claim_met;
+  nlohmann::json sanity_json = nlohmann::json::array();
+  for (const SanityResult& s : sanity) {
+    nlohmann::json per = nlohmann::json::array();
+    for (double x : s.per_seed) per.push_back(num_or_null(x));
+    sanity_json.push_back({{"arm", s.arm},
+                           {"versus", "random"},
+                           {"robots", s.robots},
+                           {"per_seed", per},
+                           {"mean_diff", num_or_null(s.ci.estimate)},
+                           {"ci95", ci_json(s.ci)},
+                           {"met", s.met}});
+  }
+  out["sanity"] = sanity_json;
+  out["sanity_met"] = sanity_met;
   return out;
 }
 
@@ -241,6 +255,10 @@ void write_sweep_report(const SweepConfig& config, const SweepSummary& s, const 
      << ", R² " << fmt(repro.fit.r_squared) << " (paper 0.90; claim: " << claim_text(config.repro)
      << "): " << (repro.claim_met ? "met" : "NOT met")
      << (config.repro.enforce ? " (enforced)" : " (repro.enforce is false: reported only)") << ".\n";
+  for (const SanityResult& e : repro.sanity)
+    md << "\nSanity claim (always enforced): " << e.arm << " above random actions: R_arm − R_rand, mean over "
+       << "robots and seeds, " << fmt(e.ci.estimate) << ", bootstrap 95% CI over seeds (" << fmt(e.ci.lo) << ", "
+       << fmt(e.ci.hi) << "): " << (e.met ? "met" : "NOT met") << ".\n";
   if (!s.missing.empty()) md << "\n" << s.missing.size() << " cells are missing; see summary.json \"missing\".\n";
   write_atomic(out_dir / "results.csv", results_csv(s));
   write_atomic(out_dir / "timing.csv", timing_csv(s));
