@@ -218,8 +218,11 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   // Windows start at every hold-out transition up to 2000 windows, every k-th beyond (k fixed by
   // the hold-out size alone).
   const int sel_stride = static_cast<int>(std::max<Index>(1, ho.num_transitions() / 2000));
+  // One-step warm start of a multi-step fit selected on the one-step MSE (warm_start_selection).
+  bool one_step_selection = false;
   auto selection_loss = [&](const MemberState& m) {
-    if (h_sel > 1) return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, sel_stride, *sel_ws);
+    if (h_sel > 1 && !one_step_selection)
+      return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, sel_stride, *sel_ws);
     const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
     return gaussian ? hl.nll : hl.mse;
   };
@@ -323,12 +326,16 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
       if (!any) break;
     }
   };
+  one_step_selection = multi && options.rollout_loss.warm_start_selection == WarmStartSelection::kOneStep;
   if (!multi || options.rollout_loss.warm_start) run_phase(one_step_epoch, false, "fit");
   if (multi) {
     // Continue from each member's best one-step weights (or its initialisation), with a fresh
     // optimiser; the one-step weights stay the best until an H-step epoch beats them.
+    const bool rescore = one_step_selection;
+    one_step_selection = false;
     for (MemberState& m : members) {
       if (m.best_epoch != 0) m.net.params() = m.best.params();
+      if (rescore && m.best_epoch != 0) m.best_loss = selection_loss(m);  // the warm start on H_sel
       m.adam = Adam<float>(m.net.num_params(), adam_opts);
       m.active = m.stop_reason != "non_finite";
       m.since_best = 0;

@@ -293,3 +293,30 @@ TEST(TrustedHorizon, EvaluateFindsTheDriftOfAPerturbedModel) {
   EXPECT_EQ(mm.to_json()["trusted_horizon"]["h_star"], mm.trusted_horizon);
   EXPECT_NEAR(mm.model_curve[9], mm.model.open_loop_mse[1], 1e-12);
 }
+
+TEST(RolloutFit, OneStepWarmStartSelectionIsTheOneStepFit) {
+  // warm_start_selection: one_step: the warm start early-stops on the one-step MSE, exactly as a
+  // one-step fit; members whose multi-step epochs never beat it keep the one-step fit's weights.
+  const auto sys = test::make_linear_system(3, 2, 1);
+  const Dataset d = test::make_linear_dataset(sys, 30, 20, 2);
+  SelfModelOptions o = multi_options();
+  o.rollout_loss.warm_start_selection = WarmStartSelection::kOneStep;
+  SelfModelOptions one;
+  one.hidden = o.hidden;
+  one.ensemble = o.ensemble;
+  one.max_epochs = o.max_epochs;
+  one.patience = o.patience;
+  one.grad_clip = o.grad_clip;
+  FitSummary f, f1;
+  const SelfModel m = fit_self_model(d, o, 5, {}, &f);
+  const SelfModel m1 = fit_self_model(d, one, 5, {}, &f1);
+  EXPECT_EQ(f.epochs, f1.epochs);
+  EXPECT_EQ(m.info()["options"]["rollout_loss"]["warm_start_selection"], "one_step");
+  for (int k = 0; k < m.ensemble_size(); ++k) {
+    if (f.best_epoch[static_cast<std::size_t>(k)] > 0) {  // kept the warm start
+      EXPECT_EQ(f.best_epoch[static_cast<std::size_t>(k)], f1.best_epoch[static_cast<std::size_t>(k)]);
+      const auto a = m.member(k).params(), b = m1.member(k).params();
+      EXPECT_EQ(0, std::memcmp(a.data(), b.data(), sizeof(float) * a.size()));
+    }
+  }
+}

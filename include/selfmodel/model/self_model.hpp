@@ -49,6 +49,19 @@ constexpr double kGaussianMaxLogvarInit = 0.5;
 constexpr double kGaussianMinLogvarInit = -10.0;
 constexpr double kGaussianBoundPenalty = 0.01;
 
+/// What selects the weights of a multi-step fit's one-step warm start.
+enum class WarmStartSelection {
+  kHorizon,  ///< the fit's selection error (model.selection_horizon), as the multi-step phase
+  kOneStep,  ///< the one-step hold-out MSE: the warm start is today's one-step fit exactly
+};
+
+/// YAML names of WarmStartSelection values ("horizon", "one_step").
+inline const EnumNames<WarmStartSelection>& enum_names(WarmStartSelection) {
+  static const EnumNames<WarmStartSelection> names{{WarmStartSelection::kHorizon, "horizon"},
+                                                   {WarmStartSelection::kOneStep, "one_step"}};
+  return names;
+}
+
 /// The multi-step (unrolled) training loss (config section `model.rollout_loss`; SLBO, TD-MPC):
 /// from a real state each member is fed its own predictions with the real actions for H steps
 /// and the loss is Σ_h ρ^(h−1) ‖(ŝ_h − s_h)/σ_Δ‖², masked at episode ends, normalised so that
@@ -61,12 +74,18 @@ struct RolloutLossOptions {
   /// with the H-step loss; the one-step weights are kept if no H-step epoch improves the
   /// selection error.
   bool warm_start = true;
+  /// What early-stops the warm start: the fit's selection error (horizon) or the one-step MSE
+  /// (one_step: the warm start is the one-step fit, and the multi-step phase starts from its
+  /// best one-step weights, scored on the selection error).
+  WarmStartSelection warm_start_selection = WarmStartSelection::kHorizon;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
     v("horizon", horizon, "H: steps each training window is unrolled (1 = one-step loss)", Range::closed(1, 1000));
     v("decay", decay, "rho: step h of a window weighs rho^(h-1)", Range::positive());
     v("warm_start", warm_start, "fit with the one-step loss first, then continue with the H-step loss");
+    v("warm_start_selection", warm_start_selection,
+      "what early-stops the warm start: horizon (the selection error) or one_step (the one-step MSE)");
   }
 };
 
