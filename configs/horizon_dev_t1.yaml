@@ -26,16 +26,16 @@ variants:
   iter_ms:
     arm: self_model_iterative
     set:
-      model: {rollout_loss: {horizon: 10, decay: 0.9}, selection_horizon: 25, grad_clip: 10}
+      model: {rollout_loss: {horizon: 10, decay: 0.9, warm_start_selection: one_step}, selection_horizon: 25, grad_clip: 10}
   iter_ms_auto:
     arm: self_model_iterative
     set:
-      model: {rollout_loss: {horizon: 10, decay: 0.9}, selection_horizon: 25, grad_clip: 10}
+      model: {rollout_loss: {horizon: 10, decay: 0.9, warm_start_selection: one_step}, selection_horizon: 25, grad_clip: 10}
       dyna.rollout_length_auto: true
   iter_ms_k10:
     arm: self_model_iterative
     set:
-      model: {rollout_loss: {horizon: 10, decay: 0.9}, selection_horizon: 25, grad_clip: 10}
+      model: {rollout_loss: {horizon: 10, decay: 0.9, warm_start_selection: one_step}, selection_horizon: 25, grad_clip: 10}
       dyna.rollout_length: 10
 repro:
   enforce: false  # a development round, not the paper's claim
