@@ -110,6 +110,11 @@ set_source_files_properties(${SELFMODEL_WORLD_SOURCES} ${CMAKE_CURRENT_SOURCE_DI
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/cpu_check.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64)
 endif()
+# The AVX-512 variant of the nn kernels (src/nn/kernels.hpp), chosen at run time on CPUs that have
+# it; the portable binary keeps the -march above everywhere else.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/nn/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64-v4)
+endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/cpu_check.cpp PROPERTIES
   COMPILE_DEFINITIONS SELFMODEL_COMPILED_ISA="${SELFMODEL_MARCH}")
 add_library(selfmodel::selfmodel ALIAS selfmodel)

@@ -50,6 +50,15 @@ add_test(NAME module_layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(module_layering PROPERTIES LABELS unit TIMEOUT 60)
 
+# The AVX-512 kernels' object exports nothing the linker could substitute for baseline code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_NM)
+  add_test(NAME nn_kernel_symbols
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                   -DOBJECT=${CMAKE_BINARY_DIR}/CMakeFiles/selfmodel.dir/src/nn/kernels_avx512.cpp.o
+                   -P ${CMAKE_SOURCE_DIR}/cmake/check_kernel_symbols.cmake)
+  set_tests_properties(nn_kernel_symbols PROPERTIES LABELS unit TIMEOUT 60)
+endif()
+
 # The results revision (cmake/source_hash.cmake) follows every input it is meant to cover.
 add_test(NAME results_revision_hash
          COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/source_hash.cmake

@@ -1,218 +1,90 @@
+// The run-time choice of the nn kernels' instruction set (nn/kernels.hpp) and gemm()'s dispatch.
 #include "nn/gemm.hpp"
 
 #include <algorithm>
-#include <cstring>
+#include <atomic>
+#include <cstdlib>
+#include <string>
+
+#include "nn/kernels.hpp"
+#include "selfmodel/core/cpu_check.hpp"
+#include "selfmodel/core/error.hpp"
 
 namespace selfmodel::nn_detail {
 namespace {
 
-using Idx = std::ptrdiff_t;
-
-#if defined(__AVX512F__)
-constexpr int kVecBytes = 64;
-#elif defined(__AVX__)
-constexpr int kVecBytes = 32;
-#else
-constexpr int kVecBytes = 16;
-#endif
-// Register tile: kMaxVec vectors of rows × kNr columns (24 accumulators with AVX-512).
-constexpr int kMaxVec = 3;
-constexpr int kNr = kVecBytes == 64 ? 8 : 4;
-constexpr int kKc = 256;  // depth of one pass: an A panel (48×256 floats) streams from L2
-constexpr int kMc = 192;  // rows of A packed at once (multiple of the tile height)
-
-// aligned(sizeof(S)) makes a dereference an unaligned vector load/store; may_alias lets it
-// read float/double arrays. (A memcpy into a vector went through the stack with GCC 12 when
-// unaligned 256-bit loads are split, as its generic and Zen tunings do: two 16-byte stores
-// and a 32-byte reload, a store-forwarding stall per load, ~15x slower GEMMs.)
-template <typename S>
-struct Vec {
-  typedef S type __attribute__((vector_size(kVecBytes), aligned(sizeof(S)), may_alias));
-};
-template <typename S>
-constexpr int kLanes = kVecBytes / static_cast<int>(sizeof(S));
-template <typename S>
-constexpr int kMr = kMaxVec * kLanes<S>;
-
-template <typename S>
-inline typename Vec<S>::type vload(const S* p) {
-  return *reinterpret_cast<const typename Vec<S>::type*>(p);
-}
-template <typename S>
-inline void vstore(S* p, typename Vec<S>::type v) {
-  *reinterpret_cast<typename Vec<S>::type*>(p) = v;
+const KernelTable* table_of(KernelIsa isa) {
+  return isa == KernelIsa::kAvx512 ? kernels_avx512() : kernels_baseline();
 }
 
-// C tile (NV*lanes × kNr, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × kNr).
-// A(i,k) is at a[i + k*aks]. B(k,j) is at b[k*ldb + j] when BT, else b[k + j*ldb]; both
-// layouts are read in place, so neither activations nor their transposes need packing.
-template <typename S, int NV, bool BT>
-void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx ldb,
-            S* __restrict c, Idx ldc, bool acc_in) {
-  using V = typename Vec<S>::type;
-  constexpr int L = kLanes<S>;
-  V acc[NV][kNr];
-  for (int j = 0; j < kNr; ++j)
-    for (int v = 0; v < NV; ++v) acc[v][j] = acc_in ? vload<S>(c + j * ldc + v * L) : V{};
-  const S* bj[kNr];
-  for (int j = 0; j < kNr; ++j) bj[j] = b + (BT ? j : j * ldb);
-  for (int k = 0; k < kc; ++k) {
-    V av[NV];
-    for (int v = 0; v < NV; ++v) av[v] = vload<S>(a + v * L);
-    for (int j = 0; j < kNr; ++j) {
-      // x - 0 is exactly x (also for -0), so this is a pure broadcast; x + 0 would not be.
-      const V bb = (BT ? b[k * ldb + j] : bj[j][k]) - V{};
-      for (int v = 0; v < NV; ++v) acc[v][j] += av[v] * bb;
-    }
-    a += aks;
+KernelIsa choose_at_start() {
+  const char* env = std::getenv("SELFMODEL_KERNELS");
+  const std::string want = env ? env : "auto";
+  if (want == "auto" || want.empty())
+    return kernel_isa_available(KernelIsa::kAvx512) ? KernelIsa::kAvx512 : KernelIsa::kBaseline;
+  for (KernelIsa isa : {KernelIsa::kBaseline, KernelIsa::kAvx512}) {
+    if (want != kernel_isa_name(isa)) continue;
+    if (!kernel_isa_available(isa))
+      throw ConfigError("SELFMODEL_KERNELS=" + want + ": this " +
+                        (table_of(isa) ? "CPU cannot run it" : "build has no such kernels"));
+    return isa;
   }
-  for (int j = 0; j < kNr; ++j)
-    for (int v = 0; v < NV; ++v) vstore<S>(c + j * ldc + v * L, acc[v][j]);
+  throw ConfigError("SELFMODEL_KERNELS: expected auto, baseline or avx512, found '" + want + "'");
 }
 
-template <typename S, int NV>
-void run_kernel(bool bt, int kc, const S* a, Idx aks, const S* b, Idx ldb, S* c, Idx ldc,
-                bool acc) {
-  if (bt)
-    kernel<S, NV, true>(kc, a, aks, b, ldb, c, ldc, acc);
-  else
-    kernel<S, NV, false>(kc, a, aks, b, ldb, c, ldc, acc);
-}
-
-// Narrow products (N < kNr, e.g. batch-1 inference): plain column loops the compiler
-// vectorises; a register tile would waste most of its columns.
-template <typename S>
-void gemm_narrow(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
-                 S* C, Idx ldc, bool accumulate) {
-  for (Idx j = 0; j < N; ++j) {
-    S* c = C + j * ldc;
-    if (!accumulate) std::fill(c, c + M, S(0));
-    for (Idx k = 0; k < K; ++k) {
-      const S bkj = tb ? B[j + k * ldb] : B[k + j * ldb];
-      if (!ta) {
-        const S* a = A + k * lda;
-        for (Idx i = 0; i < M; ++i) c[i] += a[i] * bkj;
-      } else {
-        for (Idx i = 0; i < M; ++i) c[i] += A[k + i * lda] * bkj;
-      }
-    }
-  }
+std::atomic<const KernelTable*>& active_slot() {
+  static std::atomic<const KernelTable*> slot{table_of(choose_at_start())};
+  return slot;
 }
 
 }  // namespace
 
+const char* kernel_isa_name(KernelIsa isa) { return isa == KernelIsa::kAvx512 ? "avx512" : "baseline"; }
+
+bool kernel_isa_available(KernelIsa isa) {
+  if (table_of(isa) == nullptr) return false;
+  return isa == KernelIsa::kBaseline || missing_cpu_features("x86-64-v4").empty();
+}
+
+KernelIsa active_kernel_isa() {
+  return active_kernels().gemm_f == kernels_baseline()->gemm_f ? KernelIsa::kBaseline : KernelIsa::kAvx512;
+}
+
+void set_kernel_isa(KernelIsa isa) {
+  if (!kernel_isa_available(isa))
+    throw ConfigError(std::string("set_kernel_isa: the ") + kernel_isa_name(isa) +
+                      " kernels are not available on this build or CPU");
+  active_slot().store(table_of(isa), std::memory_order_relaxed);
+}
+
+const KernelTable& active_kernels() { return *active_slot().load(std::memory_order_relaxed); }
+
+namespace {
+std::size_t scratch_of(const KernelTable& t, float*) { return t.gemm_scratch_f(); }
+std::size_t scratch_of(const KernelTable& t, double*) { return t.gemm_scratch_d(); }
+auto gemm_of(const KernelTable& t, float*) { return t.gemm_f; }
+auto gemm_of(const KernelTable& t, double*) { return t.gemm_d; }
+}  // namespace
+
 template <typename Scalar>
 std::size_t gemm_scratch_size() {
-  // Packed A block (kMc rows rounded to the tile, kKc deep), one packed B panel, one C tile.
-  constexpr int MR = kMr<Scalar>;
-  return static_cast<std::size_t>((kMc + MR - 1) / MR * MR) * kKc + kKc * kNr + MR * kNr +
-         2 * kLanes<Scalar>;
+  // The largest of the variants', so that a workspace stays valid when the variant changes.
+  std::size_t n = scratch_of(*kernels_baseline(), static_cast<Scalar*>(nullptr));
+  if (const KernelTable* t = kernels_avx512()) n = std::max(n, scratch_of(*t, static_cast<Scalar*>(nullptr)));
+  return n;
 }
 
 template <typename S>
-void gemm(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
-          S* C, Idx ldc, bool accumulate, S* scratch) {
-  if (M <= 0 || N <= 0) return;
-  if (K <= 0) {
-    if (!accumulate)
-      for (Idx j = 0; j < N; ++j) std::fill(C + j * ldc, C + j * ldc + M, S(0));
-    return;
-  }
-  if (N < kNr) {
-    gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
-    return;
-  }
-  constexpr int L = kLanes<S>;
-  constexpr int MR = kMr<S>;
-  S* packA = scratch;
-  S* packB = packA + static_cast<Idx>((kMc + MR - 1) / MR * MR) * kKc;
-  S* tile = packB + kKc * kNr;
-
-  for (Idx pc = 0; pc < K; pc += kKc) {
-    const int kc = static_cast<int>(std::min<Idx>(kKc, K - pc));
-    const bool acc = accumulate || pc > 0;
-    for (Idx ic = 0; ic < M; ic += kMc) {
-      const int mc = static_cast<int>(std::min<Idx>(kMc, M - ic));
-      // A panels whose rows are a whole number of vectors are read in place when A is not
-      // transposed; W^T (the input-gradient product) and ragged row edges are packed.
-      const int direct_rows = ta ? 0 : mc / L * L;
-      for (int ip = direct_rows / MR * MR; ip < mc; ip += MR) {
-        const int rows = std::min(MR, mc - ip);
-        if (!ta && rows % L == 0) continue;  // read in place
-        // The kernel reads only the first ceil(rows / L) vectors of each packed column, so
-        // only those are zero-padded (a 1-row panel, e.g. a value head, pads to L, not MR).
-        const int padded = (rows + L - 1) / L * L;
-        S* dst = packA + static_cast<Idx>(ip) * kc;
-        if (!ta) {
-          for (int k = 0; k < kc; ++k) {
-            const S* src = A + (ic + ip) + (pc + k) * lda;
-            S* d = dst + k * MR;
-            for (int i = 0; i < rows; ++i) d[i] = src[i];
-            for (int i = rows; i < padded; ++i) d[i] = S(0);
-          }
-        } else {
-          for (int i = 0; i < padded; ++i) {
-            if (i < rows) {
-              const S* src = A + pc + (ic + ip + i) * lda;  // contiguous along k
-              for (int k = 0; k < kc; ++k) dst[k * MR + i] = src[k];
-            } else {
-              for (int k = 0; k < kc; ++k) dst[k * MR + i] = S(0);
-            }
-          }
-        }
-      }
-      for (Idx jp = 0; jp < N; jp += kNr) {
-        const int nr = static_cast<int>(std::min<Idx>(kNr, N - jp));
-        const S* bpan;
-        Idx bld;
-        bool bt;
-        if (nr == kNr) {
-          bt = tb;
-          bld = ldb;
-          bpan = tb ? B + jp + pc * ldb : B + pc + jp * ldb;
-        } else {  // ragged last column panel: pack with zero padding
-          for (int k = 0; k < kc; ++k)
-            for (int j = 0; j < kNr; ++j)
-              packB[k * kNr + j] =
-                  j < nr ? (tb ? B[(jp + j) + (pc + k) * ldb] : B[(pc + k) + (jp + j) * ldb])
-                         : S(0);
-          bpan = packB;
-          bld = kNr;
-          bt = true;
-        }
-        for (int ip = 0; ip < mc; ip += MR) {
-          const int mr = std::min(MR, mc - ip);
-          const int nv = (mr + L - 1) / L;
-          const bool in_place_a = !ta && mr % L == 0;
-          const S* apan = in_place_a ? A + (ic + ip) + pc * lda : packA + static_cast<Idx>(ip) * kc;
-          const Idx aks = in_place_a ? lda : MR;
-          S* c = C + (ic + ip) + jp * ldc;
-          // Full tiles write C directly; ragged ones go through a small tile buffer.
-          const bool full = mr % L == 0 && nr == kNr;
-          S* cc = full ? c : tile;
-          const Idx ldcc = full ? ldc : MR;
-          if (!full && acc)
-            for (int j = 0; j < nr; ++j)
-              for (int i = 0; i < mr; ++i) tile[i + j * MR] = c[i + j * ldc];
-          switch (nv) {
-            case 1: run_kernel<S, 1>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
-            case 2: run_kernel<S, 2>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
-            default: run_kernel<S, 3>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
-          }
-          if (!full)
-            for (int j = 0; j < nr; ++j)
-              for (int i = 0; i < mr; ++i) c[i + j * ldc] = tile[i + j * MR];
-        }
-      }
-    }
-  }
+void gemm(std::ptrdiff_t M, std::ptrdiff_t N, std::ptrdiff_t K, const S* A, std::ptrdiff_t lda, bool ta,
+          const S* B, std::ptrdiff_t ldb, bool tb, S* C, std::ptrdiff_t ldc, bool accumulate, S* scratch) {
+  gemm_of(active_kernels(), C)(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
 }
 
 template std::size_t gemm_scratch_size<float>();
 template std::size_t gemm_scratch_size<double>();
-template void gemm<float>(Idx, Idx, Idx, const float*, Idx, bool, const float*, Idx, bool, float*,
-                          Idx, bool, float*);
-template void gemm<double>(Idx, Idx, Idx, const double*, Idx, bool, const double*, Idx, bool,
-                           double*, Idx, bool, double*);
+template void gemm<float>(std::ptrdiff_t, std::ptrdiff_t, std::ptrdiff_t, const float*, std::ptrdiff_t, bool,
+                          const float*, std::ptrdiff_t, bool, float*, std::ptrdiff_t, bool, float*);
+template void gemm<double>(std::ptrdiff_t, std::ptrdiff_t, std::ptrdiff_t, const double*, std::ptrdiff_t, bool,
+                           const double*, std::ptrdiff_t, bool, double*, std::ptrdiff_t, bool, double*);
 
 }  // namespace selfmodel::nn_detail

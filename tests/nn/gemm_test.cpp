@@ -3,7 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
 #include <vector>
+
+#include "nn/kernels.hpp"
+#include "selfmodel/core/cpu_check.hpp"
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/core/rng.hpp"
 
 namespace {
 
@@ -47,6 +55,76 @@ TEST(Gemm, ZeroDepthClearsOrKeeps) {
   selfmodel::nn_detail::gemm<float>(2, 3, 0, nullptr, 2, false, nullptr, 1, false, C.data(), 2,
                                     false, scratch.data());
   EXPECT_EQ(C[5], 0.0f);
+}
+
+}  // namespace
+
+namespace {
+
+using selfmodel::nn_detail::KernelIsa;
+
+// Restores the kernel set that was active when the test started.
+struct KernelIsaGuard {
+  KernelIsa saved = selfmodel::nn_detail::active_kernel_isa();
+  ~KernelIsaGuard() { selfmodel::nn_detail::set_kernel_isa(saved); }
+};
+
+template <typename S>
+void expect_same_bits(int M, int N, int K, bool ta, bool tb, bool acc) {
+  using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  const Mat A = Mat::Random((ta ? K : M) + 1, ta ? M : K);
+  const Mat B = Mat::Random((tb ? N : K) + 2, tb ? K : N);
+  const Mat C0 = Mat::Random(M + 3, N);
+  std::vector<S> scratch(selfmodel::nn_detail::gemm_scratch_size<S>());
+  Mat out[2];
+  for (int v = 0; v < 2; ++v) {
+    selfmodel::nn_detail::set_kernel_isa(v == 0 ? KernelIsa::kBaseline : KernelIsa::kAvx512);
+    out[v] = C0;
+    selfmodel::nn_detail::gemm<S>(M, N, K, A.data(), A.rows(), ta, B.data(), B.rows(), tb, out[v].data(),
+                                  out[v].rows(), acc, scratch.data());
+  }
+  ASSERT_EQ(0, std::memcmp(out[0].data(), out[1].data(), sizeof(S) * static_cast<std::size_t>(out[0].size())))
+      << "M=" << M << " N=" << N << " K=" << K << " ta=" << ta << " tb=" << tb << " acc=" << acc;
+}
+
+TEST(GemmDispatch, ChoosesAvx512WhereTheCpuHasIt) {
+  const bool has = selfmodel::missing_cpu_features("x86-64-v4").empty() &&
+                   selfmodel::nn_detail::kernels_avx512() != nullptr;
+  EXPECT_EQ(selfmodel::nn_detail::kernel_isa_available(KernelIsa::kAvx512), has);
+  if (std::getenv("SELFMODEL_KERNELS") == nullptr) {
+    EXPECT_EQ(selfmodel::nn_detail::active_kernel_isa(), has ? KernelIsa::kAvx512 : KernelIsa::kBaseline);
+  }
+  EXPECT_TRUE(selfmodel::nn_detail::kernel_isa_available(KernelIsa::kBaseline));
+}
+
+TEST(GemmDispatch, Avx512AndBaselineGiveTheSameBits) {
+  if (!selfmodel::nn_detail::kernel_isa_available(KernelIsa::kAvx512))
+    GTEST_SKIP() << "this CPU (or build) has no AVX-512 kernels to compare with the baseline";
+  KernelIsaGuard guard;
+  // Shapes around every tile edge of both variants (4/8 columns, 8/16/24/48 rows, kKc = 256)
+  // and the layer shapes of the policy (64), the self-model (256) and the narrow path.
+  const int sizes[] = {1, 3, 4, 5, 7, 8, 9, 15, 16, 17, 24, 31, 33, 47, 48, 49, 64, 65, 96, 191, 193, 256, 257, 300};
+  selfmodel::Rng rng(7);
+  for (int t = 0; t < 400; ++t) {
+    const int M = sizes[rng.uniform_int(std::size(sizes))], N = sizes[rng.uniform_int(std::size(sizes))];
+    const int K = sizes[rng.uniform_int(std::size(sizes))];
+    const bool ta = rng.uniform_int(2) != 0, tb = rng.uniform_int(2) != 0, acc = rng.uniform_int(2) != 0;
+    expect_same_bits<float>(M, N, K, ta, tb, acc);
+    expect_same_bits<double>(M, N, K, ta, tb, acc);
+    if (HasFatalFailure()) return;
+  }
+  expect_same_bits<float>(256, 16, 256, false, false, false);
+  expect_same_bits<double>(64, 2048, 64, false, true, true);
+}
+
+TEST(GemmDispatch, BadVariantIsRejected) {
+  KernelIsaGuard guard;
+  if (!selfmodel::nn_detail::kernel_isa_available(KernelIsa::kAvx512)) {
+    EXPECT_THROW(selfmodel::nn_detail::set_kernel_isa(KernelIsa::kAvx512), selfmodel::ConfigError);
+  } else {
+    EXPECT_NO_THROW(selfmodel::nn_detail::set_kernel_isa(KernelIsa::kAvx512));
+  }
+  EXPECT_STREQ(selfmodel::nn_detail::kernel_isa_name(KernelIsa::kAvx512), "avx512");
 }
 
 }  // namespace

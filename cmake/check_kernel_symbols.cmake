@@ -1,0 +1,28 @@
+# The AVX-512 kernels' object (src/nn/kernels_avx512.cpp) may define no symbol another file could
+# bind to except kernels_avx512(): a weak copy of an inline or template function (std::, Eigen::)
+# compiled for AVX-512 could be chosen by the linker for every caller and crash CPUs without it.
+# Usage: cmake -DNM=<nm> -DOBJECT=<kernels_avx512.cpp.o> -P check_kernel_symbols.cmake
+if(NOT EXISTS "${OBJECT}")
+  message(FATAL_ERROR "check_kernel_symbols: expected the object file ${OBJECT}; build the selfmodel target first")
+endif()
+execute_process(COMMAND ${NM} -C --defined-only "${OBJECT}" OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "check_kernel_symbols: ${NM} failed on ${OBJECT}")
+endif()
+string(REPLACE "\n" ";" lines "${syms}")
+set(bad "")
+foreach(line ${lines})
+  # Global (upper-case type letter) definitions only; local ones cannot be bound from outside.
+  if(NOT line MATCHES "^[0-9a-f]+ [A-Z] (.*)$")
+    continue()
+  endif()
+  set(name "${CMAKE_MATCH_1}")
+  if(name MATCHES "isa_avx512::" OR name STREQUAL "selfmodel::nn_detail::kernels_avx512()")
+    continue()
+  endif()
+  string(APPEND bad "  ${name}\n")
+endforeach()
+if(NOT bad STREQUAL "")
+  message(FATAL_ERROR "check_kernel_symbols: ${OBJECT} defines symbols outside the isa_avx512 namespace:\n${bad}")
+endif()
+message(STATUS "check_kernel_symbols: ${OBJECT}: only isa_avx512 symbols and kernels_avx512()")
