@@ -11,8 +11,7 @@ enum class KernelIsa {
   kAvx512,    ///< -march=x86-64-v4: 512-bit vectors (x86-64 builds only)
 };
 
-/// The entry points of one variant (signatures as gemm() in nn/gemm.hpp, activations as in
-/// mlp.cpp: n contiguous values; g and delta may alias).
+/// The entry points of one variant (the GEMM as gemm() in nn/gemm.hpp).
 struct KernelTable {
   const char* name;
   std::size_t (*gemm_scratch_f)();
@@ -21,6 +20,13 @@ struct KernelTable {
                  const float*, std::ptrdiff_t, bool, float*, std::ptrdiff_t, bool, float*);
   void (*gemm_d)(std::ptrdiff_t, std::ptrdiff_t, std::ptrdiff_t, const double*, std::ptrdiff_t, bool,
                  const double*, std::ptrdiff_t, bool, double*, std::ptrdiff_t, bool, double*);
+  /// a := act(z) over n contiguous values (a may equal z); act is an Activation's value.
+  void (*act_forward_f)(int act, const float* z, float* a, std::ptrdiff_t n);
+  void (*act_forward_d)(int act, const double* z, double* a, std::ptrdiff_t n);
+  /// delta := g ⊙ act'(z) given z and a = act(z); g and delta may alias.
+  void (*act_backward_f)(int act, const float* z, const float* a, const float* g, float* delta, std::ptrdiff_t n);
+  void (*act_backward_d)(int act, const double* z, const double* a, const double* g, double* delta,
+                         std::ptrdiff_t n);
 };
 
 /// The variants compiled into this library (nullptr: not compiled for this target).

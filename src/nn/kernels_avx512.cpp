@@ -7,6 +7,7 @@
 #if defined(__AVX512F__)
 #define SELFMODEL_KERNEL_ISA isa_avx512
 #include "nn/gemm_kernels.hpp"
+#include "nn/activation_kernels.hpp"
 #endif
 
 namespace selfmodel::nn_detail {
@@ -14,7 +15,9 @@ namespace selfmodel::nn_detail {
 const KernelTable* kernels_avx512() {
 #if defined(__AVX512F__)
   static const KernelTable table{"avx512", isa_avx512::gemm_scratch_f, isa_avx512::gemm_scratch_d,
-                                 isa_avx512::gemm_f, isa_avx512::gemm_d};
+                                 isa_avx512::gemm_f, isa_avx512::gemm_d,
+                                 isa_avx512::act_forward_f, isa_avx512::act_forward_d,
+                                 isa_avx512::act_backward_f, isa_avx512::act_backward_d};
   return &table;
 #else
   return nullptr;

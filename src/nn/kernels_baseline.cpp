@@ -3,12 +3,15 @@
 
 #define SELFMODEL_KERNEL_ISA isa_baseline
 #include "nn/gemm_kernels.hpp"
+#include "nn/activation_kernels.hpp"
 
 namespace selfmodel::nn_detail {
 
 const KernelTable* kernels_baseline() {
   static const KernelTable table{"baseline", isa_baseline::gemm_scratch_f, isa_baseline::gemm_scratch_d,
-                                 isa_baseline::gemm_f, isa_baseline::gemm_d};
+                                 isa_baseline::gemm_f, isa_baseline::gemm_d,
+                                 isa_baseline::act_forward_f, isa_baseline::act_forward_d,
+                                 isa_baseline::act_backward_f, isa_baseline::act_backward_d};
   return &table;
 }
 

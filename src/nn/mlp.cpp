@@ -1,6 +1,5 @@
 #include "selfmodel/nn/mlp.hpp"
 
-#include <type_traits>
 
 #include <Eigen/QR>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 
 #include "nn/gemm.hpp"
+#include "nn/kernels.hpp"
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 
@@ -232,52 +232,23 @@ void Mlp<Scalar>::init(MlpInit scheme, Rng& rng, const std::vector<double>& gain
 
 namespace {
 
-// Element-wise activation over a contiguous block of n values.
-template <typename Scalar>
-void apply_activation(Activation act, const Scalar* z, Scalar* a, Index n) {
-  using Arr = Eigen::Array<Scalar, Eigen::Dynamic, 1>;
-  Eigen::Map<const Arr> Z(z, n);
-  Eigen::Map<Arr> A(a, n);
-  switch (act) {
-    case Activation::kIdentity:
-      if (a != z) A = Z;
-      break;
-    case Activation::kTanh:
-      if constexpr (std::is_same_v<Scalar, double>) {
-        // Eigen 3.4 vectorises tanh for float only; libm's scalar tanh took ~60 % of a PPO
-        // update. 1 − 2/(e^{2z} + 1) uses Eigen's vectorised double exp; absolute error
-        // ~1e-16, exactly ±1 in the tails (e^{2z} = inf → 1, 0 → −1).
-        A = Scalar(1) - Scalar(2) / ((Scalar(2) * Z).exp() + Scalar(1));
-      } else {
-        A = Z.tanh();  // Eigen's vectorised float tanh
-      }
-      break;
-    case Activation::kRelu: A = Z.max(Scalar(0)); break;
-    case Activation::kSilu: A = Z / (Scalar(1) + (-Z).exp()); break;  // exp(-z)=inf → 0, not NaN
-  }
+// Element-wise activation over a contiguous block of n values (the active kernel set's; the
+// values are Eigen's, see nn/activation_kernels.hpp).
+void apply_activation(Activation act, const float* z, float* a, Index n) {
+  nn_detail::active_kernels().act_forward_f(static_cast<int>(act), z, a, n);
+}
+void apply_activation(Activation act, const double* z, double* a, Index n) {
+  nn_detail::active_kernels().act_forward_d(static_cast<int>(act), z, a, n);
 }
 
 // delta := g ⊙ act'(z) given z and a = act(z); g and delta may alias.
-template <typename Scalar>
-void activation_backward(Activation act, const Scalar* z, const Scalar* a, const Scalar* g,
-                         Scalar* delta, Index n) {
-  using Arr = Eigen::Array<Scalar, Eigen::Dynamic, 1>;
-  Eigen::Map<const Arr> Z(z, n), A(a, n), G(g, n);
-  Eigen::Map<Arr> D(delta, n);
-  switch (act) {
-    case Activation::kIdentity:
-      if (delta != g) D = G;
-      break;
-    case Activation::kTanh: D = G * (Scalar(1) - A * A); break;
-    case Activation::kRelu: D = (Z > Scalar(0)).select(G, Scalar(0)); break;
-    case Activation::kSilu: {
-      // σ = a / z is unsafe at z = 0; recompute σ(z). d/dz zσ = σ(1 + z(1 − σ)).
-      // A lazy expression (no temporary array, so no allocation); exp is evaluated twice.
-      const auto s = (Scalar(1) + (-Z).exp()).inverse();
-      D = G * s * (Scalar(1) + Z * (Scalar(1) - s));
-      break;
-    }
-  }
+void activation_backward(Activation act, const float* z, const float* a, const float* g, float* delta,
+                         Index n) {
+  nn_detail::active_kernels().act_backward_f(static_cast<int>(act), z, a, g, delta, n);
+}
+void activation_backward(Activation act, const double* z, const double* a, const double* g,
+                         double* delta, Index n) {
+  nn_detail::active_kernels().act_backward_d(static_cast<int>(act), z, a, g, delta, n);
 }
 
 }  // namespace
