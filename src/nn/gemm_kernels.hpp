@@ -65,43 +65,43 @@ inline void vstore(S* p, typename Vec<S>::type v) {
   *reinterpret_cast<typename Vec<S>::type*>(p) = v;
 }
 
-// C tile (NV*lanes × kNr, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × kNr).
+// C tile (NV*lanes × NR, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × NR).
 // A(i,k) is at a[i + k*aks]. B(k,j) is at b[k*ldb + j] when BT, else b[k + j*ldb]; both
 // layouts are read in place, so neither activations nor their transposes need packing.
-template <typename S, int NV, bool BT>
+template <typename S, int NV, int NR, bool BT>
 void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx ldb,
             S* __restrict c, Idx ldc, bool acc_in) {
   using V = typename Vec<S>::type;
   constexpr int L = kLanes<S>;
-  V acc[NV][kNr];
-  for (int j = 0; j < kNr; ++j)
+  V acc[NV][NR];
+  for (int j = 0; j < NR; ++j)
     for (int v = 0; v < NV; ++v) acc[v][j] = acc_in ? vload<S>(c + j * ldc + v * L) : V{};
-  const S* bj[kNr];
-  for (int j = 0; j < kNr; ++j) bj[j] = b + (BT ? j : j * ldb);
+  const S* bj[NR];
+  for (int j = 0; j < NR; ++j) bj[j] = b + (BT ? j : j * ldb);
   for (int k = 0; k < kc; ++k) {
     V av[NV];
     for (int v = 0; v < NV; ++v) av[v] = vload<S>(a + v * L);
-    for (int j = 0; j < kNr; ++j) {
+    for (int j = 0; j < NR; ++j) {
       // x - 0 is exactly x (also for -0), so this is a pure broadcast; x + 0 would not be.
       const V bb = (BT ? b[k * ldb + j] : bj[j][k]) - V{};
       for (int v = 0; v < NV; ++v) acc[v][j] += av[v] * bb;
     }
     a += aks;
   }
-  for (int j = 0; j < kNr; ++j)
+  for (int j = 0; j < NR; ++j)
     for (int v = 0; v < NV; ++v) vstore<S>(c + j * ldc + v * L, acc[v][j]);
 }
 
-template <typename S, int NV>
+template <typename S, int NV, int NR>
 void run_kernel(bool bt, int kc, const S* a, Idx aks, const S* b, Idx ldb, S* c, Idx ldc,
                 bool acc) {
   if (bt)
-    kernel<S, NV, true>(kc, a, aks, b, ldb, c, ldc, acc);
+    kernel<S, NV, NR, true>(kc, a, aks, b, ldb, c, ldc, acc);
   else
-    kernel<S, NV, false>(kc, a, aks, b, ldb, c, ldc, acc);
+    kernel<S, NV, NR, false>(kc, a, aks, b, ldb, c, ldc, acc);
 }
 
-// Narrow products (N < kNr, e.g. batch-1 inference): plain column loops the compiler
+// Narrow products (N = 1, e.g. batch-1 inference; N < kNr / 2): plain column loops the compiler
 // vectorises; a register tile would waste most of its columns.
 template <typename S>
 void gemm_narrow(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
@@ -129,19 +129,9 @@ std::size_t scratch_size() {
          2 * kLanes<Scalar>;
 }
 
-template <typename S>
-void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
+template <typename S, int NR>
+void gemm_tiles(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
           S* C, Idx ldc, bool accumulate, S* scratch) {
-  if (M <= 0 || N <= 0) return;
-  if (K <= 0) {
-    if (!accumulate)
-      for (Idx j = 0; j < N; ++j) for (Idx i = 0; i < M; ++i) C[j * ldc + i] = S(0);
-    return;
-  }
-  if (N < kNr) {
-    gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
-    return;
-  }
   constexpr int L = kLanes<S>;
   constexpr int MR = kMr<S>;
   S* packA = scratch;
@@ -181,23 +171,23 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
           }
         }
       }
-      for (Idx jp = 0; jp < N; jp += kNr) {
-        const int nr = static_cast<int>(min_of<Idx>(kNr, N - jp));
+      for (Idx jp = 0; jp < N; jp += NR) {
+        const int nr = static_cast<int>(min_of<Idx>(NR, N - jp));
         const S* bpan;
         Idx bld;
         bool bt;
-        if (nr == kNr) {
+        if (nr == NR) {
           bt = tb;
           bld = ldb;
           bpan = tb ? B + jp + pc * ldb : B + pc + jp * ldb;
         } else {  // ragged last column panel: pack with zero padding
           for (int k = 0; k < kc; ++k)
-            for (int j = 0; j < kNr; ++j)
-              packB[k * kNr + j] =
+            for (int j = 0; j < NR; ++j)
+              packB[k * NR + j] =
                   j < nr ? (tb ? B[(jp + j) + (pc + k) * ldb] : B[(pc + k) + (jp + j) * ldb])
                          : S(0);
           bpan = packB;
-          bld = kNr;
+          bld = NR;
           bt = true;
         }
         for (int ip = 0; ip < mc; ip += MR) {
@@ -208,16 +198,16 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
           const Idx aks = in_place_a ? lda : MR;
           S* c = C + (ic + ip) + jp * ldc;
           // Full tiles write C directly; ragged ones go through a small tile buffer.
-          const bool full = mr % L == 0 && nr == kNr;
+          const bool full = mr % L == 0 && nr == NR;
           S* cc = full ? c : tile;
           const Idx ldcc = full ? ldc : MR;
           if (!full && acc)
             for (int j = 0; j < nr; ++j)
               for (int i = 0; i < mr; ++i) tile[i + j * MR] = c[i + j * ldc];
           switch (nv) {
-            case 1: run_kernel<S, 1>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
-            case 2: run_kernel<S, 2>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
-            default: run_kernel<S, 3>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+            case 1: run_kernel<S, 1, NR>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+            case 2: run_kernel<S, 2, NR>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
+            default: run_kernel<S, 3, NR>(bt, kc, apan, aks, bpan, bld, cc, ldcc, acc); break;
           }
           if (!full)
             for (int j = 0; j < nr; ++j)
@@ -226,6 +216,27 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
       }
     }
   }
+}
+
+// Full-width tiles for N >= kNr; half-width ones for kNr / 2 <= N < kNr (one pass over A
+// instead of one per column, e.g. the few columns each member gets in random-member mode);
+// column loops below that. The per-element order is the same on every path.
+template <typename S>
+void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
+               S* C, Idx ldc, bool accumulate, S* scratch) {
+  if (M <= 0 || N <= 0) return;
+  if (K <= 0) {
+    if (!accumulate)
+      for (Idx j = 0; j < N; ++j) for (Idx i = 0; i < M; ++i) C[j * ldc + i] = S(0);
+    return;
+  }
+  constexpr int kHalf = kNr / 2;
+  if (N >= kNr)
+    gemm_tiles<S, kNr>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
+  else if (N >= kHalf && kHalf >= 2)
+    gemm_tiles<S, kHalf>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
+  else
+    gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
 }
 
 }  // namespace
