@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -75,6 +76,16 @@ const Eigen::VectorXf& SelfModel::min_logvar(int k) const {
   return min_logvar_[static_cast<std::size_t>(k)];
 }
 
+const MlpStack<float>& SelfModel::stack() const {
+  // Built once per model; two threads racing here build equal stacks and one is kept.
+  std::shared_ptr<const MlpStack<float>> s = std::atomic_load(&stack_);
+  if (!s) {
+    s = std::make_shared<const MlpStack<float>>(members_);
+    std::atomic_store(&stack_, s);
+  }
+  return *s;
+}
+
 void SelfModel::prepare(PredictWorkspace& ws, Index max_batch) const {
   if (members_.empty()) throw ConfigError("SelfModel: the model is empty (fit or load one first)");
   max_batch = std::max<Index>(max_batch, 1);
@@ -89,6 +100,9 @@ void SelfModel::prepare(PredictWorkspace& ws, Index max_batch) const {
   ws.member_of_.assign(static_cast<std::size_t>(max_batch), 0);
   ws.cols_.assign(static_cast<std::size_t>(max_batch), 0);
   ws.group_begin_.assign(members_.size() + 1, 0);
+  // Builds the stack of members (once per model) and sizes its buffers: one pass over zeros.
+  ws.x_.setZero();
+  stack().forward(ws.x_, ws.stack_);
 }
 
 void SelfModel::check_shapes(const Eigen::Ref<const Eigen::MatrixXd>& states,
@@ -143,8 +157,10 @@ void SelfModel::predict(const Eigen::Ref<const Eigen::MatrixXd>& states,
     acc = members_[static_cast<std::size_t>(mode == PredictMode::kMember ? member : 0)]
               .forward(x, ws.mlp_);
   } else if (mode == PredictMode::kMean) {
-    acc = members_[0].forward(x, ws.mlp_);
-    for (int k = 1; k < k_count; ++k) acc += members_[static_cast<std::size_t>(k)].forward(x, ws.mlp_);
+    const auto y = stack().forward(x, ws.stack_);
+    const Index out = spec().output_dim();
+    acc = y.topRows(out);
+    for (int k = 1; k < k_count; ++k) acc += y.middleRows(k * out, out);
     scale = 1.0f / static_cast<float>(k_count);
   } else {
     // Draw a member per column, group the columns by member (counting sort), and run each
@@ -195,8 +211,10 @@ void SelfModel::predict_with_spread(const Eigen::Ref<const Eigen::MatrixXd>& sta
   const auto x = ws.x_.leftCols(b);
   acc.setZero();
   sq.setZero();
-  for (const Mlp<float>& m : members_) {
-    const auto y = m.forward(x, ws.mlp_);
+  const auto all = stack().forward(x, ws.stack_);
+  const Index out = spec().output_dim();
+  for (int k = 0; k < ensemble_size(); ++k) {
+    const auto y = all.middleRows(k * out, out);
     acc += y;
     sq.array() += y.array().square();
   }
@@ -222,12 +240,14 @@ void SelfModel::predict_members(const Eigen::Ref<const Eigen::MatrixXd>& states,
     out.stddev.assign(k_count, Eigen::MatrixXf());
   }
   const auto x = ws.x_.leftCols(b);
+  const auto all = stack().forward(x, ws.stack_);
+  const Index rows = spec().output_dim();
   for (std::size_t k = 0; k < k_count; ++k) {
     if (out.mean[k].rows() != state_dim_ || out.mean[k].cols() < b) {
       out.mean[k].resize(state_dim_, b);
       out.stddev[k].setZero(state_dim_, b);
     }
-    const auto y = members_[k].forward(x, ws.mlp_);
+    const auto y = all.middleRows(static_cast<Index>(k) * rows, rows);
     out.mean[k].leftCols(b) = y.topRows(state_dim_);
     if (probabilistic()) {
       auto sd = out.stddev[k].leftCols(b);

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "selfmodel/core/progress.hpp"
 #include "selfmodel/model/dataset.hpp"
 #include "selfmodel/nn/mlp.hpp"
+#include "selfmodel/nn/mlp_stack.hpp"
 #include "selfmodel/nn/running_mean_std.hpp"
 
 namespace selfmodel {
@@ -172,6 +174,7 @@ class PredictWorkspace {
   std::vector<int> member_of_;       // member per column (random mode)
   std::vector<int> cols_;            // columns grouped by member
   std::vector<int> group_begin_;     // K+1 offsets into cols_
+  MlpStackWorkspace<float> stack_;   // all members in one pass (mean, spread, members)
 };
 
 /// Every member's prediction of one batch, in normalised Δs units (each value divided by the
@@ -295,8 +298,8 @@ class SelfModel {
 
   /// Every member's prediction of the batch (states S × B, actions A × B) in normalised Δs
   /// units, into `out` (see MemberPredictions): the mean and, for gaussian members, the
-  /// standard deviation exp(logvar / 2) (zeros for deterministic members). One forward pass
-  /// per member over all B columns.
+  /// standard deviation exp(logvar / 2) (zeros for deterministic members). One pass over all
+  /// members and all B columns (MlpStack).
   /// Allocation-free once `ws` and `out` have seen B columns. ConfigError on shape errors.
   void predict_members(const Eigen::Ref<const Eigen::MatrixXd>& states,
                        const Eigen::Ref<const Eigen::MatrixXd>& actions, MemberPredictions& out,
@@ -350,6 +353,11 @@ class SelfModel {
   std::vector<std::string> state_names_, action_names_;
   double control_dt_ = 0.0;
   nlohmann::json info_ = nlohmann::json::object();
+  // The members stacked for one pass over all of them (built on first use: fit_self_model
+  // and deserialize fill members_ after construction); shared by copies, which have the same
+  // members.
+  mutable std::shared_ptr<const MlpStack<float>> stack_;
+  const MlpStack<float>& stack() const;
   void refresh_cache();
 };
 
