@@ -12,6 +12,24 @@ namespace selfmodel {
 
 bool stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
 
+ProgressCallback rename_stage(const ProgressCallback& callback, std::string stage) {
+  if (!callback) return {};
+  return [callback, stage = std::move(stage)](const ProgressEvent& e) {
+    ProgressEvent r = e;
+    r.stage = stage;
+    callback(r);
+  };
+}
+
+ProgressCallback prefix_stage(const ProgressCallback& callback, std::string prefix) {
+  if (!callback) return {};
+  return [callback, prefix = std::move(prefix)](const ProgressEvent& e) {
+    ProgressEvent r = e;
+    r.stage = prefix + e.stage;
+    callback(r);
+  };
+}
+
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const auto s = static_cast<long long>(std::llround(seconds));

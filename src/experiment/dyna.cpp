@@ -107,7 +107,7 @@ DynaResult train_dyna(std::shared_ptr<const RobotModel> robot, const BulletEnvOp
   };
 
   PpoCallbacks cb;
-  cb.progress = callbacks.progress;
+  cb.progress = rename_stage(callbacks.progress, "imagined PPO");
   if (callbacks.on_update)
     cb.on_update = [&](const PpoUpdateStats& s) {
       callbacks.on_update(s);

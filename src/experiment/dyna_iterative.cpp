@@ -131,12 +131,18 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
     const Rng rr = root.derive(static_cast<std::uint64_t>(r));
     IterativeRound round;
     round.round = r;
+    // Each phase of each round is its own progress stage, so its rate is its own.
+    const ProgressCallback progress =
+        prefix_stage(callbacks.progress, "round " + std::to_string(r + 1) + "/" + std::to_string(phases) + ": ");
     if (r > 0) {
       const std::int64_t n = split.rounds[static_cast<std::size_t>(r - 1)];
       std::vector<double> returns;
+      report_progress(progress, {"real episodes", 0, n, "steps", {}});
       const Dataset fresh = collect_policy_transitions(robot, real_env, task, *current, n,
                                                        options.iterative.sample_actions,
                                                        rr.derive("collect").next_u64(), &returns);
+      report_progress(progress, {"real episodes", fresh.num_transitions(), n, "steps",
+                                 {{"episodes", static_cast<double>(returns.size())}}});
       round.added = fresh.num_transitions();
       round.episodes = static_cast<int>(returns.size());
       double sum = 0.0;
@@ -150,7 +156,7 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
     round.real_transitions = result.real_data.num_transitions();
     const std::uint64_t fit_seed = rr.derive("fit").next_u64();
     const DatasetSplit fit_split = split_for_fit(result.real_data, fit_options, fit_seed);
-    SelfModel m = fit_self_model(fit_split, fit_options, fit_seed, {}, &round.fit);
+    SelfModel m = fit_self_model(fit_split, fit_options, fit_seed, progress, &round.fit);
     m.info()["fit"] = round.fit.to_json();
     if (options.rollout_length_auto) m.info()["trusted_horizon"] = measure_trusted_horizon(m, fit_split);
     m.info()["iterative_round"] = r;
@@ -161,6 +167,7 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
     DynaOptions phase = options;
     phase.ppo.total_steps = r + 1 < phases ? per_phase : options.ppo.total_steps - per_phase * (phases - 1);
     DynaCallbacks cb = callbacks;
+    cb.progress = progress;
     // Evaluation points and updates count on across phases.
     if (callbacks.on_eval)
       cb.on_eval = [&, steps_done, updates_done](const DynaEvalPoint& p) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 using namespace selfmodel;
 
@@ -126,4 +128,34 @@ TEST(Progress, CallbackAndReportHelper) {
   report_progress(cb, ev(1, 2));
   report_progress(ProgressCallback{}, ev(1, 2));  // no listener: no-op
   EXPECT_EQ(count_lines(out.str()), 1);
+}
+
+TEST(Progress, RenameAndPrefixStage) {
+  std::vector<std::string> seen;
+  const ProgressCallback sink = [&](const ProgressEvent& e) { seen.push_back(e.stage + ":" + std::to_string(e.done)); };
+  rename_stage(sink, "imagined PPO")(ev(5, 10));
+  // As train_dyna_iterative chains them: PPO → train_dyna's rename → the round's prefix.
+  rename_stage(prefix_stage(sink, "round 2/3: "), "imagined PPO")(ev(7, 10));
+  prefix_stage(sink, "round 1/3: ")(ev(1, 10));
+  EXPECT_EQ(seen, (std::vector<std::string>{"imagined PPO:5", "round 2/3: imagined PPO:7", "round 1/3: ppo:1"}));
+  EXPECT_FALSE(static_cast<bool>(rename_stage({}, "x")));
+  EXPECT_FALSE(static_cast<bool>(prefix_stage({}, "x")));
+}
+
+TEST(Progress, EachPhaseRateCountsOnlyItsOwnTime) {
+  // Round 1's PPO, 100 s of other work, then round 2's PPO: round 2's rate is its own
+  // (1000 steps in 1 s), not 2000 steps over the 102 s since round 1 began.
+  std::ostringstream out;
+  FakeClock clock;
+  ProgressPrinter p(out, ProgressPrinter::Options{false, 0.0, 0.1, 24}, clock.fn());
+  const ProgressCallback cb = p.callback();
+  prefix_stage(cb, "round 1/2: ")(ev(1000, 2000));
+  clock.t = 1;
+  prefix_stage(cb, "round 1/2: ")(ev(2000, 2000));
+  clock.t = 101;
+  prefix_stage(cb, "round 2/2: ")(ev(1000, 3000));
+  clock.t = 102;
+  prefix_stage(cb, "round 2/2: ")(ev(2000, 3000));
+  const std::string s = out.str();
+  EXPECT_NE(s.find("round 2/2: ppo: 2000/3000 (66.7%), 1000 steps/s"), std::string::npos) << s;
 }

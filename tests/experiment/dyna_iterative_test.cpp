@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <string>
+#include <vector>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
@@ -160,6 +162,23 @@ TEST(IterativeDyna, SpendsExactlyTheRealBudgetDeterministically) {
   EXPECT_THROW(train_dyna_iterative(f.robot, BulletEnvOptions{}, walk(20), f.data, 2, tiny_model(),
                                     tiny(2), 3),
                ConfigError);
+}
+
+TEST(IterativeDyna, ProgressNamesEachPhaseAndChangesNothing) {
+  const auto& f = hopper();
+  std::vector<std::string> stages;
+  DynaCallbacks cb;
+  cb.progress = [&](const ProgressEvent& e) {
+    if (stages.empty() || stages.back() != e.stage) stages.push_back(e.stage);
+  };
+  const IterativeResult r =
+      train_dyna_iterative(f.robot, BulletEnvOptions{}, walk(20), f.data, 300, tiny_model(), tiny(1), 3, cb);
+  const std::vector<std::string> want{"round 1/2: fit", "round 1/2: imagined PPO", "round 2/2: real episodes",
+                                      "round 2/2: fit", "round 2/2: imagined PPO"};
+  EXPECT_EQ(stages, want);
+  const IterativeResult quiet =
+      train_dyna_iterative(f.robot, BulletEnvOptions{}, walk(20), f.data, 300, tiny_model(), tiny(1), 3);
+  EXPECT_EQ(r.final.ppo.policy.actor().params(), quiet.final.ppo.policy.actor().params());
 }
 
 TEST(TransferDiagnostics, PairsRealAndImaginedEpisodes) {

@@ -31,6 +31,15 @@ inline void report_progress(const ProgressCallback& callback, const ProgressEven
   if (callback) callback(event);
 }
 
+/// A callback that forwards every event to `callback` with its stage renamed to `stage` (e.g.
+/// PPO's "ppo" reported as "imagined PPO" inside the self-model); empty if `callback` is.
+ProgressCallback rename_stage(const ProgressCallback& callback, std::string stage);
+
+/// A callback that forwards every event to `callback` with `prefix` put before its stage (e.g.
+/// "round 2/3: "), so that each phase of a multi-phase run is its own stage, named, with its
+/// rate measured against its own time; empty if `callback` is.
+ProgressCallback prefix_stage(const ProgressCallback& callback, std::string prefix);
+
 /// Whether standard error is a terminal (isatty(2)).
 bool stderr_is_tty();
 

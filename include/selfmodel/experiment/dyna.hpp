@@ -117,7 +117,9 @@ struct DynaResult {
 
 /// Optional hooks of train_dyna.
 struct DynaCallbacks {
-  ProgressCallback progress;                              ///< PPO progress (stage "ppo")
+  /// Progress: PPO's as stage "imagined PPO"; train_dyna_iterative reports "round r/R: fit",
+  /// "round r/R: real episodes" and "round r/R: imagined PPO", each phase its own stage.
+  ProgressCallback progress;
   std::function<void(const PpoUpdateStats&)> on_update;   ///< after every PPO update
   std::function<void(const DynaEvalPoint&)> on_eval;      ///< after every evaluation
 };
