@@ -7,6 +7,7 @@
 
 #include "app_common.hpp"
 #include "selfmodel/experiment/train_policy.hpp"
+#include "selfmodel/experiment/update_threads.hpp"
 
 int main(int argc, char** argv) {
   using namespace selfmodel;
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
   std::string env_kind, robot, task, model_path, data_path;
   std::int64_t steps = 0, budget = 0;
-  int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1;
+  int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1, update_threads = 1;
   app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
   app.cli().add_option("--model", model_path, "--env model: self-model file (env.model_file)");
   app.cli().add_option("--data", data_path,
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
                        "(4 envs x 64 steps, 4 minibatches; overrides --steps)");
   app.cli().add_option("--num-envs", num_envs, "environments stepped together (env.num_envs)");
   app.cli().add_option("--threads", threads, "env worker threads (env.threads)");
+  app.cli().add_option("--update-threads", update_threads,
+                       "threads of each PPO update: 1 or 2 (actor and critic in parallel; the same "
+                       "result bytes for any value)");
   app.cli().add_option("--eval-every", eval_every,
                        "--env model: evaluate in the real and imagined env every K updates "
                        "(dyna.eval_every; 0 = final only)");
@@ -51,6 +55,7 @@ int main(int argc, char** argv) {
     a.override_if_given(config, "--eval-every", "dyna.eval_every", std::to_string(eval_every));
     a.override_if_given(config, "--rollout-length", "dyna.rollout_length", std::to_string(rollout_length));
     a.override_if_given(config, "--threads", "env.threads", std::to_string(threads));
+    set_update_threads_flag(update_threads, "--update-threads");
     if (a.given("--budget") && budget < 1)
       throw ConfigError("--budget: expected an integer >= 1 (real env steps), found " + std::to_string(budget));
     const TrainPolicyConfig cfg = load_train_policy_config(config, a.given("--budget") ? budget : 0);

@@ -1,4 +1,5 @@
 #include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/rl/ppo_threads.hpp"
 #include "rl/ppo_internal.hpp"
 
 #include <algorithm>
@@ -225,7 +226,7 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
 
     // ---- epochs of minibatch updates
     const Eigen::Index nb = buf.size();
-    const PpoUpdateResult ur = ppo_update(policy, buf, options, opt, mb_rng, scratch);
+    const PpoUpdateResult ur = ppo_update(policy, buf, options, opt, mb_rng, scratch, ppo_update_threads());
     if (ur.non_finite) {
       sum.stop_reason = PpoStopReason::kNonFiniteLoss;
       sum.message = "non-finite loss or gradient at update " + std::to_string(u) +

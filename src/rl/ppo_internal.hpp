@@ -162,6 +162,6 @@ struct PpoUpdateResult {
 /// trained in float (Adam moments in optimizer.actor_f/critic_f) and copied back at the end
 /// (exactly: the weights stay float-representable). Allocation-free after the first call.
 PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
-                           PpoOptimizer& optimizer, Rng& rng, PpoUpdateScratch& scratch);
+                           PpoOptimizer& optimizer, Rng& rng, PpoUpdateScratch& scratch, int threads = 1);
 
 }  // namespace selfmodel

@@ -2,11 +2,17 @@
 // states (PpoOptimizer) and the epochs over one rollout (ppo_update). The rollout collection
 // and the training loop are in ppo.cpp.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <string>
 
+#include "env/shard_pool.hpp"
+#include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/rl/ppo.hpp"
+#include "selfmodel/rl/ppo_threads.hpp"
 #include "rl/ppo_internal.hpp"
 #include "selfmodel/rl/rollout_buffer.hpp"
 
@@ -25,6 +31,7 @@ struct PpoUpdateScratch::Impl {
   Part<float> f;
   Mlp<float> actor_f, critic_f;  // the float update's copies of the policy's nets
   std::vector<Eigen::Index> perm;
+  std::unique_ptr<ShardPool> pool;  // update_threads > 1: item 0 the actor, item 1 the critic
 };
 
 PpoUpdateScratch::PpoUpdateScratch() : impl_(std::make_unique<Impl>()) {}
@@ -33,6 +40,20 @@ PpoUpdateScratch::PpoUpdateScratch(PpoUpdateScratch&&) noexcept = default;
 PpoUpdateScratch& PpoUpdateScratch::operator=(PpoUpdateScratch&&) noexcept = default;
 
 namespace {
+
+// Runs fn(0) (the actor's part) and fn(1) (the critic's) on the pool's threads, or one after
+// the other without one. The two touch disjoint nets, workspaces, gradients and Adam states,
+// and neither part's arithmetic depends on where it runs, so the bytes do not depend on the
+// thread count.
+template <class F>
+void actor_and_critic(ShardPool* pool, const F& fn) {
+  if (pool) {
+    pool->run(fn);
+  } else {
+    fn(0);
+    fn(1);
+  }
+}
 
 // The loss over one minibatch given as column views (a minibatch is a column range of the
 // shuffled rollout: no per-minibatch gather). The networks run in S; the per-sample math
@@ -46,7 +67,7 @@ PpoLossTerms loss_core(const Mlp<S>& actor, const Mlp<S>& critic, const Eigen::V
                        const Eigen::Ref<const Eigen::VectorXd>& advantages,
                        const Eigen::Ref<const Eigen::VectorXd>& returns,
                        const Eigen::Ref<const Eigen::VectorXd>& old_values, const PpoOptions& options,
-                       PpoLossWorkspaceT<S>& ws, PpoGradientsT<S>* grads) {
+                       PpoLossWorkspaceT<S>& ws, PpoGradientsT<S>* grads, ShardPool* pool = nullptr) {
   const Eigen::Index B = obs.cols();
   const int K = static_cast<int>(log_std.size());
   if (B < 1) throw std::invalid_argument("ppo_loss: empty batch");
@@ -69,8 +90,13 @@ PpoLossTerms loss_core(const Mlp<S>& actor, const Mlp<S>& critic, const Eigen::V
     const double sd = std::sqrt((adv.array() - mu).square().sum() / static_cast<double>(B - 1));
     adv = (adv.array() - mu) / (sd + 1e-8);
   }
-  const auto mean = actor.forward(obs, ws.actor);
-  const auto value = critic.forward(obs, ws.critic);
+  using ConstMap = typename Mlp<S>::ConstMatrixMap;
+  const S* out[2] = {nullptr, nullptr};
+  actor_and_critic(pool, [&](int i) {
+    out[i] = i == 0 ? actor.forward(obs, ws.actor).data() : critic.forward(obs, ws.critic).data();
+  });
+  const ConstMap mean(out[0], actor.spec().output_dim(), B);
+  const ConstMap value(out[1], 1, B);
   // Scalar std::exp: GCC 12 warns falsely inside Eigen's AVX-512 exp (as for GCC bug 105593).
   Eigen::VectorXd& inv_std = ws.inv_std;
   for (int k = 0; k < K; ++k) inv_std[k] = std::exp(-log_std[k]);
@@ -138,8 +164,12 @@ PpoLossTerms loss_core(const Mlp<S>& actor, const Mlp<S>& critic, const Eigen::V
   t.entropy = log_std.sum() + static_cast<double>(K) * (0.5 + 0.91893853320467274178);
   t.loss = t.policy_loss - options.ent_coef * t.entropy + options.vf_coef * t.value_loss;
   if (grads) {
-    actor.backward(ws.actor, ws.d_mean.leftCols(B), grads->actor);
-    critic.backward(ws.critic, ws.d_value.leftCols(B), grads->critic);
+    actor_and_critic(pool, [&](int i) {
+      if (i == 0)
+        actor.backward(ws.actor, ws.d_mean.leftCols(B), grads->actor);
+      else
+        critic.backward(ws.critic, ws.d_value.leftCols(B), grads->critic);
+    });
     grads->log_std.array() += d_log_std.array() - options.ent_coef;
   }
   return t;
@@ -223,7 +253,7 @@ PpoUpdateResult update_epochs(Mlp<S>& actor, Mlp<S>& critic, Eigen::VectorXd& lo
                               const RolloutBuffer& buf, const PpoOptions& options,
                               Adam<S>& adam_actor, Adam<S>& adam_critic, Adam<double>& adam_log_std,
                               Rng& rng, std::vector<Eigen::Index>& perm,
-                              PpoUpdateScratch::Impl::Part<S>& sc) {
+                              PpoUpdateScratch::Impl::Part<S>& sc, ShardPool* pool) {
   PpoUpdateResult res;
   const Eigen::Index nb = buf.size();
   const int obs_dim = static_cast<int>(buf.obs.rows());
@@ -275,14 +305,18 @@ PpoUpdateResult update_epochs(Mlp<S>& actor, Mlp<S>& critic, Eigen::VectorXd& lo
           loss_core<S>(actor, critic, log_std, sh.obs.middleCols(b0, B), sh.actions.middleCols(b0, B),
                        sh.log_probs.segment(b0, B), sh.advantages.segment(b0, B),
                        sh.returns.segment(b0, B), sh.values.segment(b0, B), options, sc.loss,
-                       &sc.grads);
+                       &sc.grads, pool);
       const double gn = clip_gradients(options.max_grad_norm, sc.grads);
       if (!std::isfinite(lt.loss) || !std::isfinite(gn)) {
         res.non_finite = true;
         break;
       }
-      adam_actor.step(actor.params(), sc.grads.actor);
-      adam_critic.step(critic.params(), sc.grads.critic);
+      actor_and_critic(pool, [&](int i) {
+        if (i == 0)
+          adam_actor.step(actor.params(), sc.grads.actor);
+        else
+          adam_critic.step(critic.params(), sc.grads.critic);
+      });
       adam_log_std.step(log_std, sc.grads.log_std);
       res.last = lt;
       kl_sum += lt.approx_kl;
@@ -312,18 +346,39 @@ void copy_to_float(const Mlp<double>& src, Mlp<float>& dst) {
 
 }  // namespace
 
+namespace {
+std::atomic<int> g_update_threads{1};
+}  // namespace
+
+void set_ppo_update_threads(int threads) {
+  if (threads < 1)
+    throw ConfigError("PPO update threads: expected an integer >= 1, found " + std::to_string(threads));
+  g_update_threads.store(threads, std::memory_order_relaxed);
+}
+
+int ppo_update_threads() { return g_update_threads.load(std::memory_order_relaxed); }
+
 PpoUpdateResult ppo_update(GaussianPolicy& policy, const RolloutBuffer& buf, const PpoOptions& options,
-                           PpoOptimizer& opt, Rng& rng, PpoUpdateScratch& scratch) {
+                           PpoOptimizer& opt, Rng& rng, PpoUpdateScratch& scratch, int threads) {
   PpoUpdateScratch::Impl& sc = scratch.impl();
   if (buf.size() < 1) return {};
+  if (threads < 1)
+    throw ConfigError("ppo_update: expected update threads >= 1, found " + std::to_string(threads));
+  // Two parts (actor, critic): more threads than that would idle.
+  const int use = std::min(threads, 2);
+  if (use == 1)
+    sc.pool.reset();
+  else if (!sc.pool || sc.pool->threads() != use)
+    sc.pool = std::make_unique<ShardPool>(use, 2);
+  ShardPool* pool = sc.pool.get();
   if (options.update_precision == PpoPrecision::kDouble)
     return update_epochs<double>(policy.actor(), policy.critic(), policy.log_std(), buf, options,
-                                 opt.actor, opt.critic, opt.log_std, rng, sc.perm, sc.d);
+                                 opt.actor, opt.critic, opt.log_std, rng, sc.perm, sc.d, pool);
   copy_to_float(policy.actor(), sc.actor_f);
   copy_to_float(policy.critic(), sc.critic_f);
   const PpoUpdateResult res = update_epochs<float>(sc.actor_f, sc.critic_f, policy.log_std(), buf,
                                                    options, opt.actor_f, opt.critic_f, opt.log_std,
-                                                   rng, sc.perm, sc.f);
+                                                   rng, sc.perm, sc.f, pool);
   // Exact: float → double loses nothing, so the next update's copy_to_float round-trips.
   policy.actor().params() = sc.actor_f.params().cast<double>();
   policy.critic().params() = sc.critic_f.params().cast<double>();

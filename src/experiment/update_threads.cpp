@@ -1,0 +1,17 @@
+#include "selfmodel/experiment/update_threads.hpp"
+
+#include <string>
+
+#include "selfmodel/core/error.hpp"
+#include "selfmodel/rl/ppo_threads.hpp"
+
+namespace selfmodel {
+
+void set_update_threads_flag(int threads, const char* flag) {
+  if (threads < 1)
+    throw ConfigError(std::string(flag) + ": expected an integer >= 1 (threads of each PPO update), found " +
+                      std::to_string(threads));
+  set_ppo_update_threads(threads);
+}
+
+}  // namespace selfmodel
