@@ -18,38 +18,14 @@
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/dyna.hpp"
 
+#include "ant_dyna_fixture.hpp"
+
 using namespace selfmodel;
+using selfmodel_bench::ant;
+using selfmodel_bench::AntModel;
+using selfmodel_bench::guard;
 
 namespace {
-
-struct AntModel {
-  Dataset data;
-  std::shared_ptr<const SelfModel> model;
-  std::shared_ptr<const Task> task;
-};
-
-const AntModel& ant() {
-  static const AntModel a = [] {
-    AntModel x;
-    auto robot = load_robot("ant");
-    CollectOptions c;
-    c.steps = 1000;
-    x.data = collect_random_motion(robot, c, 0);
-    SelfModelOptions o;
-    o.max_epochs = 1;
-    x.model = std::make_shared<const SelfModel>(fit_self_model(x.data, o, 0));
-    x.task = make_task(*robot, StateLayout(*robot, StateOptions{}), x.model->control_dt(), TaskOptions{});
-    return x;
-  }();
-  return a;
-}
-
-void guard(ModelEnvOptions& o, bool on) {
-  if (!on) return;
-  o.halt_threshold = 1.0;
-  o.halt_reward = 0.0;
-  o.uncertainty_penalty = 0.01;
-}
 
 void BM_DynaPpo(benchmark::State& state) {
   const AntModel& a = ant();

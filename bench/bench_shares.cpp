@@ -15,6 +15,7 @@
 
 #include <vector>
 
+#include "ant_dyna_fixture.hpp"
 #include "peak_fma.hpp"
 #include "selfmodel/core/cpu_check.hpp"
 #include "selfmodel/experiment/collect.hpp"
@@ -22,30 +23,10 @@
 #include "selfmodel/rl/ppo_threads.hpp"  // THREADS
 
 using namespace selfmodel;
+using selfmodel_bench::ant;
+using selfmodel_bench::AntModel;
 
 namespace {
-
-struct AntModel {
-  Dataset data;
-  std::shared_ptr<const SelfModel> model;
-  std::shared_ptr<const Task> task;
-};
-
-const AntModel& ant() {
-  static const AntModel a = [] {
-    AntModel x;
-    auto robot = load_robot("ant");
-    CollectOptions c;
-    c.steps = 1000;
-    x.data = collect_random_motion(robot, c, 0);
-    SelfModelOptions o;
-    o.max_epochs = 1;
-    x.model = std::make_shared<const SelfModel>(fit_self_model(x.data, o, 0));
-    x.task = make_task(*robot, StateLayout(*robot, StateOptions{}), x.model->control_dt(), TaskOptions{});
-    return x;
-  }();
-  return a;
-}
 
 // 2 · Σ_l in_l · out_l: the multiply-adds of one column's forward pass.
 double forward_flops(const std::vector<int>& sizes) {
@@ -66,11 +47,7 @@ void BM_ImaginedPpoShares(benchmark::State& state) {
   DynaOptions d;
   d.model_env.num_envs = static_cast<int>(state.range(0));
   d.ppo.num_steps = 2048 / d.model_env.num_envs;
-  if (guards) {
-    d.model_env.halt_threshold = 1.0;
-    d.model_env.halt_reward = 0.0;
-    d.model_env.uncertainty_penalty = 0.01;
-  }
+  selfmodel_bench::guard(d.model_env, guards);
   ModelVecEnv env(a.model, a.task, model_env_data(a.data, 0, *a.model), d.model_env);
   set_ppo_update_threads(static_cast<int>(state.range(2)));  // THREADS
   PpoOptions o = d.ppo;

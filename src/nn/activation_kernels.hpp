@@ -11,6 +11,8 @@
 // (padded to a whole vector), so the result does not depend on the vector width. For widths
 // that are multiples of 8 (every network in configs/) nothing changes.
 #include <cstddef>
+
+#include "nn/kernel_width.hpp"
 #include <cstdint>
 
 #if defined(__AVX__) || defined(__AVX512F__)
@@ -26,13 +28,7 @@ namespace act {
 
 using Idx = std::ptrdiff_t;
 
-#if defined(__AVX512F__)
-constexpr int kBytes = 64;
-#elif defined(__AVX__)
-constexpr int kBytes = 32;
-#else
-constexpr int kBytes = 16;
-#endif
+constexpr int kBytes = SELFMODEL_KERNEL_VEC_BYTES;
 
 typedef float VF __attribute__((vector_size(kBytes), aligned(4), may_alias));
 typedef std::int32_t VI __attribute__((vector_size(kBytes), aligned(4), may_alias));

@@ -17,6 +17,8 @@
 // differs.
 #include <cstddef>
 
+#include "nn/kernel_width.hpp"
+
 #ifndef SELFMODEL_KERNEL_ISA
 #error "define SELFMODEL_KERNEL_ISA (the namespace of this instruction set's kernels)"
 #endif
@@ -30,13 +32,7 @@ template <typename T>
 inline T min_of(T a, T b) { return b < a ? b : a; }
 
 
-#if defined(__AVX512F__)
-constexpr int kVecBytes = 64;
-#elif defined(__AVX__)
-constexpr int kVecBytes = 32;
-#else
-constexpr int kVecBytes = 16;
-#endif
+constexpr int kVecBytes = SELFMODEL_KERNEL_VEC_BYTES;
 // Register tile: kMaxVec vectors of rows × kNr columns (24 accumulators with AVX-512).
 constexpr int kMaxVec = 3;
 constexpr int kNr = kVecBytes == 64 ? 8 : 4;
