@@ -1,6 +1,6 @@
 # Protocol v2 at CI scale (issue 13): the second `repro` case of tests/experiment/sweep_repro.cpp.
-# Written, with its claim and `enforce: true`, before its first run (session 6, 2026-12-18, on
-# top of git b73570a).
+# Written, with its claim and `enforce: true`, before its first run (2026-12-18, on top of git
+# b73570a).
 # Protocol as configs/paper_v2.yaml (robots, arms, metric, axes: see there) with 5 seeds,
 # |D| = 1000 only, and 200000 imagined steps for both self-model arms. The budget was chosen from
 # the time budget alone, before any result: 80 self-model cells x ~7 s (200k imagined steps at
@@ -41,7 +41,7 @@ repro:
   # arms' benefit there rises with DoF (plain 0.042 m/DoF, CI [0.001, 0.096], p = 0.13;
   # iterative 0.048, CI [0.021, 0.074], p = 0.39; n = 3 robots). The test still runs the sweep and prints the figures; the claim, seeds
   # and budgets were not changed. docs/results.md, "Protocol v2".
-  # Session 9 (2026-12-22, the repro case in the fresh-clone .ci/run of git 85e05bc, R_ref of
+  # 2026-12-22 (the repro case in the fresh-clone .ci/run of git 85e05bc, R_ref of
   # every robot on today's code): still not met. Iterative arm, morphology axis: slope 0.0041 per
   # DoF, bootstrap 95 % CI [-0.0033, 0.0120], R^2 0.077, p = 0.59. Plain Dyna: -0.0002
   # [-0.0113, 0.0095]. At paper scale (configs/paper_v2.yaml, 10 seeds, 300k imagined) the same

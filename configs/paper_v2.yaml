@@ -1,5 +1,5 @@
 # Protocol v2 of the DoF question (issue 13), paper scale. Written, with docs/results.md
-# "Protocol v2", before any of its runs (session 6, 2026-12-18, on top of git b73570a;
+# "Protocol v2", before any of its runs (2026-12-18, on top of git b73570a;
 # the settings below are not to be changed after its first run).
 #
 # Question: does the benefit of a self-model over model-free PPO on the same real data grow

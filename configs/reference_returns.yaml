@@ -2,26 +2,26 @@
 # 1 env), mean of 10 deterministic real episodes per seed (selfmodel-eval, same seed), mean over
 # seeds 0 1 2 (scripts/reference_returns.sh, REF_SEEDS="0 1 2"); per robot the 95 % t-interval
 # half-width over the seeds and each seed's return, in metres per 100-step episode.
-# Every robot on today's code (session 8, git f36da3d, and session 9, git 35472a8; the code
-# between them computes the same model-free runs: hopper seed 0 re-run at 35472a8 gives
-# 8.282123178463886 again):
-#   hopper, walker2d, half_cheetah, ant: session 8 (`bash scripts/reference_returns.sh
-#   /work/runs/reference hopper walker2d half_cheetah ant`); its run directories did not survive
-#   the machine, so their means are of the per-seed returns as printed to 3 decimals:
+# Every robot on the current code (the model-free runs are unchanged between git f36da3d and
+# 35472a8: hopper seed 0 re-run at 35472a8 gives 8.282123178463886 again):
+#   hopper, walker2d, half_cheetah, ant (git f36da3d, `bash scripts/reference_returns.sh
+#   /work/runs/reference hopper walker2d half_cheetah ant`; their run directories were not kept,
+#   so their means are of the per-seed returns as printed to 3 decimals):
 #   hopper: 8.282 4.225 6.107 -> 6.205 ± 5.044 (95 % t)
 #   walker2d: 2.472 3.340 3.197 -> 3.003 ± 1.156 (95 % t)
 #   half_cheetah: 4.550 3.772 4.219 -> 4.180 ± 0.970 (95 % t)
 #   ant: 3.142 3.291 3.032 -> 3.155 ± 0.323 (95 % t)
-#   quadruped12: session 9 (2026-12-22, git 35472a8, `bash scripts/reference_returns.sh
+#   quadruped12 (2026-12-22, git 35472a8, `bash scripts/reference_returns.sh
 #   /work/runs/reference quadruped12`, about 2.5 CPU-minutes per seed):
 #   quadruped12: 1.934 2.685 2.496 -> 2.372 ± 0.971 (95 % t)
-#   quadruped4, quadruped8, humanoid: session 8 (2026-12-18, git f36da3d, about 1.5 CPU-minutes
-#   per quadruped run and 2.6 per humanoid run):
+#   quadruped4, quadruped8, humanoid (2026-12-18, git f36da3d, about 1.5 CPU-minutes per
+#   quadruped run and 2.6 per humanoid run):
 #   quadruped4: 0.906 0.893 0.946 -> 0.915 ± 0.069 (95 % t)
 #   quadruped8: 2.594 2.865 2.963 -> 2.807 ± 0.474 (95 % t)
 #   humanoid: 2.888 2.125 3.114 -> 2.709 ± 1.287 (95 % t)
-# History (session 5 build, superseded): hopper 4.499, walker2d 3.270, half_cheetah 4.132,
-# ant 3.252, quadruped12 2.053 (docs/results.md, "History").
+# Earlier values of older builds: git log -p configs/reference_returns.yaml.
+# A mapping robot: R_ref; a robot absent (or null) has no normalised gain. Any robot name may be
+# listed, shipped or added by file (its name is the file name without extension).
 reference:
   hopper: 6.204666666666667
   walker2d: 3.003

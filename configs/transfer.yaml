@@ -10,7 +10,7 @@
 # Chosen by development round 2 (docs/dyna.md, "Development round 2"): seeds 100-104, hopper and
 # half_cheetah, |D| = 10k, 300032 imagined steps, decision rule written before the runs (highest
 # mean over the two robots of the mean normalised score (R - R_rand) / (R_ref - R_rand)). This
-# file replaces the one-seed choice of session 4 (penalty 0.01), which had been run on test
+# file replaces an earlier one-seed choice (penalty 0.01), which had been run on test
 # seed 0 of hopper only; that test run played no part in this choice. Mean normalised score
 # (hopper | half_cheetah | average), 5 seeds each:
 #   iter (2 rounds)          0.254 | 0.149 | 0.202   <- chosen
@@ -31,7 +31,7 @@
 #  * no uncertainty penalty or HALT: every penalty lost real return on half_cheetah (0.10 plain
 #    against 0.03-0.10 penalised) while helping hopper; added to the iterative mode (iterpen01)
 #    it helped hopper by 0.003 and cost half_cheetah 0.06. HALT changed little (c = 0.5 fires
-#    rarely; smaller c with kappa = 0 rewarded halting in session 4).
+#    rarely; smaller c with kappa = 0 rewarded halting in the one-seed trial).
 #  * deterministic members (the paper's, K = 5): gaussian members (K = 7, E = 5) transferred
 #    worse with and without the max-sigma penalty.
 #  * the paper's 2m+5 state, full 100-step episodes from the episode starts, random member per

@@ -25,7 +25,7 @@ motors:                       # PyBullet's joint order, 30 N·m each
 feet: [toeFL, toeFR, toeRL, toeRR]
 base: {position: [0, 0, 0.6], rpy: [0, 0, 0]}
 reset_noise: 0.05
-# loadURDF flags = 0; the reference's session never called
+# loadURDF flags = 0; the reference's PyBullet script never called
 # setPhysicsEngineParameter(deterministicOverlappingPairs=1) (pybullet_envs does): Bullet's default
 collision: {self_collision: false, exclude_all_parents: true, deterministic_overlapping_pairs: false}
 friction: {default: 0.5}      # btCollisionObject's default; every Laikago link sets 1 in <contact>

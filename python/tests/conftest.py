@@ -37,12 +37,12 @@ def rollout(env, actions, seed):
     return obs0.copy(), {k: np.stack(v) for k, v in out.items()}
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def tiny_model():
     return selfmodel.load_model(TINY_MODEL)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def hopper_data():
     """A small random-motion dataset of the hopper (20 episodes of 50 steps)."""
     return selfmodel.collect("hopper", steps=1000, seed=3, episode_steps=50)

@@ -72,7 +72,8 @@ void StateObserver::observe(const World& world, ObserverMemory& memory,
       out[k++] = 2.0 * (q_[i] - mid) / (upper_[i] - lower_[i]);
       out[k++] = 0.1 * qd_[i];
     }
-    // PyBullet's observation carries the previous step's contacts (spec §4).
+    // PyBullet's observation carries the previous step's contacts (WalkerBase.calc_state
+    // reads the obs before it refreshes feet_contact).
     world.foot_contacts(contacts_);
     out.segment(k, layout_.num_feet()) = memory.prev_contacts;
     memory.prev_contacts = contacts_;

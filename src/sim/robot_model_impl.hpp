@@ -81,7 +81,7 @@ struct RobotModel::Impl {
   bool self_collision = false;
   bool exclude_all_parents = true;
   // PyBullet's setPhysicsEngineParameter(deterministicOverlappingPairs): pybullet_envs sets 1 (the
-  // MJCF robots' references), a plain PyBullet session keeps Bullet's default 0 (docs/robots.md).
+  // MJCF robots' references), a plain PyBullet client keeps Bullet's default 0 (docs/robots.md).
   bool deterministic_overlapping_pairs = true;
   std::vector<LockedJoint> locked;
   std::vector<int> forbidden_contact_links;

@@ -1,5 +1,5 @@
 // One robot on a ground plane in a Bullet btMultiBodyDynamicsWorld, set up as PyBullet does
-// (spec §2): see docs/robots.md for the conventions.
+// (pybullet_envs' physics settings): see docs/robots.md for the conventions.
 // The robot's bodies, colliders and limits are built by stages in world_bodies.cpp,
 // world_collision.cpp and world_limits.cpp (see sim/world_impl.hpp); this file keeps the
 // world's set-up, step, reset and the readers.
@@ -67,7 +67,7 @@ void World::Impl::build() {
   // pybullet_envs' setPhysicsEngineParameter(deterministicOverlappingPairs=1): the overlapping pairs
   // are processed sorted by proxy id and the island manifolds sorted by (island, body ids). A robot
   // YAML can turn it off (collision.deterministic_overlapping_pairs: false) for a reference made in
-  // a plain PyBullet session, which keeps Bullet's default (off): pairs in the pair cache's order,
+  // a plain PyBullet client, which keeps Bullet's default (off): pairs in the pair cache's order,
   // manifolds sorted by island only (docs/robots.md, "laikago").
   world->getDispatchInfo().m_deterministicOverlappingPairs = model->deterministic_overlapping_pairs;
 

@@ -74,7 +74,7 @@ std::vector<Row> replay_and_compare(char seq, const Csv& ref) {
 // Windows where the port is known to miss the README tolerance (measured in docs/robots.md,
 // "Laikago"). None since 2026-12-18: the three misses of steps 11-28 (A's FR hip 3.2 rad/s off at
 // step 20, as the chassis reached the floor) came from two PyBullet conventions now followed, the
-// reference session's unsorted overlapping pairs (collision.deterministic_overlapping_pairs:
+// reference script's unsorted overlapping pairs (collision.deterministic_overlapping_pairs:
 // false in the robot YAML) and the AABB of OBJ hulls taken before optimizeConvexHull. A known
 // miss is pinned: it is printed and recorded as a test property (the suite reports 0 skipped on
 // a fresh clone, and docs/robots.md lists the misses); a known miss that comes within tolerance

@@ -202,7 +202,7 @@ TEST(Mesh, HullBoxesAreCachedAsPyBulletCachesThem) {
 }
 
 // collision.deterministic_overlapping_pairs reaches the world: Laikago's YAML turns it off (the
-// reference session's default); with it on, the four toes landing together at step 8 are
+// reference script's default); with it on, the four toes landing together at step 8 are
 // solved in another order and the joint velocities differ.
 TEST(Mesh, DeterministicOverlappingPairsOptionReachesTheWorld) {
   const fs::path d = temp_dir("pairs");

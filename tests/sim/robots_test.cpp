@@ -65,7 +65,7 @@ TEST(Robots, SpecJointOrderAndAxes) {
   EXPECT_NEAR(ankle1.lower, 0.5236, 1e-4);
   auto cheetah = load_robot("half_cheetah");
   EXPECT_EQ(cheetah->foot_links(), (std::vector<std::string>{"ffoot", "fshin", "fthigh", "bfoot", "bshin", "bthigh"}));
-  EXPECT_EQ(cheetah->links().size(), 17u);  // world base + 16 parts (spec §4)
+  EXPECT_EQ(cheetah->links().size(), 17u);  // world base + 16 parts, as PyBullet's robot.parts
 }
 
 TEST(Robots, UnknownNameListsShippedRobots) {

@@ -20,7 +20,7 @@ enum class StateKind {
   /// "qd" (m joint velocities, rad/s), "v" (torso COM velocity x, y, z in the yaw-aligned frame,
   /// m/s), "roll", "pitch" (rad).
   kSelfModel,
-  /// PyBullet's WalkerBase observation, 8+2m+f values, clipped to ±5 (spec §4): "dz" (z −
+  /// PyBullet's WalkerBase observation, 8+2m+f values, clipped to ±5 (WalkerBase.calc_state): "dz" (z −
   /// initial z), "sin_target", "cos_target", "v_scaled" (0.3 × yaw-frame velocity), "roll",
   /// "pitch", "joints" (interleaved scaled position and 0.1 × velocity), "contacts" (feet,
   /// one step late as in PyBullet).

@@ -30,7 +30,8 @@ class StateObserver {
   void begin_episode(const World& world, ObserverMemory& memory);
   /// Writes the current state of `world` into `out` (layout.dim()).
   void observe(const World& world, ObserverMemory& memory, Eigen::Ref<Eigen::VectorXd> out);
-  /// PyBullet's walk_target_dist (m) to the target at (1000, 0), from the parts mean (spec §4).
+  /// PyBullet's walk_target_dist (m) to the target at (1000, 0), from the parts mean
+  /// (WalkerBase.calc_state).
   static double walk_target_distance(const World& world);
 
  private:

@@ -146,7 +146,7 @@ struct PybulletTaskOptions {
   }
 };
 
-/// PyBullet's WalkerBaseBulletEnv reward and termination (spec §5): alive bonus, progress
+/// PyBullet's WalkerBaseBulletEnv reward and termination (its step()): alive bonus, progress
 /// towards the target, electricity and joint-limit costs; ends when alive < 0. Needs the
 /// kPybullet state layout and RealInfo (the real env).
 class PybulletTask : public Task {

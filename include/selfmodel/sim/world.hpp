@@ -2,7 +2,7 @@
 /// @file
 /// One Bullet world holding one robot on a ground plane: the mutable half of the model/data
 /// split (RobotModel is shared and immutable, each environment instance owns a World).
-/// Physics as PyBullet's locomotion envs (spec §2): btMultiBodyDynamicsWorld, gravity -9.8,
+/// Physics as pybullet_envs' locomotion envs set it: btMultiBodyDynamicsWorld, gravity -9.8,
 /// control step 0.0165 s as 4 substeps, 5 solver iterations, contact ERP 0.9, torque control.
 #include <Eigen/Core>
 #include <array>
@@ -16,7 +16,7 @@
 
 namespace selfmodel {
 
-/// Physics settings; the defaults are PyBullet's (spec §2).
+/// Physics settings; the defaults are what pybullet_envs' locomotion envs set.
 struct PhysicsOptions {
   double control_dt = 0.0165;    ///< seconds per control step
   int substeps = 4;              ///< internal steps per control step
@@ -112,7 +112,8 @@ class World {
   /// True if the named link currently has a contact point with the ground.
   bool link_touches_ground(int link_index) const;
   /// Mean of the COM world x, y over PyBullet's robot.parts list (every link, massless ones too,
-  /// plus the floor at the origin), reproducing the observation quirk of spec §4.
+  /// plus the floor at the origin), reproducing the observation quirk of
+  /// WalkerBase.calc_state (reset() adds the floor to robot.parts).
   std::array<double, 2> parts_mean_xy() const;
   /// World COM position of every link (links() order), for trajectories and plots.
   void link_positions(std::vector<std::array<double, 3>>& out) const;
