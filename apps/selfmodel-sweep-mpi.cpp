@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       }
       const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
-      app::print_repro_line(summary);
+      app::print_repro_line(summary, config, a.flags());
     } else {
       int msg[2] = {-1, 0};
       for (;;) {

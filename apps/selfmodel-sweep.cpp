@@ -1,8 +1,9 @@
 // selfmodel-sweep: the DoF-versus-benefit sweep (docs/results.md, docs/cluster.md).
 //   selfmodel-sweep [run|merge|status] --config FILE --out DIR [--jobs N] [--set k=v] [--cells i/n]
 // With no arguments: runs the CI-scale sweep of the embedded configs/ci.yaml into runs/sweep-ci,
-// merges it and prints the R² against the paper's 0.90. `run` skips finished cells (resume) and,
-// when it ran the whole sweep (no shard), merges at the end. A shard comes from --cells i/n or
+// merges it and prints what it ran and found: the protocol, every metric's slope and R² with
+// their CIs, then the claim line. `run` skips finished cells (resume) and, when it ran the
+// whole sweep (no shard), merges at the end. A shard comes from --cells i/n or
 // from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus SLURM_ARRAY_TASK_MIN).
 #include <cstdlib>
 #include <iostream>
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
     if (command == "merge") {
       const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
-      app::print_repro_line(summary);
+      app::print_repro_line(summary, config, a.flags());
       return 0;
     }
     SweepRunOptions ro;
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
     if (ro.shard_count == 1) {
       const SweepSummary summary = merge_sweep(config, out);
       std::cout << "wrote " << out.string() << "/{results.csv,summary.json,report.md,*.svg}\n";
-      app::print_repro_line(summary);
+      app::print_repro_line(summary, config, a.flags());
     } else {
       std::cout << "shard done; run `selfmodel-sweep merge` with the same --config and --out when all shards are\n";
     }

@@ -3,6 +3,8 @@
 // With --env model PPO trains inside a self-model (loaded with --model or fitted on --data and
 // saved as model.smself) by train_dyna, which evaluates the policy in the imagined and in the
 // real env (dyna.csv, dyna.svg: the two returns side by side). The run itself is train_policy_run (experiment/train_policy.hpp).
+// With --sweep FILE --cell KEY it runs one sweep cell's plan instead (train_policy_cell_to_dir):
+// the cell's figures to the byte, plus the policy file and curves a sweep cell does not keep.
 #include <iostream>
 
 #include "app_common.hpp"
@@ -13,7 +15,7 @@ int main(int argc, char** argv) {
   app::App app("selfmodel-train-policy",
                "Trains a PPO policy (Gaussian actor, value critic, CleanRL defaults) on a robot and "
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
-  std::string env_kind, robot, task, model_path, data_path;
+  std::string env_kind, robot, task, model_path, data_path, sweep_path, cell_key;
   std::int64_t steps = 0, budget = 0;
   int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1;
   app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
@@ -35,8 +37,30 @@ int main(int argc, char** argv) {
   app.cli().add_option("--rollout-length", rollout_length,
                        "--env model: MBPO-style k-step rollouts branched from any dataset state "
                        "(dyna.rollout_length; 0 = full episodes)");
+  app.cli().add_option("--sweep", sweep_path, "with --cell: the sweep config (--set and --seed apply to it)")
+      ->check(CLI::ExistingFile);
+  app.cli().add_option("--cell", cell_key,
+                       "run the sweep cell KEY (robot/task/d<|D|>/s<seed>/<arm>) from its plan, as "
+                       "selfmodel-sweep runs it");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
+    if (a.given("--cell") || a.given("--sweep")) {
+      if (!a.given("--cell") || !a.given("--sweep"))
+        throw ConfigError("--cell and --sweep go together: --sweep FILE --cell robot/task/d<|D|>/s<seed>/<arm>");
+      for (const char* flag : {"--config", "--env", "--robot", "--task", "--model", "--data", "--steps", "--budget",
+                               "--num-envs", "--threads", "--eval-every", "--rollout-length"})
+        if (a.given(flag))
+          throw ConfigError(std::string(flag) + ": not with --cell (the cell's settings come from --sweep; "
+                            "change them with --set)");
+      std::vector<std::string> sets = a.flags().sets;
+      if (a.flags().has_seed) sets.push_back("seed=" + std::to_string(a.flags().seed));
+      const SweepConfig sweep = load_sweep_config(sweep_path, sets);
+      const RunOutput out = a.run_output();
+      const TrainPolicyResult res = train_policy_cell_to_dir(sweep, cell_key, out, a.progress());
+      std::cout << "wrote " << out.path.string() << ": cell " << cell_key << ", real return "
+                << res.real_eval->ci.estimate << " (" << sweep.eval_episodes << " episodes)\n";
+      return res.ppo.stop_reason == PpoStopReason::kNonFiniteLoss ? 1 : 0;
+    }
     Config config = a.load_config();
     a.override_if_given(config, "--env", "env.kind", env_kind);
     a.override_if_given(config, "--robot", "robot", robot);

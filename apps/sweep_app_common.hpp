@@ -2,7 +2,7 @@
 /// @file
 /// Shared by selfmodel-sweep and selfmodel-sweep-mpi (apps only): loading the sweep config from
 /// --config / --set or, without --config, from the embedded copy of configs/ci.yaml, and the
-/// one-line R² report.
+/// brief report printed after a merge.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -24,8 +24,15 @@ inline SweepConfig load_sweep_from_flags(const CommonFlags& flags) {
                                 flags.sets);
 }
 
-/// Prints the repro check's claim line: the checked regression against the paper's R² = 0.90
-/// and every condition of the claim with whether it holds.
-inline void print_repro_line(const SweepSummary& summary) { std::cout << summary.repro.claim_line() << "\n"; }
+/// The protocol's name in the brief report: the --config file, or the embedded configs/ci.yaml.
+inline std::string protocol_name(const CommonFlags& flags) {
+  return flags.config_file.empty() ? std::string("configs/ci.yaml (embedded; protocol v1 at CI scale)") : flags.config_file;
+}
+
+/// Prints the merge's brief report (SweepSummary::brief_report): the protocol, every
+/// regression's slope and R² with their CIs, and last the repro check's claim line.
+inline void print_repro_line(const SweepSummary& summary, const SweepConfig& config, const CommonFlags& flags) {
+  std::cout << summary.brief_report(config, protocol_name(flags));
+}
 
 }  // namespace selfmodel::app

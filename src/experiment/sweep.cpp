@@ -48,9 +48,12 @@ std::string hex16(std::uint64_t h) {
   return buf;
 }
 
-bool is_shipped(const std::string& robot) {
-  const auto names = shipped_robot_names();
-  return std::find(names.begin(), names.end(), robot) != names.end();
+
+// "a, b, c".
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 // The names of enum values, for check_unique.
@@ -98,7 +101,24 @@ std::vector<ArmVariant> read_variants(const Config& cfg) {
   return out;
 }
 
-SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides,
+// The `reference` mapping (robot: R_ref or null) of `cfg` into `out`: a number sets the
+// robot's R_ref, null removes it.
+void read_reference(const Config& cfg, ReferenceReturns& out) {
+  if (!cfg.has("reference")) return;
+  if (!cfg.is_section("reference"))
+    throw ConfigError("reference: expected a mapping of robot names to R_ref (or null), at " +
+                      cfg.origin("reference").describe());
+  detail::OptionLoader loader(cfg, "reference");
+  for (const std::string& robot : cfg.keys("reference")) {
+    std::optional<double> value;
+    loader(robot, value, "R_ref of the robot (null: unavailable)");
+    if (value) out.values[robot] = *value;
+    else out.values.erase(robot);
+  }
+}
+
+// `robot_base`: the directory relative robot paths are taken from (the config file's).
+SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides, const fs::path& robot_base,
                       const std::function<Config(const std::string&)>& load_reference) {
   // The reference file fills `reference` first; the config's own values and --set win.
   cfg.set_all(overrides);
@@ -108,13 +128,17 @@ SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides,
     if (!f.empty()) {
       const Config ref = load_reference(f);
       ref.check_keys("", {"reference"});
-      load_options(ref, "reference", out.reference);
+      read_reference(ref, out.reference);
     }
   }
+  read_reference(cfg, out.reference);
+  cfg.erase("reference");  // read above: the reflection has no mappings
   std::vector<ArmVariant> variants = read_variants(cfg);
   cfg.erase("variants");  // read above: the reflection has no mappings
   load_options(cfg, "", out);
   out.variants = std::move(variants);
+  for (std::string& r : out.robots)
+    if (is_robot_path(r) && fs::path(r).is_relative()) r = fs::absolute(robot_base / r).lexically_normal().string();
   for (std::size_t i = 0; i < out.arms.size(); ++i)  // named here, where the file position is known
     if (!sweep_detail::arm_of(out.arms[i]) && !out.variant(out.arms[i]))
       throw ConfigError("arms[" + std::to_string(i) +
@@ -133,15 +157,26 @@ constexpr const char* kArmSections[] = {"env", "task", "model", "dyna", "model_f
 // Config
 
 std::optional<double> ReferenceReturns::get(const std::string& robot) const {
-  if (robot == "hopper") return hopper;
-  if (robot == "walker2d") return walker2d;
-  if (robot == "half_cheetah") return half_cheetah;
-  if (robot == "ant") return ant;
-  if (robot == "quadruped4") return quadruped4;
-  if (robot == "quadruped8") return quadruped8;
-  if (robot == "quadruped12") return quadruped12;
-  if (robot == "humanoid") return humanoid;
-  return std::nullopt;
+  const auto it = values.find(robot);
+  if (it == values.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string reference_yaml(const ReferenceReturns& reference) {
+  if (reference.values.empty()) return "";
+  std::string out = "\n# R_ref per robot: model-free PPO at 1M real steps (a robot absent: unavailable)\nreference:\n";
+  for (const auto& [robot, value] : reference.values) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", value);
+    out += "  " + robot + ": " + buf + "\n";
+  }
+  return out;
+}
+
+std::string sweep_yaml(const SweepConfig& config) {
+  SweepConfig resolved = config;
+  resolved.reference_file.clear();  // its values are inlined in `reference`
+  return to_yaml(resolved) + reference_yaml(resolved.reference) + variants_yaml(resolved.variants);
 }
 
 std::vector<std::pair<std::string, std::vector<std::string>>> AxesOptions::named() const {
@@ -280,9 +315,13 @@ void SweepConfig::validate() const {
       if (!seen.insert(d).second)
         throw ConfigError("data_sizes: " + std::to_string(d) + " is listed twice");
   }
-  for (const auto& r : robots)
-    if (!is_shipped(r))
-      throw ConfigError("robots: expected a shipped robot name, found '" + r + "'");
+  check_unique(robot_names(), "robots (by name)");
+  for (const auto& r : robots) {
+    if (is_robot_path(r) ? !fs::is_regular_file(r) : !shipped_robot_file(r))
+      throw ConfigError("robots: expected a shipped robot name (one of " + join_names(shipped_robot_names()) +
+                        ") or the path of a robot .yaml or .urdf file, found '" + r + "'" +
+                        (is_robot_path(r) ? " (no such file)" : ""));
+  }
   for (TaskName t : tasks)
     if (t != TaskName::kWalk && t != TaskName::kJump)
       throw ConfigError("tasks: expected walk or jump (tasks a self-model can score), found '" +
@@ -293,7 +332,7 @@ void SweepConfig::validate() const {
                         std::to_string(members.size()));
     check_unique(members, "axes." + name);
     for (const auto& r : members)
-      if (std::find(robots.begin(), robots.end(), r) == robots.end())
+      if (const std::vector<std::string> names = robot_names(); std::find(names.begin(), names.end(), r) == names.end())
         throw ConfigError("axes." + name + ": '" + r + "' is not one of the sweep's robots");
   }
   validate_arms(*this);
@@ -317,7 +356,7 @@ void SweepConfig::validate() const {
 SweepConfig load_sweep_config(const fs::path& path, const std::vector<std::string>& overrides) {
   const Config cfg = path.empty() ? Config() : Config::from_file(path);
   const fs::path base = path.empty() ? fs::current_path() : path.parent_path();
-  return load_from(cfg, overrides, [&](const std::string& f) {
+  return load_from(cfg, overrides, base, [&](const std::string& f) {
     const fs::path p = fs::path(f).is_absolute() ? fs::path(f) : base / f;
     if (!fs::exists(p))
       throw ConfigError("reference_file: expected an existing file, found '" + p.string() + "'");
@@ -330,7 +369,7 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
                                    const std::vector<std::string>& overrides) {
   const Config cfg = Config::from_string(yaml, source_name);
   const std::string ref(reference_yaml);
-  return load_from(cfg, overrides, [&](const std::string& f) {
+  return load_from(cfg, overrides, fs::current_path(), [&](const std::string& f) {
     if (ref.empty()) throw ConfigError("reference_file '" + f + "': no embedded reference returns");
     return Config::from_string(ref, f);
   });
@@ -338,6 +377,23 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
 
 // ---------------------------------------------------------------------------------------------
 // Cells
+
+const std::string& SweepCell::robot_source() const { return robot_file.empty() ? robot : robot_file; }
+
+bool is_robot_path(const std::string& entry) {
+  const std::string ext = fs::path(entry).extension().string();
+  return entry.find('/') != std::string::npos || ext == ".yaml" || ext == ".yml" || ext == ".urdf";
+}
+
+std::string robot_label(const std::string& entry) {
+  return is_robot_path(entry) ? fs::path(entry).stem().string() : entry;
+}
+
+std::vector<std::string> SweepConfig::robot_names() const {
+  std::vector<std::string> out;
+  for (const auto& r : robots) out.push_back(robot_label(r));
+  return out;
+}
 
 const std::string& SweepCell::label() const { return arm_label.empty() ? arm_name(arm) : arm_label; }
 
@@ -347,16 +403,17 @@ std::string SweepCell::key() const {
 
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
   std::vector<SweepCell> cells;
-  for (const auto& robot : config.robots) {
-    const int dof = load_robot(robot)->num_motors();
+  for (const auto& entry : config.robots) {
+    SweepCell of_robot;
+    of_robot.robot = robot_label(entry);
+    if (is_robot_path(entry)) of_robot.robot_file = entry;
+    of_robot.dof = load_robot(of_robot.robot_source())->num_motors();
     for (TaskName task : config.tasks)
       for (int d : config.data_sizes)
         for (int s = 0; s < config.seeds; ++s)
           for (const std::string& arm : config.arms) {
-            SweepCell c;
+            SweepCell c = of_robot;
             c.index = cells.size();
-            c.robot = robot;
-            c.dof = dof;
             c.task = task;
             c.data_size = d;
             c.seed = s;
@@ -520,6 +577,7 @@ nlohmann::json CellPlan::to_json() const {
   j["format"] = 1;
   j["key"] = cell.key();
   j["robot"] = cell.robot;
+  if (!cell.robot_file.empty()) j["robot_file"] = cell.robot_file;  // a robot given by path
   j["dof"] = cell.dof;
   j["task"] = selfmodel::to_json(task);
   j["data_size"] = cell.data_size;

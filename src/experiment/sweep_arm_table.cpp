@@ -72,7 +72,7 @@ std::vector<ArmRow> arm_table(const SweepConfig& config, const GroupSummary& gro
     if (ie && ie->is_object() && ie->contains("mean_return") && (*ie)["mean_return"].is_number())
       imagined[k][r.cell.seed] = (*ie)["mean_return"].get<double>();
   }
-  std::vector<std::string> robots = config.robots;
+  std::vector<std::string> robots = config.robot_names();
   std::sort(robots.begin(), robots.end());
   std::vector<ArmRow> out;
   for (const std::string& robot : robots) {

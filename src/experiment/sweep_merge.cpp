@@ -217,7 +217,7 @@ void read_cells(const SweepConfig& config, const fs::path& out_dir, SweepSummary
   const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
   for (TaskName task : config.tasks)
     for (int d : config.data_sizes)
-      for (const auto& robot : config.robots) {
+      for (const auto& robot : config.robot_names()) {
         RobotRows rr;
         rr.robot = robot;
         for (const auto& a : config.arms) rr.per_seed[a] = std::vector<double>(n_seeds, NAN);

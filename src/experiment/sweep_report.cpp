@@ -223,6 +223,43 @@ nlohmann::json SweepSummary::to_json(const SweepConfig& /*config*/) const {
   return summary;
 }
 
+std::string SweepSummary::brief_report(const SweepConfig& config, const std::string& protocol) const {
+  auto g4 = [](double x) {
+    if (!std::isfinite(x)) return std::string("n/a");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", x);
+    return std::string(buf);
+  };
+  auto ci = [&](const ConfidenceInterval& c) { return "[" + g4(c.lo) + ", " + g4(c.hi) + "]"; };
+  std::ostringstream os;
+  os << "protocol: " << protocol << ": ";
+  std::map<std::string, int> dof;  // from the results, as the merge reads it
+  for (const CellResult& r : rows) dof[r.cell.robot] = r.cell.dof;
+  const std::vector<std::string> robots = config.robot_names();
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    os << (i ? ", " : "") << robots[i];
+    if (dof.count(robots[i])) os << " (" << dof[robots[i]] << ")";
+  }
+  os << "; seeds " << config.seeds << "; |D|";
+  for (int d : config.data_sizes) os << " " << d;
+  os << "; tasks";
+  for (TaskName t : config.tasks) os << " " << enum_to_string(t);
+  os << "; arms";
+  for (const std::string& a : config.arms) os << " " << a;
+  os << "; " << config.dyna.ppo.total_steps << " imagined steps; " << finished() << " of " << cells
+     << " cells finished\n";
+  for (const GroupSummary& g : groups)
+    for (const RegressionSummary& rg : g.regressions) {
+      os << "benefit of " << rg.arm << " over model_free vs DoF (" << enum_to_string(g.task) << ", |D| = " << g.data_size
+         << ", robots: " << axis_name(rg.axis) << ")\n";
+      for (const auto& [metric, f] : rg.by_metric)
+        os << "  " << enum_to_string(metric) << ": slope " << g4(f.fit.slope) << " " << ci(f.slope_ci) << ", R^2 "
+           << g4(f.fit.r_squared) << " " << ci(f.r2_ci) << ", p " << g4(f.fit.p_value) << "\n";
+    }
+  os << "claim: " << repro.claim_line() << "\n";
+  return os.str();
+}
+
 void write_sweep_report(const SweepConfig& config, const SweepSummary& s, const fs::path& out_dir) {
   std::ostringstream md;
   md << "# DoF-versus-benefit sweep\n\n"

@@ -48,8 +48,34 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The plan's arm with the plan's seeds, checked to have used exactly |D| real steps.
-ArmResult run_arm(const CellPlan& plan, const ArmContext& context) {
+}  // namespace
+
+ArmContext cell_arm_context(const CellPlan& plan) {
+  auto robot = load_robot(plan.cell.robot_source());
+  const StateLayout layout(*robot, plan.eval_env.state);
+  ArmContext context;
+  context.robot = robot;
+  context.task = make_task(*robot, layout, plan.eval_env.physics.control_dt, plan.task);
+  ArmEvaluation& ev = context.evaluation.emplace();
+  ev.env = plan.eval_env;
+  ev.task = plan.task;
+  ev.options.episodes = plan.eval_episodes;
+  ev.options.num_envs = plan.eval_episodes;
+  ev.options.threads = 1;
+  ev.options.deterministic = true;
+  ev.seed = plan.seeds.eval;
+  return context;
+}
+
+ArmResult run_cell_arm(const CellPlan& plan, const ArmContext& context) {
+  // Single-threaded inside: Eigen's GEMM blocking depends on its thread count. Eigen keeps that
+  // count in a process-wide static and cells run on several threads at once, so it is set
+  // once (a thread-safe static; ThreadSanitizer reported the repeated writes as a data race).
+  static const bool eigen_single_threaded = (Eigen::setNbThreads(1), true);
+  (void)eigen_single_threaded;
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+#endif
   const SweepCell& cell = plan.cell;
   switch (cell.arm) {
     case Arm::kSelfModel: {
@@ -78,42 +104,15 @@ ArmResult run_arm(const CellPlan& plan, const ArmContext& context) {
       // Uniform random actions, on the same evaluation episodes (reset seeds) as the policies.
       return run_random_arm(context);
   }
-  throw std::invalid_argument("run_cell: the cell's arm is not an Arm value");
+  throw std::invalid_argument("run_cell_arm: the cell's arm is not an Arm value");
 }
 
-}  // namespace
-
-nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
-  // Single-threaded inside: Eigen's GEMM blocking depends on its thread count. Eigen keeps that
-  // count in a process-wide static and run_cell runs on several threads at once, so it is set
-  // once (a thread-safe static; ThreadSanitizer reported the repeated writes as a data race).
-  static const bool eigen_single_threaded = (Eigen::setNbThreads(1), true);
-  (void)eigen_single_threaded;
-#ifdef _OPENMP
-  omp_set_num_threads(1);
-#endif
-  const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = thread_cpu_seconds();
-  const CellPlan plan = cell_plan(config, cell);  // what is hashed is what runs
-  auto robot = load_robot(cell.robot);
-  const StateLayout layout(*robot, plan.eval_env.state);
-  ArmContext context;
-  context.robot = robot;
-  context.task = make_task(*robot, layout, plan.eval_env.physics.control_dt, plan.task);
-  ArmEvaluation& ev = context.evaluation.emplace();
-  ev.env = plan.eval_env;
-  ev.task = plan.task;
-  ev.options.episodes = plan.eval_episodes;
-  ev.options.num_envs = plan.eval_episodes;
-  ev.options.threads = 1;
-  ev.options.deterministic = true;
-  ev.seed = plan.seeds.eval;
-  const ArmResult arm = run_arm(plan, context);
-
+CellResult cell_result(const CellPlan& plan, const ArmResult& arm) {
+  const SweepCell& cell = plan.cell;
   CellResult result;
   result.cell = cell;
-  const nlohmann::json plan_json = plan.to_json();
-  result.config_hash = plan_hash(plan_json);
+  result.config = plan.to_json();
+  result.config_hash = plan_hash(result.config);
   result.real_training_steps = arm.real_transitions;
   nlohmann::json& r = result.details;
   // The code that computed it (core/version.hpp): kept out of config_hash, so results.csv
@@ -128,18 +127,36 @@ nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const 
   }
   if (arm.ppo && cell.arm != Arm::kSelfModelIterative) {
     nlohmann::json pj = arm.ppo->summary.to_json();
-    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s"}) pj.erase(k);
+    // learner_share is a ratio of timings too: kept, result.json's bytes would depend on the load.
+    for (const char* k : {"wall_s", "env_s", "inference_s", "update_s", "learner_share"}) pj.erase(k);
     r["ppo"] = pj;
   }
   if (cell.arm == Arm::kSelfModelIterative) r["rounds"] = iterative_rounds_json(arm.rounds);
   if (arm.imagined_eval) r["imagined_eval"] = arm.imagined_eval->to_json();
-  const PolicyEvaluation& evaluation = *arm.real_eval;
-  result.mean_return = evaluation.ci.estimate;
-  result.real_eval = CellEvaluation::of(evaluation);
+  if (!arm.real_eval) throw std::invalid_argument("cell_result: the arm of " + cell.key() + " has no real evaluation");
+  result.mean_return = arm.real_eval->ci.estimate;
+  result.real_eval = CellEvaluation::of(*arm.real_eval);
+  return result;
+}
+
+SweepCell find_cell(const SweepConfig& config, const std::string& key) {
+  const std::vector<SweepCell> cells = enumerate_cells(config);
+  for (const SweepCell& c : cells)
+    if (c.key() == key) return c;
+  throw ConfigError("--cell: expected the key of one of the sweep's " + std::to_string(cells.size()) +
+                    " cells (robot/task/d<|D|>/s<seed>/<arm>, e.g. '" + (cells.empty() ? std::string() : cells.front().key()) +
+                    "'), found '" + key + "'");
+}
+
+nlohmann::json run_cell(const SweepConfig& config, const SweepCell& cell, const fs::path& out_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  const CellPlan plan = cell_plan(config, cell);  // what is hashed is what runs
+  const ArmResult arm = run_cell_arm(plan, cell_arm_context(plan));
+  CellResult result = cell_result(plan, arm);
   // Timing is kept apart from the results (it differs between runs).
   result.timing = CellTiming{std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                              thread_cpu_seconds() - c0};
-  result.config = plan_json;
   const nlohmann::json rj = result.to_json();
   const fs::path dir = cell_dir(out_dir, cell);
   fs::create_directories(dir);
@@ -188,10 +205,7 @@ std::vector<SweepCell> prepare_sweep(const SweepConfig& config, const fs::path& 
                                      int shard_count, int* skipped) {
   config.validate();
   fs::create_directories(out_dir / "cells");
-  SweepConfig resolved = config;
-  resolved.reference_file.clear();  // its values are inlined in `reference`
-  write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + to_yaml(resolved) +
-                                           variants_yaml(resolved.variants));
+  write_atomic(out_dir / "sweep.yaml", "# resolved sweep configuration (selfmodel-sweep)\n" + sweep_yaml(config));
   // Provenance of this invocation (each shard or rank rewrites it atomically; the cells keep
   // their own run.json).
   write_json(out_dir / "run.json", make_run_info(config.seed, {"shard", std::to_string(shard_index),

@@ -11,11 +11,57 @@
 #include "selfmodel/core/log.hpp"
 #include "selfmodel/core/svg_plot.hpp"
 #include "selfmodel/experiment/arms.hpp"
+#include "selfmodel/experiment/sweep.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/rl/ppo.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
 namespace selfmodel {
+
+namespace {
+
+// What a policy file's metadata and the learning curve name.
+struct PolicyProvenance {
+  std::string robot, task;
+  TaskOptions task_options;
+  BulletEnvOptions env;
+  std::string layout_signature;
+  std::uint64_t seed = 0;
+  EnvKind trained_in = EnvKind::kReal;
+};
+
+// policy.smpol (metadata: robot, task, its YAML, state and physics YAML, layout, env steps,
+// seed, env kind), learning_curve.svg, and the PPO summary's keys added to `summary`.
+void write_policy_files(const RunDir& run, PpoResult& res, const PolicyProvenance& p, nlohmann::json& summary) {
+  const bool imagined = p.trained_in == EnvKind::kModel;
+  nlohmann::json& meta = res.policy.metadata();
+  meta["robot"] = p.robot;
+  meta["task"] = p.task;
+  meta["task_yaml"] = to_yaml(p.task_options, "task");
+  meta["state_yaml"] = to_yaml(p.env.state, "state");
+  meta["physics_yaml"] = to_yaml(p.env.physics, "physics");
+  meta["layout_signature"] = p.layout_signature;
+  meta["env_steps"] = res.summary.env_steps;
+  meta["seed"] = p.seed;
+  meta["trained_in"] = enum_to_string(p.trained_in);
+  save_policy(run.file("policy.smpol"), res.policy);
+
+  SvgSeries curve{"training episodes (mean per update)", {}, {}, "", false};
+  for (const PpoUpdateStats& s : res.history) {
+    curve.x.push_back(static_cast<double>(s.env_steps));
+    curve.y.push_back(s.episode_return);
+  }
+  SvgPlotOptions po;
+  po.title = p.robot + " / " + p.task + ": PPO learning curve" + (imagined ? " (imagined episodes)" : "");
+  po.x_label = imagined ? "imagined steps" : "environment steps";
+  po.y_label = "episode return";
+  write_svg_line_plot(run.file("learning_curve.svg"), {curve}, po);
+
+  const nlohmann::json ppo_summary = res.summary.to_json();
+  for (auto it = ppo_summary.begin(); it != ppo_summary.end(); ++it) summary[it.key()] = it.value();
+}
+
+}  // namespace
 
 TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) {
   TrainPolicyConfig cfg;
@@ -133,33 +179,9 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   }
   csv.close();
   PpoResult& res = *arm.ppo;
-
-  nlohmann::json& meta = res.policy.metadata();
-  meta["robot"] = model->name();
-  meta["task"] = task_obj->name();
-  meta["task_yaml"] = to_yaml(cfg.task, "task");
-  meta["state_yaml"] = to_yaml(cfg.env.bullet.state, "state");
-  meta["physics_yaml"] = to_yaml(cfg.env.bullet.physics, "physics");
-  meta["layout_signature"] = layout.signature();
-  meta["env_steps"] = res.summary.env_steps;
-  meta["seed"] = cfg.seed;
-  meta["trained_in"] = enum_to_string(cfg.env.kind);
-  save_policy(run.file("policy.smpol"), res.policy);
-
-  SvgSeries curve{"training episodes (mean per update)", {}, {}, "", false};
-  for (const PpoUpdateStats& s : res.history) {
-    curve.x.push_back(static_cast<double>(s.env_steps));
-    curve.y.push_back(s.episode_return);
-  }
-  SvgPlotOptions po;
-  po.title = model->name() + " / " + task_obj->name() + ": PPO learning curve" +
-             (imagined ? " (imagined episodes)" : "");
-  po.x_label = imagined ? "imagined steps" : "environment steps";
-  po.y_label = "episode return";
-  write_svg_line_plot(run.file("learning_curve.svg"), {curve}, po);
-
-  const nlohmann::json ppo_summary = res.summary.to_json();
-  for (auto it = ppo_summary.begin(); it != ppo_summary.end(); ++it) summary[it.key()] = it.value();
+  write_policy_files(run, res, PolicyProvenance{model->name(), task_obj->name(), cfg.task, cfg.env.bullet,
+                                                layout.signature(), cfg.seed, cfg.env.kind},
+                     summary);
   run.write_summary(summary);
   out.ppo = res.summary;
   out.summary = std::move(summary);
@@ -172,6 +194,63 @@ TrainPolicyResult train_policy_to_dir(const TrainPolicyConfig& cfg, const RunOut
   run.write_config(to_yaml(cfg));
   run.write_run_info(cfg.seed, out.command_line);
   return train_policy_run(cfg, run, progress);
+}
+
+TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::string& key, const RunOutput& out,
+                                           const ProgressCallback& progress) {
+  const SweepCell cell = find_cell(sweep, key);
+  if (cell.arm == Arm::kRandom)
+    throw ConfigError("--cell " + key + ": expected a cell of an arm that trains a policy (self_model, "
+                      "self_model_iterative, model_free or a variant of them), found the random arm");
+  const CellPlan plan = cell_plan(sweep, cell);  // the plan the sweep hashes and runs
+  const bool imagined = is_self_model_arm(cell.arm);
+  const RunDir run = RunDir::create(out.path, out.force);
+  run.write_config(sweep_yaml(sweep));
+  run.write_run_info(sweep.seed, out.command_line, {{"cell", key}});
+
+  ArmContext context = cell_arm_context(plan);
+  CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
+  std::optional<CsvAppendLog> dcsv;
+  if (imagined) dcsv.emplace(run.file("dyna.csv"), dyna_csv_header());
+  context.callbacks.progress = progress;
+  context.callbacks.on_update = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
+  if (imagined) context.callbacks.on_eval = [&](const DynaEvalPoint& p) { dcsv->append(dyna_csv_row(p)); };
+  context.verbose = true;
+  ArmResult arm = run_cell_arm(plan, context);
+  csv.close();
+  if (dcsv) dcsv->close();
+  const CellResult result = cell_result(plan, arm);
+  // The sweep's cells/<key>/result.json, without the timing.
+  write_json(run.file("result.json"), result.to_json());
+
+  const std::string task_name = context.task->name();
+  nlohmann::json summary;
+  summary["cell"] = key;
+  summary["robot"] = context.robot->name();
+  summary["task"] = task_name;
+  summary["policy"] = "policy.smpol";
+  summary["env"] = enum_to_string(imagined ? EnvKind::kModel : EnvKind::kReal);
+  if (imagined) {
+    save_self_model(run.file("model.smself"), *arm.model);
+    summary["model"] = std::string("model.smself");
+    write_dyna_plot(run.file("dyna.svg"), arm.curve, context.robot->name() + " / " + task_name);
+    if (cell.arm == Arm::kSelfModelIterative) write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
+    summary["imagined_eval"] = arm.imagined_eval->to_json();
+  }
+  summary["real_eval"] = arm.real_eval->to_json();
+  summary["real_transitions"] = arm.real_transitions;
+  const StateLayout layout(*context.robot, plan.eval_env.state);
+  const BulletEnvOptions& env = imagined ? plan.eval_env : plan.train_env;
+  write_policy_files(run, *arm.ppo, PolicyProvenance{context.robot->name(), task_name, plan.task, env, layout.signature(),
+                                                     plan.seeds.train, imagined ? EnvKind::kModel : EnvKind::kReal},
+                     summary);
+  run.write_summary(summary);
+  TrainPolicyResult res;
+  res.ppo = arm.ppo->summary;
+  res.summary = std::move(summary);
+  if (imagined) res.imagined_eval = arm.imagined_eval;
+  res.real_eval = arm.real_eval;
+  return res;
 }
 
 }  // namespace selfmodel

@@ -442,21 +442,49 @@ std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos) {
     throw RobotError(name_or_path + ": expected a .yaml robot definition or a .urdf file");
   }
+  if (const std::optional<fs::path> y = shipped_robot_file(name_or_path)) return build(*y, *y);
   std::string tried;
-  for (const auto& d : data_dirs()) {
-    const fs::path y = d / "configs" / "robots" / (name_or_path + ".yaml");
-    std::error_code ec;
-    if (fs::exists(y, ec)) return build(y, y);
-    tried += (tried.empty() ? "" : ", ") + y.string();
-  }
+  for (const auto& d : data_dirs()) tried += (tried.empty() ? "" : ", ") + (d / "configs" / "robots" / (name_or_path + ".yaml")).string();
   std::string names;
   for (const auto& n : shipped_robot_names()) names += (names.empty() ? "" : ", ") + n;
   throw RobotError("unknown robot '" + name_or_path + "' (shipped robots: " + names + "; looked for " + tried +
                    "); pass a path to a .yaml or .urdf file for your own robot");
 }
 
+std::optional<fs::path> shipped_robot_file(const std::string& name) {
+  if (name.empty() || name.find('/') != std::string::npos) return std::nullopt;
+  for (const auto& d : data_dirs()) {
+    const fs::path y = d / "configs" / "robots" / (name + ".yaml");
+    std::error_code ec;
+    if (fs::is_regular_file(y, ec)) return y;
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> shipped_robot_names() {
-  return {"hopper", "quadruped4", "walker2d", "half_cheetah", "ant", "quadruped8", "quadruped12", "humanoid"};
+  // Every configs/robots/*.yaml of the data directories; a name found in several is the first's.
+  std::map<std::string, fs::path> files;
+  for (const auto& d : data_dirs()) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d / "configs" / "robots", ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".yaml" && it->is_regular_file(ec)) files.emplace(it->path().stem().string(), it->path());
+  }
+  std::vector<std::pair<int, std::string>> by_dof;
+  for (const auto& [name, file] : files) {
+    // The motor count from the YAML's `motors` list when it has one (loading Laikago's meshes
+    // for it would take seconds), else from the loaded robot.
+    int dof = -1;
+    try {
+      const YAML::Node motors = YAML::LoadFile(file.string())["motors"];
+      if (motors.IsSequence()) dof = static_cast<int>(motors.size());
+    } catch (const YAML::Exception&) {
+    }
+    by_dof.emplace_back(dof >= 0 ? dof : build(file, file)->num_motors(), name);
+  }
+  std::sort(by_dof.begin(), by_dof.end());  // DoF, then name
+  std::vector<std::string> names;
+  for (const auto& [dof, name] : by_dof) names.push_back(name);
+  return names;
 }
 
 }  // namespace selfmodel

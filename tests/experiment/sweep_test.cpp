@@ -210,7 +210,7 @@ TEST(SweepCellsTest, HashIsStableAndTracksRelevantOptions) {
   EXPECT_NE(cell_config_hash(more, cells[0]), h);             // self-model arm changes
   EXPECT_EQ(cell_config_hash(more, cells[1]), cell_config_hash(c, cells[1]));  // model-free does not
   SweepConfig ref = c;
-  ref.reference.hopper = 99.0;  // merge-only settings leave the cells alone
+  ref.reference.values["hopper"] = 99.0;  // merge-only settings leave the cells alone
   ref.repro.enforce = false;
   for (const auto& cell : cells) EXPECT_EQ(cell_config_hash(ref, cell), cell_config_hash(c, cell));
   // Plain Dyna ignores dyna.iterative, so its cells keep their hash; the iterative arm's change.

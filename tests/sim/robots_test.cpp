@@ -1,9 +1,10 @@
-// Shipped robots load with the spec's structure; user robots load from a path.
+// Shipped robots load with PyBullet's structure (motors, feet, masses); user robots load from a path.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <ostream>
+#include <set>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/world.hpp"
@@ -53,6 +54,22 @@ INSTANTIATE_TEST_SUITE_P(Spec, ShippedRobot,
 
 TEST(Robots, ShippedNamesAllLoad) {
   for (const auto& n : shipped_robot_names()) EXPECT_NO_THROW(load_robot(n)) << n;
+}
+
+TEST(Robots, ShippedNamesAreEveryRobotYamlInDofOrder) {
+  std::set<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(SELFMODEL_SOURCE_DIR) / "configs/robots"))
+    if (e.path().extension() == ".yaml") files.insert(e.path().stem().string());
+  const std::vector<std::string> names = shipped_robot_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), files);
+  EXPECT_EQ(names.size(), files.size());
+  for (std::size_t i = 1; i < names.size(); ++i) {
+    const int a = load_robot(names[i - 1])->num_motors(), b = load_robot(names[i])->num_motors();
+    EXPECT_TRUE(a < b || (a == b && names[i - 1] < names[i])) << names[i - 1] << " (" << a << ") before " << names[i] << " (" << b << ")";
+  }
+  EXPECT_EQ(shipped_robot_file("hopper"), std::filesystem::path(SELFMODEL_SOURCE_DIR) / "configs/robots/hopper.yaml");
+  EXPECT_FALSE(shipped_robot_file("nobot").has_value());
+  EXPECT_FALSE(shipped_robot_file("../configs/robots/hopper").has_value());
 }
 
 TEST(Robots, SpecJointOrderAndAxes) {

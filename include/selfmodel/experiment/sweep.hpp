@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -29,26 +30,14 @@
 
 namespace selfmodel {
 
-/// Reference returns R_ref per shipped robot: model-free PPO at 1M real steps (walk task, the
-/// sweep's episode length), produced by scripts/reference_returns.sh and stored in
-/// configs/reference_returns.yaml. Unset (null): the normalised gain is reported as unavailable.
+/// Reference returns R_ref per robot: model-free PPO at 1M real steps (walk task, the sweep's
+/// episode length), produced by scripts/reference_returns.sh and stored in
+/// configs/reference_returns.yaml. A robot without one (absent or null in the file): the
+/// normalised gain is reported as unavailable.
 struct ReferenceReturns {
-  std::optional<double> hopper, walker2d, half_cheetah, ant, quadruped4, quadruped8, quadruped12,
-      humanoid;
-  /// R_ref of `robot` (a shipped robot name), or nullopt if unset or not a shipped robot.
+  std::map<std::string, double> values;  ///< R_ref (m per episode) by robot name
+  /// R_ref of `robot` (a robot name as the sweep's cells name it), or nullopt if it has none.
   std::optional<double> get(const std::string& robot) const;
-  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
-  template <class V>
-  void visit(V& v) {
-    v("hopper", hopper, "R_ref of hopper (null: unavailable)");
-    v("walker2d", walker2d, "R_ref of walker2d");
-    v("half_cheetah", half_cheetah, "R_ref of half_cheetah");
-    v("ant", ant, "R_ref of ant");
-    v("quadruped4", quadruped4, "R_ref of quadruped4");
-    v("quadruped8", quadruped8, "R_ref of quadruped8");
-    v("quadruped12", quadruped12, "R_ref of quadruped12");
-    v("humanoid", humanoid, "R_ref of humanoid");
-  }
 };
 
 /// A benefit of a self-model arm over model_free, per robot (see BenefitFigures).
@@ -166,7 +155,9 @@ struct ArmSettings {
 /// The whole sweep (config file root).
 struct SweepConfig {
   std::uint64_t seed = 0;  ///< root seed; every cell's streams derive from it and the cell key
-  /// Robots (shipped names); DoF is taken from each robot's motor count.
+  /// Robots: shipped names (configs/robots/<name>.yaml) or paths to a robot .yaml or .urdf
+  /// file (relative to the config file), named in keys, tables and `reference` by robot_label;
+  /// DoF is taken from each robot's motor count.
   std::vector<std::string> robots = {"hopper", "walker2d", "half_cheetah", "ant", "quadruped12",
                                      "humanoid"};
   int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
@@ -187,6 +178,8 @@ struct SweepConfig {
   /// File holding a `reference:` section (relative to the config file; empty: none); loaded
   /// before the config's own `reference` values, which win.
   std::string reference_file;
+  /// R_ref per robot (YAML `reference`, a mapping robot: R_ref or null; not visited: the
+  /// reflection has no maps).
   ReferenceReturns reference;
   ReproOptions repro;
   AxesOptions axes;                ///< robot subsets with their own regression on DoF
@@ -204,6 +197,8 @@ struct SweepConfig {
   /// The sections arm `name` runs with: the config's, with a variant's overlays. Throws
   /// ConfigError naming the variant and key for an overlay that does not load or validate.
   ArmSettings arm_settings(const std::string& name) const;
+  /// robot_label of each of `robots`, in order.
+  std::vector<std::string> robot_names() const;
   /// The names in `arms` whose base arm trains in a self-model, in config order.
   std::vector<std::string> self_model_arms() const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
@@ -226,7 +221,6 @@ struct SweepConfig {
     v.section("dyna", dyna, "self-model arm: PPO inside the self-model");
     v.section("model_free", model_free, "model-free arm: PPO on |D| real steps");
     v("reference_file", reference_file, "YAML file with a reference: section (relative to this file)");
-    v.section("reference", reference, "R_ref per robot: model-free PPO at 1M real steps");
     v.section("repro", repro, "the CI reproduction check");
     v.section("axes", axes, "robot subsets with their own regression on DoF");
     v("bootstrap_resamples", bootstrap_resamples, "bootstrap replicates of the regression CIs",
@@ -234,9 +228,24 @@ struct SweepConfig {
   }
 };
 
+/// Whether an entry of SweepConfig::robots is a path to a robot file (it contains '/' or ends
+/// in .yaml, .yml or .urdf) rather than a shipped robot's name.
+bool is_robot_path(const std::string& entry);
+/// The name an entry of SweepConfig::robots goes by in cell keys, files, tables and
+/// `reference`: a shipped robot's name, or a path's file name without its extension
+/// ("robots/mybot.yaml" → "mybot").
+std::string robot_label(const std::string& entry);
+
 /// The `variants` section as YAML (empty for no variants), the form load_sweep_config reads;
 /// sweep.yaml appends it to to_yaml(config).
 std::string variants_yaml(const std::vector<ArmVariant>& variants);
+/// The `reference` section as YAML (robots in name order, values to 17 significant digits;
+/// empty for no values), the form load_sweep_config reads.
+std::string reference_yaml(const ReferenceReturns& reference);
+/// The whole config as YAML, as sweep.yaml holds it: to_yaml(config) (with reference_file
+/// cleared: its values are in `reference`), then reference_yaml and variants_yaml. Loading it
+/// back gives `config`.
+std::string sweep_yaml(const SweepConfig& config);
 
 /// Loads a sweep config: the YAML file (empty path: defaults), then `overrides` (--set). The
 /// `reference_file` (relative to the config file) is read first into the `reference` section;
@@ -253,7 +262,11 @@ SweepConfig load_sweep_config_text(std::string_view yaml, std::string_view sourc
 /// One cell of the sweep.
 struct SweepCell {
   std::size_t index = 0;  ///< position in enumerate_cells order
-  std::string robot;
+  std::string robot;      ///< the robot's name (robot_label of its SweepConfig::robots entry)
+  /// A robot given by path: its file (as in SweepConfig::robots); empty for a shipped robot.
+  std::string robot_file;
+  /// What load_robot takes: robot_file, or the shipped name `robot`.
+  const std::string& robot_source() const;
   int dof = 0;            ///< the robot's motor count
   TaskName task = TaskName::kWalk;  ///< the task (its name in keys and files: enum_to_string)
   int data_size = 0;      ///< |D|
@@ -358,6 +371,25 @@ struct CellResult {
   /// Throws FormatError naming the missing or mistyped key.
   static CellResult from_json(const nlohmann::json& j);
 };
+
+/// The cell of `config` whose key (SweepCell::key) is `key`. Throws ConfigError naming the key
+/// and the form of a valid one, RobotError if a robot cannot be loaded.
+SweepCell find_cell(const SweepConfig& config, const std::string& key);
+
+/// What the arm of `plan` runs with: the robot, the task (plan.task on plan.eval_env's state
+/// layout) and the final evaluation (plan.eval_episodes deterministic episodes, one env each,
+/// one thread, reset seed plan.seeds.eval). Hooks (callbacks, verbose) are left empty for the
+/// caller. Throws RobotError if the robot cannot be loaded.
+ArmContext cell_arm_context(const CellPlan& plan);
+/// Runs the arm of `plan` in `context` (cell_arm_context, hooks may be set; they do not change
+/// the results), single-threaded (Eigen and OpenMP set to one thread): the self-model arms
+/// collect plan.collect with seeds.data first, every training step uses seeds.train. run_cell
+/// and selfmodel-train-policy --cell both run a cell through this. Throws as the arm steps of
+/// experiment/arms.hpp, Error if an arm used other than exactly |D| real steps.
+ArmResult run_cell_arm(const CellPlan& plan, const ArmContext& context);
+/// The CellResult of `arm` run from `plan` (config = plan.to_json(), its hash, the figures
+/// without timings; `timing` unset). Throws std::invalid_argument if arm.real_eval is unset.
+CellResult cell_result(const CellPlan& plan, const ArmResult& arm);
 
 /// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). The arm runs
 /// through the steps of experiment/arms.hpp with the cell's seeds; its ArmResult becomes the

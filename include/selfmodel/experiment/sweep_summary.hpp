@@ -138,6 +138,11 @@ struct SweepSummary {
   std::size_t finished() const { return cells - missing.size(); }
   /// summary.json's content.
   nlohmann::json to_json(const SweepConfig& config) const;
+  /// What the sweep ran and found, as the apps print it after a merge: a line naming the
+  /// protocol (`protocol`, e.g. the config file; robots with DoF, seeds, |D|, tasks, arms,
+  /// imagined steps), then per (task, |D|) and regression (self-model arm × robot axis) every
+  /// metric's slope and R² with their bootstrap 95 % CIs and p, then repro.claim_line() last.
+  std::string brief_report(const SweepConfig& config, const std::string& protocol) const;
 };
 
 /// Reads the finished cells of `config` in out_dir and computes the summary (no file written).

@@ -14,6 +14,7 @@
 #include "selfmodel/core/progress.hpp"
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/dyna.hpp"
+#include "selfmodel/experiment/sweep.hpp"
 
 namespace selfmodel {
 
@@ -100,5 +101,17 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& config, const RunDir
 /// train_policy_run.
 TrainPolicyResult train_policy_to_dir(const TrainPolicyConfig& config, const RunOutput& out,
                                       const ProgressCallback& progress = {});
+
+/// selfmodel-train-policy --sweep FILE --cell KEY: runs the sweep cell `key` of `sweep` from
+/// its CellPlan (cell_plan: the plan the sweep hashes and runs, through run_cell_arm), so its
+/// figures are the sweep cell's to the byte, and keeps what a sweep cell does not: creates
+/// out.path (RunDir::create), writes config.yaml (the resolved sweep config), run.json,
+/// result.json (the cell's cells/<key>/result.json without `timing`), ppo.csv, policy.smpol,
+/// learning_curve.svg, summary.json and, for the self-model arms, dyna.csv, dyna.svg,
+/// model.smself (and rounds.csv for self_model_iterative). The policy's metadata seed is the
+/// cell's train seed. Throws ConfigError for an unknown key or a random-arm cell (it trains no
+/// policy), and as RunDir::create and run_cell_arm.
+TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::string& key,
+                                           const RunOutput& out, const ProgressCallback& progress = {});
 
 }  // namespace selfmodel

@@ -102,7 +102,8 @@ struct AliveRule {
   std::vector<std::string> forbidden_contacts;
 };
 
-/// The PyBullet reward's robot-specific constants (spec §5).
+/// The PyBullet reward's robot-specific constants (WalkerBaseBulletEnv.step:
+/// alive bonus rule, electricity and joint-limit costs).
 struct PybulletRewardParams {
   double electricity_cost = -2.0;
   double stall_torque_cost = -0.1;
@@ -160,7 +161,13 @@ class RobotModel {
 /// max_torque 1 and no feet). Throws RobotError naming the file, element and rule violated.
 std::shared_ptr<const RobotModel> load_robot(const std::string& name_or_path);
 
-/// Names of the shipped robots, in DoF order.
+/// Names of the shipped robots: the file names (without .yaml) of every configs/robots/*.yaml
+/// of the data directories ($SELFMODEL_DATA_DIR, the source tree, the install prefix), in DoF
+/// order (motor count, then name). Adding a robot is adding its YAML (and URDF) there. Loads
+/// each robot once for its motor count; throws RobotError if one of them does not load.
 std::vector<std::string> shipped_robot_names();
+/// The YAML file of shipped robot `name`: configs/robots/<name>.yaml in the first data
+/// directory holding one (the file load_robot(name) reads), or nullopt.
+std::optional<std::filesystem::path> shipped_robot_file(const std::string& name);
 
 }  // namespace selfmodel
