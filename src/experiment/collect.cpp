@@ -123,10 +123,10 @@ Dataset collect_random_motion(std::shared_ptr<const RobotModel> robot, const Col
 CollectFileSummary collect_to_file(const CollectRunConfig& cfg, const RunOutput& out,
                                    const ProgressCallback& progress) {
   refuse_overwrite(out.path, out.force);
-  auto model = load_robot(cfg.robot);
+  auto robot = load_robot(cfg.robot);
   log_info("collecting " + std::to_string(cfg.collect.steps) + " random-motion steps of '" +
-           model->name() + "' (seed " + std::to_string(cfg.seed) + ")");
-  const Dataset data = collect_random_motion(model, cfg.collect, cfg.seed, progress);
+           robot->name() + "' (seed " + std::to_string(cfg.seed) + ")");
+  const Dataset data = collect_random_motion(robot, cfg.collect, cfg.seed, progress);
   nlohmann::json provenance = make_run_info(cfg.seed, out.command_line);
   provenance["config"] = to_yaml(cfg);
   save_dataset(out.path, data, provenance);

@@ -94,9 +94,9 @@ void write_trajectory_csv(const std::filesystem::path& path, const Trajectory& t
 ReplayFileSummary replay_actions_file(const std::string& robot, const std::filesystem::path& actions,
                                       const RunOutput& out, ResetMode mode, std::uint64_t seed) {
   refuse_overwrite(out.path, out.force);
-  auto model = load_robot(robot);
-  const Eigen::MatrixXd acts = read_action_csv(actions, *model);
-  const Trajectory traj = replay_actions(model, acts, mode, seed);
+  auto robot_model = load_robot(robot);
+  const Eigen::MatrixXd acts = read_action_csv(actions, *robot_model);
+  const Trajectory traj = replay_actions(robot_model, acts, mode, seed);
   write_trajectory_csv(out.path, traj);
   ReplayFileSummary summary;
   summary.steps = acts.rows();

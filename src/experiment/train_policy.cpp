@@ -97,12 +97,12 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
                                    const ProgressCallback& progress) {
   const bool imagined = cfg.env.kind == EnvKind::kModel;
   TrainPolicyResult out;
-  auto model = load_robot(cfg.robot);
-  const StateLayout layout(*model, cfg.env.bullet.state);
-  auto task_obj = make_task(*model, layout, cfg.env.bullet.physics.control_dt, cfg.task);
+  auto robot = load_robot(cfg.robot);
+  const StateLayout layout(*robot, cfg.env.bullet.state);
+  auto task_obj = make_task(*robot, layout, cfg.env.bullet.physics.control_dt, cfg.task);
 
   nlohmann::json summary;
-  summary["robot"] = model->name();
+  summary["robot"] = robot->name();
   summary["task"] = task_obj->name();
   summary["policy"] = "policy.smpol";
   summary["env"] = enum_to_string(cfg.env.kind);
@@ -110,7 +110,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   // the file atomically at each row), so no reader ever sees a torn row, even mid-run.
   CsvAppendLog csv(run.file("ppo.csv"), ppo_csv_header());
   ArmContext context;
-  context.robot = model;
+  context.robot = robot;
   context.task = task_obj;
   context.callbacks.progress = progress;
   context.callbacks.on_update = [&](const PpoUpdateStats& s) { csv.append(ppo_csv_row(s)); };
@@ -164,7 +164,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
       summary["model"] = cfg.env.model_file.empty() ? std::string("model.smself") : cfg.env.model_file;
     }
     dcsv.close();
-    write_dyna_plot(run.file("dyna.svg"), arm.curve, model->name() + " / " + task_obj->name());
+    write_dyna_plot(run.file("dyna.svg"), arm.curve, robot->name() + " / " + task_obj->name());
     // The same policy in the imagined and in the real env: their gap is the model-exploitation
     // signal.
     summary["imagined_eval"] = arm.imagined_eval->to_json();
@@ -179,7 +179,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
   }
   csv.close();
   PpoResult& res = *arm.ppo;
-  write_policy_files(run, res, PolicyProvenance{model->name(), task_obj->name(), cfg.task, cfg.env.bullet,
+  write_policy_files(run, res, PolicyProvenance{robot->name(), task_obj->name(), cfg.task, cfg.env.bullet,
                                                 layout.signature(), cfg.seed, cfg.env.kind},
                      summary);
   run.write_summary(summary);

@@ -1,4 +1,4 @@
-# The selfmodel-sweep app on the tiny config: run with 2 jobs, status, a bad config (exit code 2),
+# The selfmodel-sweep app on the tiny config: run with 2 jobs (and its brief report), status, a bad config (exit code 2),
 # and, when built, selfmodel-sweep-mpi under `mpirun -np 2` (rank 0 hands out, rank 1 runs),
 # whose results.csv and summary.json must equal the app's byte for byte.
 # Variables: SWEEP, SWEEP_MPI (empty: no MPI), MPIEXEC, CONFIG, WORK_DIR.
@@ -12,6 +12,15 @@ endif()
 if(NOT out MATCHES "paper R\\^2 = 0.90")
   message(FATAL_ERROR "selfmodel-sweep run did not print the R^2 line: ${out}")
 endif()
+# The brief report: the protocol it ran, then every metric's slope and R² with their CIs, the
+# claim line last.
+foreach(want "protocol: [^\n]*sweep_tiny.yaml: hopper \\(3\\), ant \\(8\\). seeds 2. \\|D\\| 200"
+             "improvement_pct: slope [^\n]* \\[[^\n]*\\], R\\^2 " "diff_m: slope " "normalised_gain: slope "
+             "\nclaim: benefit \\(improvement_pct\\) vs DoF[^\n]*\n$")
+  if(NOT out MATCHES "${want}")
+    message(FATAL_ERROR "selfmodel-sweep run: the brief report lacks '${want}': ${out}")
+  endif()
+endforeach()
 execute_process(COMMAND ${SWEEP} status --config ${CONFIG} --out ${WORK_DIR}/app
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "12 finished, 0 missing, 0 stale, 0 failed")
