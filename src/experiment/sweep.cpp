@@ -341,6 +341,12 @@ void SweepConfig::validate() const {
   // (A sweep without the self_model arm stays valid: its paper check then reports no figures.)
   if (repro.arm != Arm::kSelfModel && std::find(arms.begin(), arms.end(), arm_name(repro.arm)) == arms.end())
     throw ConfigError("repro.arm: '" + arm_name(repro.arm) + "' is not one of the sweep's arms");
+  for (const std::string& a : repro.above_random) {
+    if (a == "random") throw ConfigError("repro.above_random: 'random' cannot be compared with itself");
+    for (const std::string& need : {a, std::string("random")})
+      if (std::find(arms.begin(), arms.end(), need) == arms.end())
+        throw ConfigError("repro.above_random: '" + need + "' is not one of the sweep's arms");
+  }
   if (repro.axis != RobotAxis::kAll && axes.members(repro.axis).empty())
     throw ConfigError("repro.axis: '" + axis_name(repro.axis) + "' names an axis that axes." + axis_name(repro.axis) +
                       " does not set");

@@ -129,6 +129,10 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("repro:\n  arm: self_model_iterative\n", "not one of the sweep's arms");
   bad("repro:\n  axis: same_body\n", "does not set");
   bad("repro:\n  axis: dof\n", "repro.axis");
+  bad("repro:\n  above_random: [random]\n", "repro.above_random: 'random' cannot be compared with itself");
+  bad("repro:\n  above_random: [self_model_iterative]\n", "repro.above_random: 'self_model_iterative' is not one of");
+  bad("arms: [self_model, model_free]\nrepro:\n  above_random: [self_model]\n",
+      "repro.above_random: 'random' is not one of the sweep's arms");
 }
 
 TEST(SweepConfigTest, IterativeArmAndAxesLoad) {
@@ -315,16 +319,22 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   write_json(out / "cells" / cell.key() / "result.json", r);
 }
 
-TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
-  const SweepConfig c = three_robots();
-  const fs::path out = temp_dir("merge");
-  // robot → arm → per-seed returns; hand-computed figures below.
+// Fake results of three_robots()' cells: robot → arm → per-seed returns (the hand-computed
+// figures are in the tests that use them).
+void write_three_robot_results(const SweepConfig& c, const fs::path& out) {
   const std::map<std::string, std::map<std::string, std::vector<double>>> returns{
       {"hopper", {{"self_model", {2, 4}}, {"model_free", {1, 1}}, {"random", {0, 0.2}}}},
       {"walker2d", {{"self_model", {3, 3}}, {"model_free", {2, 2}}, {"random", {0, 0}}}},
       {"ant", {{"self_model", {1, 3}}, {"model_free", {-1, -3}}, {"random", {0, 0}}}}};
   for (const auto& cell : enumerate_cells(c))
     fake_result(c, cell, out, returns.at(cell.robot).at(arm_name(cell.arm))[static_cast<std::size_t>(cell.seed)]);
+}
+
+TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
+  const SweepConfig c = three_robots();
+  const fs::path out = temp_dir("merge");
+  // Hand-computed figures below (returns: write_three_robot_results).
+  write_three_robot_results(c, out);
   const nlohmann::json s = merge_sweep(c, out).to_json(c);
   ASSERT_EQ(s["groups"].size(), 1u);
   const nlohmann::json& g = s["groups"][0];
@@ -346,6 +356,7 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
   EXPECT_EQ(g["regression"]["normalised_gain"]["n"].get<int>(), 2);
   EXPECT_EQ(g["robots"][0]["arms"]["self_model"]["mean"].get<double>(), 3.0);
   EXPECT_FALSE(s["repro"]["claim_met"].get<bool>());
+  EXPECT_TRUE(s["repro"]["sanity"].empty());  // the config states no sanity claim
   EXPECT_EQ(s["finished"].get<int>(), 18);
   for (const char* f : {"results.csv", "summary.json", "report.md", "benefit_vs_dof_walk_d1000.svg", "returns_walk_d1000.svg"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -358,6 +369,52 @@ TEST(SweepMergeTest, MergeMatchesHandComputedRegression) {
   merge_sweep(c, out);
   EXPECT_EQ(read_file(out / "summary.json"), summary_bytes);
   EXPECT_EQ(read_file(out / "results.csv"), csv);
+}
+
+TEST(SweepMergeTest, AboveRandomSanityClaimByHand) {
+  SweepConfig c = three_robots();
+  c.repro.above_random = {"self_model", "model_free"};
+  c.validate();
+  const fs::path out = temp_dir("merge_sanity");
+  // Per seed, mean over the three robots of R − R_rand: self_model (2 + 3 + 1) / 3 = 2 and
+  // (3.8 + 3 + 3) / 3 = 3.2667; model_free (1 + 2 − 1) / 3 = 2/3 and (0.8 + 2 − 3) / 3 = −1/15.
+  write_three_robot_results(c, out);
+  const SweepSummary merged = merge_sweep(c, out);
+  const ReproResult& r = merged.repro;
+  ASSERT_EQ(r.sanity.size(), 2u);
+  const SanityResult& sm = r.sanity[0];
+  EXPECT_EQ(sm.arm, "self_model");
+  EXPECT_EQ(sm.robots, 3);
+  ASSERT_EQ(sm.per_seed.size(), 2u);
+  EXPECT_NEAR(sm.per_seed[0], 2.0, 1e-12);
+  EXPECT_NEAR(sm.per_seed[1], 9.8 / 3, 1e-12);
+  EXPECT_NEAR(sm.ci.estimate, (2.0 + 9.8 / 3) / 2, 1e-12);
+  // Every resample of two seeds has a mean between the two: the CI lies within [2, 3.27].
+  EXPECT_GE(sm.ci.lo, 2.0 - 1e-12);
+  EXPECT_LE(sm.ci.hi, 9.8 / 3 + 1e-12);
+  EXPECT_TRUE(sm.met);
+  // model_free: one seed below 0, so the CI's lower end is −1/15 and the claim fails.
+  EXPECT_NEAR(r.sanity[1].ci.lo, -1.0 / 15, 1e-12);
+  EXPECT_FALSE(r.sanity[1].met);
+  EXPECT_FALSE(r.sanity_met);
+  const nlohmann::json j = r.to_json();
+  EXPECT_EQ(j["sanity"][1]["arm"], "model_free");
+  EXPECT_FALSE(j["sanity"][1]["met"].get<bool>());
+  EXPECT_NE(read_file(out / "report.md").find("Sanity claim (always enforced): model_free above random actions"),
+            std::string::npos);
+  // A broken pipeline whose self-model policies do only as well as random actions fails.
+  std::vector<GroupSummary> groups = merged.groups;
+  for (RobotSummary& robot : groups[0].robots) robot.arms["self_model"] = robot.arms["random"];
+  const SanityResult broken = repro_check(c, groups).sanity[0];
+  EXPECT_NEAR(broken.ci.estimate, 0.0, 1e-15);
+  EXPECT_FALSE(broken.met);
+  // A seed some robot lacks is left out of the bootstrap (NaN per seed, null in JSON).
+  groups = merged.groups;
+  groups[0].robots[1].arms["self_model"].per_seed[1] = NAN;
+  const ReproResult partial = repro_check(c, groups);
+  EXPECT_TRUE(std::isnan(partial.sanity[0].per_seed[1]));
+  EXPECT_NEAR(partial.sanity[0].ci.estimate, 2.0, 1e-12);
+  EXPECT_TRUE(partial.to_json()["sanity"][0]["per_seed"][1].is_null());
 }
 
 TEST(SweepMergeTest, IterativeArmAndAxesAreRegressedByHand) {

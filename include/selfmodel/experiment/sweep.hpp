@@ -86,6 +86,12 @@ struct ReproOptions {
   RobotAxis axis = RobotAxis::kAll;
   /// true: the claim also needs the slope's bootstrap 95 % CI to lie above min_slope.
   bool slope_ci_above = false;
+  /// Sanity claims, enforced by the repro test whatever `enforce` says: for each arm listed,
+  /// R_arm − R_random per seed, averaged over the robots of the first (task, |D|) group (both
+  /// arms are evaluated on the same start states of a (robot, seed)), has a bootstrap 95 % CI
+  /// over seeds wholly above 0. Each must be a name in `arms` (a variant's too), and so must
+  /// random.
+  std::vector<std::string> above_random;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -99,6 +105,8 @@ struct ReproOptions {
     v("axis", axis, "robots of the checked regression: empty (all), morphology or same_body",
       EnumStyle::kQuoted);
     v("slope_ci_above", slope_ci_above, "the slope's bootstrap 95% CI must also lie above min_slope");
+    v("above_random", above_random,
+      "sanity claims: arms whose return minus random's (mean over robots, per seed) has a bootstrap CI above 0");
   }
 };
 

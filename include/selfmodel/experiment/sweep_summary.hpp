@@ -105,6 +105,18 @@ struct GroupSummary {
   const RegressionSummary* regression(const std::string& arm, RobotAxis axis) const;
 };
 
+/// One sanity claim of the repro check (ReproOptions::above_random): `arm` against random
+/// actions on the first (task, |D|).
+struct SanityResult {
+  std::string arm;
+  int robots = 0;  ///< robots with both arms
+  /// Per seed, the mean over those robots of R_arm − R_random (NaN if a robot lacks the seed).
+  std::vector<double> per_seed;
+  /// Mean over the complete seeds with its bootstrap 95 % CI (resampling seeds; NaN: none).
+  ConfidenceInterval ci{NAN, NAN, NAN, 0.95};
+  bool met = false;  ///< ci.lo > 0
+};
+
 /// The repro check: the claim on one regression of the first (task, |D|) and each condition.
 struct ReproResult {
   ReproOptions options;  ///< the config's repro section (metric, arm, axis, thresholds)
@@ -117,6 +129,8 @@ struct ReproResult {
   bool r2_ok = false;        ///< R² ≥ min_r2
   bool slope_ci_ok = false;  ///< the slope's CI lies above min_slope (checked if slope_ci_above)
   bool claim_met = false;    ///< every checked condition holds
+  std::vector<SanityResult> sanity;  ///< one per arm of options.above_random, in that order
+  bool sanity_met = true;            ///< every sanity claim holds
   /// summary.json's "repro" object.
   nlohmann::json to_json() const;
   /// One line naming the checked regression, its figures and every condition of the claim
