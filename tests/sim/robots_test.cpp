@@ -1,9 +1,10 @@
-// Shipped robots load with the spec's structure; user robots load from a path.
+// Shipped robots load with PyBullet's structure (motors, feet, masses); user robots load from a path.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <ostream>
+#include <set>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/sim/world.hpp"
@@ -55,6 +56,22 @@ TEST(Robots, ShippedNamesAllLoad) {
   for (const auto& n : shipped_robot_names()) EXPECT_NO_THROW(load_robot(n)) << n;
 }
 
+TEST(Robots, ShippedNamesAreEveryRobotYamlInDofOrder) {
+  std::set<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(SELFMODEL_SOURCE_DIR) / "configs/robots"))
+    if (e.path().extension() == ".yaml") files.insert(e.path().stem().string());
+  const std::vector<std::string> names = shipped_robot_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), files);
+  EXPECT_EQ(names.size(), files.size());
+  for (std::size_t i = 1; i < names.size(); ++i) {
+    const int a = load_robot(names[i - 1])->num_motors(), b = load_robot(names[i])->num_motors();
+    EXPECT_TRUE(a < b || (a == b && names[i - 1] < names[i])) << names[i - 1] << " (" << a << ") before " << names[i] << " (" << b << ")";
+  }
+  EXPECT_EQ(shipped_robot_file("hopper"), std::filesystem::path(SELFMODEL_SOURCE_DIR) / "configs/robots/hopper.yaml");
+  EXPECT_FALSE(shipped_robot_file("nobot").has_value());
+  EXPECT_FALSE(shipped_robot_file("../configs/robots/hopper").has_value());
+}
+
 TEST(Robots, SpecJointOrderAndAxes) {
   auto ant = load_robot("ant");
   const std::vector<std::string> order = {"hip_1", "ankle_1", "hip_2", "ankle_2", "hip_3", "ankle_3", "hip_4", "ankle_4"};
@@ -65,7 +82,7 @@ TEST(Robots, SpecJointOrderAndAxes) {
   EXPECT_NEAR(ankle1.lower, 0.5236, 1e-4);
   auto cheetah = load_robot("half_cheetah");
   EXPECT_EQ(cheetah->foot_links(), (std::vector<std::string>{"ffoot", "fshin", "fthigh", "bfoot", "bshin", "bthigh"}));
-  EXPECT_EQ(cheetah->links().size(), 17u);  // world base + 16 parts (spec §4)
+  EXPECT_EQ(cheetah->links().size(), 17u);  // world base + 16 parts, as PyBullet's robot.parts
 }
 
 TEST(Robots, UnknownNameListsShippedRobots) {
