@@ -38,21 +38,26 @@ class ActuatorConstraint : public btMultiBodyConstraint {
   const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
 
  private:
-  // Fills one row that drives the joint velocity towards v_target with the softness of a
-  // damper of coefficient c_impulse (impulse per unit velocity error: h · gain), impulse
-  // clipped to [lower, upper] (N·m·s).
-  void soft_row(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
-                int row, double v_target, double c_impulse, double lower, double upper);
+  // One solver row on the joint: filled against body A by Bullet (effective mass, current
+  // velocity), then made soft by make_soft.
+  struct Row {
+    btMultiBodySolverConstraint* c;
+    double vel;       // joint velocity before the solve (rad/s)
+    double inv_mass;  // J M⁻¹ Jᵀ of the joint coordinate
+  };
+  Row fill_row(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
+               int row);
+  // Drives the joint velocity towards v_target with the softness of a damper of coefficient
+  // c_impulse (impulse per unit velocity error: h · gain), impulse clipped to [lower, upper]
+  // (N·m·s).
+  static void make_soft(const Row& r, double v_target, double c_impulse, double lower, double upper);
   void add_applied_impulses();
-  // The joint's effective mass (J M⁻¹ Jᵀ)⁻¹ for a unit Jacobian on its coordinate.
-  double effective_mass(btMultiBodyJacobianData& data);
 
   ActuatorInfo actuator_;
   double max_torque_ = 0.0;
   double action_ = 0.0;
   double impulse_sum_ = 0.0;
   int rows_built_ = 0;  // substeps of this control step whose rows were built
-  std::vector<btScalar> response_;  // unit-impulse response (effective_mass)
 };
 
 }  // namespace selfmodel::world_detail

@@ -63,18 +63,8 @@ void ActuatorConstraint::clear() {
   rows_built_ = 0;
 }
 
-double ActuatorConstraint::effective_mass(btMultiBodyJacobianData& data) {
-  // The joint's response to a unit impulse on its own coordinate: (M⁻¹)_dd = 1 / m.
-  const int ndof = m_bodyA->getNumDofs() + 6;
-  response_.resize(static_cast<std::size_t>(ndof));
-  m_bodyA->calcAccelerationDeltasMultiDof(jacobianA(0), response_.data(), data.scratch_r, data.scratch_v);
-  const double inv_m = response_[static_cast<std::size_t>(6 + m_bodyA->getLink(m_linkA).m_dofOffset)];
-  return inv_m > 0 ? 1.0 / inv_m : BT_LARGE_FLOAT;
-}
-
-void ActuatorConstraint::soft_row(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                                  const btContactSolverInfo& info, int row, double v_target, double c_impulse,
-                                  double lower, double upper) {
+ActuatorConstraint::Row ActuatorConstraint::fill_row(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                                                     const btContactSolverInfo& info, int row) {
   btMultiBodySolverConstraint& c = rows.expandNonInitializing();
   c.m_solverBodyIdA = -1;
   c.m_solverBodyIdB = data.m_fixedBodyId;
@@ -85,8 +75,7 @@ void ActuatorConstraint::soft_row(btMultiBodyConstraintArray& rows, btMultiBodyJ
   const btVector3 zero(0, 0, 0);
   btMultiBody* const body_b = m_bodyB;
   m_bodyB = nullptr;
-  const btScalar vel = fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, 0, info,
-                                               lower, upper);
+  const btScalar vel = fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, 0, info, 0, 0);
   m_bodyB = body_b;
   c.m_contactNormal1.setZero();
   c.m_contactNormal2.setZero();
@@ -94,12 +83,16 @@ void ActuatorConstraint::soft_row(btMultiBodyConstraintArray& rows, btMultiBodyJ
   c.m_relpos2CrossNormal.setZero();
   c.m_angularComponentA.setZero();
   c.m_angularComponentB.setZero();
-  const double inv_mass = c.m_jacDiagABInv > 0 ? 1.0 / c.m_jacDiagABInv : 0.0;  // J M⁻¹ Jᵀ
+  return {&c, vel, c.m_jacDiagABInv > 0 ? 1.0 / c.m_jacDiagABInv : 0.0};
+}
+
+void ActuatorConstraint::make_soft(const Row& r, double v_target, double c_impulse, double lower, double upper) {
+  btMultiBodySolverConstraint& c = *r.c;
   const double cfm = 1.0 / c_impulse;
-  const double diag = 1.0 / (inv_mass + cfm);
+  const double diag = 1.0 / (r.inv_mass + cfm);
   c.m_jacDiagABInv = diag;
   c.m_cfm = cfm * diag;  // Bullet's row form: Δλ = rhs − cfm·λ − diag·(J Δv)
-  c.m_rhs = diag * (v_target - vel);
+  c.m_rhs = diag * (v_target - r.vel);
   c.m_rhsPenetration = 0;
   c.m_lowerLimit = lower;
   c.m_upperLimit = upper;
@@ -118,15 +111,16 @@ void ActuatorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, 
     const double target = a.range_lower + 0.5 * (action_ + 1.0) * (a.range_upper - a.range_lower);
     const double gain = h * a.kp + a.kd;  // N·m·s/rad
     const double v_target = std::clamp(a.kp * (target - q) / gain, -a.max_speed, a.max_speed);
-    soft_row(rows, data, info, 0, v_target, h * gain, -tau_h, tau_h);
+    make_soft(fill_row(rows, data, info, 0), v_target, h * gain, -tau_h, tau_h);
   } else {  // kDcMotor
     const double s = action_ < 0 ? -1.0 : 1.0;
     const double command = std::abs(action_) * tau_h;
     const double lower = s > 0 ? -tau_h : -command;
     const double upper = s > 0 ? command : tau_h;
     const double g = max_torque_ / a.no_load_speed, v_line = s * a.no_load_speed;
+    const Row row = fill_row(rows, data, info, 0);
     if (a.damping <= 0) {
-      soft_row(rows, data, info, 0, v_line, h * g, lower, upper);
+      make_soft(row, v_line, h * g, lower, upper);
       return;
     }
     // With viscous damping b the law is τ = clip(g (v_line − ω′)) − b ω′: one damper of gain
@@ -135,15 +129,13 @@ void ActuatorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, 
     // slowly in 5 solver iterations, so the regime is chosen from this joint's own response
     // (effective mass m, free velocity v), exact for a joint alone.
     const double gb = g + a.damping, v_mix = g * v_line / gb;
-    const double m = effective_mass(data);
-    const double v = m_bodyA->getJointVel(m_linkA);
-    const double lambda = (v_mix - v) / (1.0 / m + 1.0 / (h * gb));
-    const double line_impulse = h * g * (v_line - (v + lambda / m));
+    const double lambda = (v_mix - row.vel) / (row.inv_mass + 1.0 / (h * gb));
+    const double line_impulse = h * g * (v_line - (row.vel + lambda * row.inv_mass));
     if (line_impulse >= lower && line_impulse <= upper) {
-      soft_row(rows, data, info, 0, v_mix, h * gb, -BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+      make_soft(row, v_mix, h * gb, -BT_LARGE_FLOAT, BT_LARGE_FLOAT);
     } else {
       const double limit = (line_impulse < lower ? lower : upper) / h;
-      soft_row(rows, data, info, 0, limit / a.damping, h * a.damping, -BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+      make_soft(row, limit / a.damping, h * a.damping, -BT_LARGE_FLOAT, BT_LARGE_FLOAT);
     }
   }
 }
