@@ -330,13 +330,11 @@ TEST(DynaAutoRollout, BranchesForTheModelsTrustedHorizon) {
 }
 
 TEST(DynaAutoRollout, NeedsARecordedHorizonAndNoFixedLength) {
-  const auto& f = hopper();
   DynaOptions o = tiny();
   o.rollout_length_auto = true;
   EXPECT_NE(config_error([&] { run(o, 1); }).find("records no trusted horizon"), std::string::npos);
   o.rollout_length = 5;
   EXPECT_NE(config_error([&] { o.validate(); }).find("rollout_length_auto"), std::string::npos);
-  (void)f;
 }
 
 TEST(DynaAutoRollout, TheArmMeasuresHStarOnItsOwnHoldout) {

@@ -124,8 +124,7 @@ TEST(Actuator, DcMotorPartialCommandBrakingAndDamping) {
 }
 
 TEST(Actuator, PositionServoReachesAStepTargetWithinItsSpeedLimit) {
-  World w(load_robot(kData + "/robots/flywheel_servo.yaml"));  // 4 substeps, as every robot
-  const double max_speed = 7.48, dt = w.options().control_dt;
+  const double max_speed = 7.48, dt = PhysicsOptions{}.control_dt;  // 4 substeps, as every robot
   // wheel_a (a heavy 0.01 kg m² disc): a = 0.5 targets -2 + 0.75 * 4 = 1 rad; wheel_b (a
   // shin-like 2e-4 kg m²): a = -0.5 targets -3 + 0.25 * 6 = -1.5 rad. Stated time: the distance
   // at max_speed, plus the linear PD's 2 % settling time (8 J / kd underdamped, 4 kd / kp
@@ -152,7 +151,6 @@ TEST(Actuator, PositionServoReachesAStepTargetWithinItsSpeedLimit) {
     for (const Sample& x : s) fastest = std::max(fastest, std::abs(x.omega));
     EXPECT_GT(fastest, 0.9 * max_speed) << "joint " << j;
   }
-  (void)w;
 }
 
 TEST(Actuator, PositionServoIsAnImplicitPdLoop) {
