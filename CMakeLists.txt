@@ -66,20 +66,6 @@ if(SELFMODEL_FUZZ)
   set(SELFMODEL_BUILD_BENCH OFF)
 endif()
 
-# Git revision, baked in at configure time and saved with every run's results.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE SELFMODEL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _git_rc)
-if(NOT _git_rc EQUAL 0 OR SELFMODEL_GIT_REVISION STREQUAL "")
-  set(SELFMODEL_GIT_REVISION "unknown")
-endif()
-execute_process(COMMAND git status --porcelain --untracked-files=no
-                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE _git_dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT _git_dirty STREQUAL "" AND NOT SELFMODEL_GIT_REVISION STREQUAL "unknown")
-  string(APPEND SELFMODEL_GIT_REVISION "-dirty")
-endif()
 configure_file(cmake/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/selfmodel/build_info.hpp @ONLY)
 
 # ---------------------------------------------------------------------------------------------
@@ -98,7 +84,16 @@ add_custom_command(OUTPUT ${SELFMODEL_RESULTS_REVISION_CPP}
   DEPENDS ${SELFMODEL_HASHED_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/dependencies.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
   COMMENT "Hashing the library's sources (results revision)" VERBATIM)
-add_library(selfmodel ${SELFMODEL_SOURCES} ${SELFMODEL_RESULTS_REVISION_CPP})
+# The git revision (core/version.hpp), read at every build by an always-run target so that a
+# commit or checkout without a re-configure still names the right revision in run.json.
+set(SELFMODEL_GIT_REVISION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
+add_custom_target(selfmodel_git_revision
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${SELFMODEL_GIT_REVISION_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SELFMODEL_GIT_REVISION_CPP}
+  COMMENT "Reading the git revision" VERBATIM)
+add_library(selfmodel ${SELFMODEL_SOURCES} ${SELFMODEL_RESULTS_REVISION_CPP} ${SELFMODEL_GIT_REVISION_CPP})
+add_dependencies(selfmodel selfmodel_git_revision)
 # The Bullet world's set-up and constraint rows are inline Bullet math compiled here: without
 # FMA contraction their rounding is the written IEEE sequence, independent of how the compiler
 # happens to inline or fuse it (with contraction, unrelated edits shifted trajectories by 1 ulp).

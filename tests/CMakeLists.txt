@@ -86,6 +86,12 @@ add_test(NAME results_revision_hash
                  -DWORK=${CMAKE_BINARY_DIR}/source_hash_test -P ${CMAKE_SOURCE_DIR}/tests/cmake/source_hash_test.cmake)
 set_tests_properties(results_revision_hash PROPERTIES LABELS unit TIMEOUT 60)
 
+# The git revision (cmake/git_revision.cmake) is read at build time and follows commits.
+add_test(NAME git_revision_follows_head
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+                 -DWORK=${CMAKE_BINARY_DIR}/git_revision_test -P ${CMAKE_SOURCE_DIR}/tests/cmake/git_revision_test.cmake)
+set_tests_properties(git_revision_follows_head PROPERTIES LABELS unit TIMEOUT 60)
+
 # Every public function and type has a doc comment (Doxygen over include/, cmake/check_api_docs.cmake).
 add_test(NAME api_docs_complete
          COMMAND ${CMAKE_COMMAND} -DDOXYFILE=${CMAKE_BINARY_DIR}/Doxyfile.check -DOUT=${CMAKE_BINARY_DIR}/docs_check

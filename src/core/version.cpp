@@ -13,12 +13,12 @@ namespace selfmodel {
 
 std::string version() { return SELFMODEL_VERSION_STRING; }
 
-std::string git_revision() { return SELFMODEL_GIT_REVISION; }
+// git_revision() is generated at build time (cmake/git_revision.cmake).
 
 std::map<std::string, std::string> library_versions() {
   std::map<std::string, std::string> v;
   v["selfmodel"] = SELFMODEL_VERSION_STRING;
-  v["git_revision"] = SELFMODEL_GIT_REVISION;
+  v["git_revision"] = git_revision();
   v["results_revision"] = results_revision();
   v["build_type"] = SELFMODEL_BUILD_TYPE;
   v["compiler"] = SELFMODEL_COMPILER;
