@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.cli().add_option("--data", req.data, "with --model: the model's dataset (clip box)")->check(CLI::ExistingFile);
   app.cli().add_option("--filmstrip", filmstrip, "also write a side-view filmstrip SVG");
-  app.cli().add_option("--filmstrip-every", req.filmstrip_every, "steps between filmstrip panels")->check(CLI::PositiveNumber);
+  app.cli().add_option("--filmstrip-every", req.filmstrip_options.every, "steps between filmstrip panels");
+  app.cli().add_option("--filmstrip-episode", req.filmstrip_options.episode, "episode shown in the filmstrip (default 0)");
+  app.cli().add_option("--filmstrip-decimals", req.filmstrip_options.decimals, "decimals of the filmstrip's pixel coordinates (0-3)");
   app.cli().add_option("--out", out, "HTML page to write")->required();
   app.cli().add_flag("--force", force, "overwrite existing outputs");
 

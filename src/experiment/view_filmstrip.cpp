@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iomanip>
 #include <sstream>
 
 #include "selfmodel/core/error.hpp"
@@ -89,38 +91,70 @@ std::vector<Point> outline(const LinkShape& s, const Eigen::Isometry3d& link, do
 struct Drawn {
   std::vector<Point> poly;
   double depth;
-  bool imagined;
 };
+
+// One row of the strip: a track's outlines per sampled frame, relative to its torso x there.
+struct Row {
+  const ViewTrack* track;
+  std::vector<std::vector<Drawn>> panels;
+  std::vector<double> torso_x;  // per panel, m
+};
+
+std::string format_m(double x, bool sign = false) {
+  char b[32];
+  std::snprintf(b, sizeof b, sign ? "%+.2f" : "%.2f", std::abs(x) < 0.005 ? 0.0 : x);
+  return b;
+}
+
+std::string row_header(const ViewTrack& t, std::size_t frames) {
+  const double x0 = t.torso.front()[0], x1 = t.torso.back()[0];
+  std::string h = t.label + ": torso x " + format_m(x0) + " to " + format_m(x1) + " m (" + format_m(x1 - x0, true) +
+                  " m in " + std::to_string(t.frames.size() - 1) + " steps)";
+  if (t.frames.size() < frames) h += ", ended at step " + std::to_string(t.frames.size() - 1);
+  return h;
+}
 
 }  // namespace
 
-std::string filmstrip_svg(const ViewScene& scene, int every) {
-  if (every < 1) throw ConfigError("filmstrip: expected a frame step >= 1, found " + std::to_string(every));
-  std::vector<const ViewTrack*> tracks;
-  for (const ViewTrack& t : scene.tracks)
-    if (t.episode == 0 && !t.frames.empty()) tracks.push_back(&t);
-  if (tracks.empty()) throw ConfigError("filmstrip: expected a track of episode 0, found none");
+void FilmstripOptions::validate() const {
+  if (every < 1) throw ConfigError("filmstrip.every (--filmstrip-every): expected an integer >= 1, found " + std::to_string(every));
+  if (episode < 0) throw ConfigError("filmstrip.episode (--filmstrip-episode): expected an integer >= 0, found " + std::to_string(episode));
+  if (decimals < 0 || decimals > 3)
+    throw ConfigError("filmstrip.decimals (--filmstrip-decimals): expected an integer in [0, 3], found " + std::to_string(decimals));
+}
+
+std::string filmstrip_svg(const ViewScene& scene, const FilmstripOptions& options) {
+  options.validate();
+  std::vector<Row> rows;
+  std::vector<int> episodes;
+  for (const ViewTrack& t : scene.tracks) {
+    if (!t.frames.empty() && std::find(episodes.begin(), episodes.end(), t.episode) == episodes.end())
+      episodes.push_back(t.episode);
+    if (t.episode == options.episode && !t.frames.empty() && t.torso.size() == t.frames.size()) rows.push_back({&t, {}, {}});
+  }
+  if (rows.empty()) {
+    std::string found;
+    for (int e : episodes) found += (found.empty() ? "" : ", ") + std::to_string(e);
+    throw ConfigError("filmstrip (--filmstrip-episode): expected tracks of episode " + std::to_string(options.episode) + ", found " +
+                      (found.empty() ? std::string("no track") : "episodes " + found));
+  }
   std::size_t frames = 0;
-  for (const ViewTrack* t : tracks) frames = std::max(frames, t->frames.size());
+  for (const Row& r : rows) frames = std::max(frames, r.track->frames.size());
   std::vector<std::size_t> sampled;
-  for (std::size_t k = 0; k < frames; k += static_cast<std::size_t>(every)) sampled.push_back(k);
+  for (std::size_t k = 0; k < frames; k += static_cast<std::size_t>(options.every)) sampled.push_back(k);
   if (sampled.back() != frames - 1) sampled.push_back(frames - 1);
-  // Every panel's outlines, relative to the first track's torso x at that frame.
-  std::vector<std::vector<Drawn>> panels;
-  std::vector<double> panel_x;
-  double half_w = 0.3, top = 0.5, bottom = 0.0;
-  for (std::size_t k : sampled) {
-    const ViewTrack& lead = *tracks.front();
-    const double cx = lead.torso[std::min(k, lead.torso.size() - 1)][0];
-    panel_x.push_back(cx);
-    std::vector<Drawn> d;
-    for (const ViewTrack* t : tracks) {
-      const auto& f = t->frames[std::min(k, t->frames.size() - 1)];
-      for (std::size_t l = 0; l < f.size() && l < scene.shapes.size(); ++l)
+  double half_w = 0.3, top = 0.5, bottom = 0.0;  // extent of every panel, m
+  for (Row& r : rows) {
+    const ViewTrack& t = *r.track;
+    for (std::size_t k : sampled) {
+      const std::size_t f = std::min(k, t.frames.size() - 1);  // an ended track holds its last frame
+      const double cx = t.torso[f][0];
+      r.torso_x.push_back(cx);
+      std::vector<Drawn> d;
+      for (std::size_t l = 0; l < t.frames[f].size() && l < scene.shapes.size(); ++l)
         for (const LinkShape& s : scene.shapes[l]) {
-          double depth = 0.0;
-          std::vector<Point> poly = outline(s, iso(f[l]), depth);
-          Drawn x{std::move(poly), depth, t->imagined};
+          Drawn x{{}, 0.0};
+          x.poly = outline(s, iso(t.frames[f][l]), x.depth);
           for (Point& p : x.poly) {
             p.x() -= cx;
             half_w = std::max(half_w, std::abs(p.x()));
@@ -129,48 +163,58 @@ std::string filmstrip_svg(const ViewScene& scene, int every) {
           }
           d.push_back(std::move(x));
         }
+      std::stable_sort(d.begin(), d.end(), [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });
+      r.panels.push_back(std::move(d));
     }
-    std::stable_sort(d.begin(), d.end(), [](const Drawn& a, const Drawn& b) { return a.depth > b.depth; });
-    panels.push_back(std::move(d));
   }
   const double margin = 0.1, scale = 200.0 / (top - bottom + 2 * margin);  // px per m
   const double pw = (2 * half_w + 2 * margin) * scale, ph = (top - bottom + 2 * margin) * scale;
-  const double head = 40, foot = 34;
+  const double head = 30, row_head = 18, row_foot = 16, foot = 20, row_h = row_head + ph + row_foot;
+  const bool any_imagined = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.track->imagined; });
+  const std::string title = scene.title + ": side view every " + std::to_string(options.every) + " steps, episode " +
+                            std::to_string(options.episode) + (any_imagined ? " (solid: real, dashed blue: imagined)" : "");
+  double width = std::max(pw * static_cast<double>(sampled.size()), 16 + svg_text_width(title, 14));
+  for (const Row& r : rows) width = std::max(width, 16 + svg_text_width(row_header(*r.track, frames), 12));
+  const double height = head + row_h * static_cast<double>(rows.size()) + foot;
   std::ostringstream o;
-  o.precision(5);
-  const bool any_imagined = std::any_of(tracks.begin(), tracks.end(), [](const ViewTrack* t) { return t->imagined; });
-  const std::string title = scene.title + ": side view every " + std::to_string(every) + " steps" +
-                            (any_imagined ? " (solid: real, dashed blue: imagined)" : "");
-  const double width = std::max(pw * static_cast<double>(panels.size()), 16 + svg_text_width(title, 14)),
-               height = head + ph + foot;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-    << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n<text x=\"8\" y=\"18\" font-size=\"14\">"
-    << xml_escape(title)
-    << "</text>\n";
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const double x0 = pw * static_cast<double>(i);
-    auto X = [&](double x) { return x0 + (x + half_w + margin) * scale; };
-    auto Y = [&](double z) { return head + (top + margin - z) * scale; };
-    o << "<line x1=\"" << x0 << "\" y1=\"" << Y(0) << "\" x2=\"" << x0 + pw << "\" y2=\"" << Y(0)
-      << "\" stroke=\"#888\"/>\n";
-    if (i > 0) o << "<line x1=\"" << x0 << "\" y1=\"" << head << "\" x2=\"" << x0 << "\" y2=\"" << head + ph << "\" stroke=\"#ddd\"/>\n";
-    for (const Drawn& d : panels[i]) {
-      o << "<polygon points=\"";
-      for (const Point& p : d.poly) o << X(p.x()) << ',' << Y(p.y()) << ' ';
-      o << (d.imagined ? "\" fill=\"#40b8e8\" fill-opacity=\"0.3\" stroke=\"#1f77b4\" stroke-dasharray=\"3,2\"/>\n"
-                       : "\" fill=\"#e07020\" fill-opacity=\"0.85\" stroke=\"#5a2a08\" stroke-width=\"0.8\"/>\n");
+  o << std::fixed << std::setprecision(options.decimals);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 "
+    << width << ' ' << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n<text x=\"8\" y=\"19\" font-size=\"14\">"
+    << xml_escape(title) << "</text>\n";
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const Row& r = rows[j];
+    const double y0 = head + row_h * static_cast<double>(j);
+    o << "<text x=\"8\" y=\"" << y0 + 13 << "\" font-weight=\"bold\">" << xml_escape(row_header(*r.track, frames))
+      << "</text>\n";
+    auto Y = [&](double z) { return y0 + row_head + (top + margin - z) * scale; };
+    for (std::size_t i = 0; i < r.panels.size(); ++i) {
+      const double x0 = pw * static_cast<double>(i);
+      auto X = [&](double x) { return x0 + (x + half_w + margin) * scale; };
+      o << "<line x1=\"" << x0 << "\" y1=\"" << Y(0) << "\" x2=\"" << x0 + pw << "\" y2=\"" << Y(0) << "\" stroke=\"#888\"/>\n";
+      if (i > 0)
+        o << "<line x1=\"" << x0 << "\" y1=\"" << y0 + row_head << "\" x2=\"" << x0 << "\" y2=\"" << y0 + row_head + ph
+          << "\" stroke=\"#ddd\"/>\n";
+      for (const Drawn& d : r.panels[i]) {
+        o << "<polygon points=\"";
+        for (std::size_t p = 0; p < d.poly.size(); ++p) o << (p ? " " : "") << X(d.poly[p].x()) << ',' << Y(d.poly[p].y());
+        o << (r.track->imagined ? "\" fill=\"#40b8e8\" fill-opacity=\"0.3\" stroke=\"#1f77b4\" stroke-dasharray=\"3,2\"/>\n"
+                                : "\" fill=\"#e07020\" fill-opacity=\"0.85\" stroke=\"#5a2a08\" stroke-width=\"0.8\"/>\n");
+      }
+      o << "<text x=\"" << x0 + pw / 2 << "\" y=\"" << y0 + row_head + ph + 12
+        << "\" text-anchor=\"middle\" fill=\"#555\">x = " << format_m(r.torso_x[i]) << " m</text>\n";
     }
-    o << "<text x=\"" << x0 + pw / 2 << "\" y=\"" << head + ph + 14 << "\" text-anchor=\"middle\">step " << sampled[i]
-      << "</text>\n<text x=\"" << x0 + pw / 2 << "\" y=\"" << head + ph + 28 << "\" text-anchor=\"middle\" fill=\"#555\">x = "
-      << std::round(panel_x[i] * 100) / 100 << " m</text>\n";
   }
+  const double ys = head + row_h * static_cast<double>(rows.size()) + 14;
+  for (std::size_t i = 0; i < sampled.size(); ++i)
+    o << "<text x=\"" << pw * (static_cast<double>(i) + 0.5) << "\" y=\"" << ys << "\" text-anchor=\"middle\">step "
+      << sampled[i] << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }
 
-void write_filmstrip_svg(const std::filesystem::path& path, const ViewScene& scene, int every) {
-  write_atomic(path, filmstrip_svg(scene, every));
+void write_filmstrip_svg(const std::filesystem::path& path, const ViewScene& scene, const FilmstripOptions& options) {
+  write_atomic(path, filmstrip_svg(scene, options));
 }
 
 }  // namespace selfmodel

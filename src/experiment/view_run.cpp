@@ -41,8 +41,7 @@ ViewSummary write_view_file(const ViewRequest& req, const RunOutput& out) {
                       std::to_string(req.labels.size()));
   if (!req.model.empty() && (req.data.empty() || req.policies.empty()))
     throw ConfigError("--model (imagined episodes) needs --data and at least one --policy");
-  if (req.filmstrip_every < 1)
-    throw ConfigError("--filmstrip-every: expected >= 1, found " + std::to_string(req.filmstrip_every));
+  req.filmstrip_options.validate();
   refuse_overwrite(out.path, out.force);
   if (!req.filmstrip.empty()) refuse_overwrite(req.filmstrip, out.force);
   auto label = [&](std::size_t lane, const std::string& file) {
@@ -90,7 +89,7 @@ ViewSummary write_view_file(const ViewRequest& req, const RunOutput& out) {
     }
   }
   const std::string page = view_html(*scene);
-  const std::string strip = req.filmstrip.empty() ? std::string() : filmstrip_svg(*scene, req.filmstrip_every);
+  const std::string strip = req.filmstrip.empty() ? std::string() : filmstrip_svg(*scene, req.filmstrip_options);
   write_atomic(out.path, page);
   if (!req.filmstrip.empty()) write_atomic(req.filmstrip, strip);
   ViewSummary s;

@@ -1,5 +1,5 @@
 // Smoke test of selfmodel-view with tiny settings: a page and a filmstrip from a policy, exit
-// codes and messages for bad input, nothing written then, --force.
+// codes and messages for bad input (filmstrip options too), nothing written then, --force.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -39,6 +39,14 @@ TEST(ViewApp, WritesThePageAndRefusesBadInput) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find((d / "p.smpol").string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "ant.html"));
+  // A filmstrip step of 0 and an episode that was not recorded: config errors naming the flag.
+  for (const std::string bad : {"--filmstrip-every 0", "--filmstrip-episode 2"}) {
+    r = run_app_binary("selfmodel-view", "--policy " + q(d / "p.smpol") + tiny + bad + " --filmstrip " + q(d / "g.svg") +
+                                             " --out " + q(d / "g.html"));
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--filmstrip-e"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "g.html") || fs::exists(d / "g.svg")) << bad;
+  }
   // Neither a policy nor a trajectory; a label count that does not match.
   r = run_app_binary("selfmodel-view", "--robot hopper --out " + q(d / "x.html"));
   EXPECT_EQ(r.code, 2) << r.err;

@@ -153,7 +153,7 @@ TEST(ViewRun, SameArgumentsSameBytesOtherSeedOtherBytes) {
   r.sets = {"task.walk.episode_steps=15"};
   r.episodes = 2;
   r.filmstrip = d / "a.svg";
-  r.filmstrip_every = 5;
+  r.filmstrip_options.every = 5;
   write_view_file(r, {d / "a.html", false, {}});
   r.filmstrip = d / "b.svg";
   const ViewSummary s = write_view_file(r, {d / "b.html", false, {}});

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "selfmodel/core/config.hpp"
 #include "selfmodel/experiment/view_record.hpp"
 
 namespace selfmodel {
@@ -35,13 +36,34 @@ std::string view_html(const ViewScene& scene);
 /// Writes view_html(scene) to `path` atomically. Throws IoError.
 void write_view_html(const std::filesystem::path& path, const ViewScene& scene);
 
-/// The filmstrip as an SVG document (see write_filmstrip_svg).
-std::string filmstrip_svg(const ViewScene& scene, int every);
+/// How write_filmstrip_svg draws the strip.
+struct FilmstripOptions {
+  int every = 10;    ///< frames between panels (>= 1); the last frame is always drawn
+  int episode = 0;   ///< which episode of every lane is drawn (>= 0)
+  int decimals = 1;  ///< decimals of the SVG's pixel coordinates (0 to 3): file size against precision
+  /// Throws ConfigError naming the bad field (prefix `filmstrip.`).
+  void validate() const;
+  /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
+  template <class V>
+  void visit(V& v) {
+    v("every", every, "frames between panels", Range::at_least(1));
+    v("episode", episode, "episode of every lane to draw", Range::at_least(0));
+    v("decimals", decimals, "decimals of pixel coordinates", Range::closed(0, 3));
+  }
+};
 
-/// A side view (world x to the right, z up) of the robot every `every` frames of the tracks of
-/// episode 0, one panel per sampled frame in a row, real tracks solid, imagined ones dashed and
-/// translucent; each link's shapes are drawn as their projected outlines. Writes `path`
-/// atomically. Throws ConfigError if every < 1 or the scene has no track, IoError.
-void write_filmstrip_svg(const std::filesystem::path& path, const ViewScene& scene, int every);
+/// The filmstrip as an SVG document (see write_filmstrip_svg).
+std::string filmstrip_svg(const ViewScene& scene, const FilmstripOptions& options = {});
+
+/// A side view (world x to the right, z up) of the robot every `options.every` frames of
+/// episode `options.episode`: one row per track of that episode in scene order (each lane's real
+/// track, then its imagined twin), headed by the track's label and its torso's x displacement,
+/// one panel per sampled frame; each panel is centred on that track's own torso x (printed under
+/// it), all rows share one scale (px per m). Real tracks are solid, imagined ones dashed and
+/// translucent; each link's shapes are drawn as their projected outlines, far ones first. Writes
+/// `path` atomically. Throws ConfigError for bad options or if no track has that episode
+/// (naming the episodes there are), IoError.
+void write_filmstrip_svg(const std::filesystem::path& path, const ViewScene& scene,
+                         const FilmstripOptions& options = {});
 
 }  // namespace selfmodel

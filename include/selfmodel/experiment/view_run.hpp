@@ -12,6 +12,7 @@
 
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/transfer_diagnostics.hpp"
+#include "selfmodel/experiment/view_page.hpp"
 #include "selfmodel/experiment/view_record.hpp"
 
 namespace selfmodel {
@@ -29,7 +30,7 @@ struct ViewRequest {
   std::string model;                      ///< self-model: each episode's imagined twin (needs `data`)
   std::string data;                       ///< the model's dataset (clip box of the imagined env)
   std::filesystem::path filmstrip;        ///< also write this filmstrip SVG (empty: none)
-  int filmstrip_every = 10;               ///< frames between filmstrip panels (≥ 1)
+  FilmstripOptions filmstrip_options;     ///< panels every k frames, which episode, coordinate decimals
 };
 
 /// What write_view_file wrote.
@@ -50,7 +51,8 @@ ViewScene diagnosis_view_scene(std::shared_ptr<const RobotModel> robot, const Bu
 /// selfmodel-view: refuses existing outputs (out.path, request.filmstrip) unless out.force,
 /// records every policy's episodes (and imagined twins with request.model) and every trajectory,
 /// then writes the page (and the filmstrip) atomically. Nothing is written if anything fails.
-/// Throws ConfigError (no policy or trajectory, episodes < 1, labels not matching, policies of
+/// Throws ConfigError (no policy or trajectory, episodes < 1, bad filmstrip options or a filmstrip
+/// episode not recorded, labels not matching, policies of
 /// different robots, a policy or model for another robot or layout, a CSV without the needed
 /// columns, each naming the file), RobotError, FormatError, IoError.
 ViewSummary write_view_file(const ViewRequest& request, const RunOutput& out);
