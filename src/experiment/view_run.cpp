@@ -5,6 +5,7 @@
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
 #include "selfmodel/experiment/view_page.hpp"
+#include "selfmodel/rl/evaluate.hpp"
 
 namespace selfmodel {
 
@@ -48,6 +49,9 @@ ViewSummary write_view_file(const ViewRequest& req, const RunOutput& out) {
     return req.labels.empty() ? std::filesystem::path(file).filename().string() : req.labels[lane];
   };
 
+  // Start where selfmodel-eval's episodes start (its first round; up to its 10 envs), so that a
+  // page or filmstrip shows the episodes of an eval run's traces with the same seed.
+  const std::uint64_t reset_seed = eval_reset_seed(req.seed);
   std::optional<ViewScene> scene;
   std::shared_ptr<const RobotModel> robot;
   for (std::size_t p = 0; p < req.policies.size(); ++p) {
@@ -65,15 +69,15 @@ ViewSummary write_view_file(const ViewRequest& req, const RunOutput& out) {
     if (!req.model.empty()) {
       const eval_detail::ModelSetup ms = eval_detail::load_model_setup(req.model, req.data, setup);
       const TransferDiagnosis d = diagnose_transfer(setup.robot, setup.env, ms.task, ms.model, ms.data, ms.options,
-                                                    setup.policy, req.episodes, req.seed);
-      ViewScene s = diagnosis_view_scene(setup.robot, setup.env, req.seed, d, label(p, file), scene->title);
+                                                    setup.policy, req.episodes, reset_seed);
+      ViewScene s = diagnosis_view_scene(setup.robot, setup.env, reset_seed, d, label(p, file), scene->title);
       for (ViewTrack& t : s.tracks) t.group = group;
       add_tracks(*scene, std::move(s.tracks));
     } else {
       const StateLayout layout(*setup.robot, setup.env.state);
       auto task = make_task(*setup.robot, layout, setup.env.physics.control_dt, setup.task);
-      const auto episodes = run_policy_episodes(setup.robot, setup.env, task, setup.policy, req.episodes, req.seed);
-      add_tracks(*scene, record_real_tracks(setup.robot, setup.env, req.seed, episodes, label(p, file), group));
+      const auto episodes = run_policy_episodes(setup.robot, setup.env, task, setup.policy, req.episodes, reset_seed);
+      add_tracks(*scene, record_real_tracks(setup.robot, setup.env, reset_seed, episodes, label(p, file), group));
     }
   }
   if (!req.trajectories.empty()) {

@@ -1,5 +1,7 @@
 #include "selfmodel/rl/evaluate.hpp"
 
+#include <stdexcept>
+
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/env/vec_env.hpp"
@@ -14,6 +16,12 @@ nlohmann::json PolicyEvaluation::to_json() const {
           {"stddev", num(sample_stddev(returns))},
           {"returns", returns},
           {"lengths", lengths}};
+}
+
+std::uint64_t eval_reset_seed(std::uint64_t seed, int round) {
+  if (round < 0) throw std::invalid_argument("eval_reset_seed: round < 0");
+  Rng r = Rng(seed).derive("eval").derive(static_cast<std::uint64_t>(round));
+  return r.next_u64();
 }
 
 PolicyEvaluation evaluate_policy(VecEnv& env, GaussianPolicy& policy, int episodes, std::uint64_t seed,
@@ -33,13 +41,11 @@ PolicyEvaluation evaluate_actions(VecEnv& env, const ActionFunction& act_fn, int
   if (episodes < 1) throw ConfigError("evaluate_policy: expected episodes >= 1, found " + std::to_string(episodes));
   if (!act_fn) throw ConfigError("evaluate_actions: no action function");
   const int N = env.num_envs();
-  const Rng root = Rng(seed).derive("eval");
   Eigen::MatrixXd obs(env.obs_dim(), N), act(env.action_dim(), N);
   VecStep step;
   PolicyEvaluation out;
   for (int round = 0; static_cast<int>(out.returns.size()) < episodes; ++round) {
-    Rng r = root.derive(static_cast<std::uint64_t>(round));
-    env.reset(r.next_u64(), obs);
+    env.reset(eval_reset_seed(seed, round), obs);
     const int first = round * N;
     std::vector<char> active(static_cast<std::size_t>(N), 1);
     std::vector<double> ret(static_cast<std::size_t>(N), NAN);

@@ -6,9 +6,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
+#include "selfmodel/experiment/policy_eval.hpp"
 #include "selfmodel/experiment/replay.hpp"
 #include "selfmodel/experiment/view_page.hpp"
 #include "selfmodel/experiment/view_run.hpp"
@@ -169,6 +171,45 @@ TEST(ViewRun, SameArgumentsSameBytesOtherSeedOtherBytes) {
   // An existing page is refused without force, replaced with it.
   EXPECT_THROW(write_view_file(r, {d / "c.html", false, {}}), IoError);
   write_view_file(r, {d / "c.html", true, {}});
+  fs::remove_all(d);
+}
+
+// The page's episodes are selfmodel-eval's with the same seed: the torso of every frame it
+// shows is the one evaluate_in_real_env records (4 decimals in the page).
+TEST(ViewRun, RealEpisodesAreSelfmodelEvalsEpisodes) {
+  const fs::path d = test_support::scratch_dir("view_eval");
+  const fs::path pol = saved_policy(d, "hopper", 2);
+  ViewRequest r;
+  r.policies = {pol.string()};
+  r.sets = {"task.walk.episode_steps=15"};
+  r.episodes = 2;
+  r.seed = 7;
+  write_view_file(r, {d / "v.html", false, {}});
+  const std::string page = read_file(d / "v.html");
+  const std::string open = "<script type=\"application/json\" id=\"view-data\">";
+  const std::size_t a = page.find(open), b = page.find("</script>", a);
+  ASSERT_NE(a, std::string::npos);
+  const nlohmann::json scene = nlohmann::json::parse(page.substr(a + open.size(), b - a - open.size()));
+  TaskOptions to;
+  to.walk.episode_steps = 15;
+  RealEvalOptions eo;
+  eo.episodes = 2;
+  eo.record_trajectories = true;
+  GaussianPolicy policy = load_policy(pol);
+  const RealEvalResult eval = evaluate_in_real_env(load_robot("hopper"), BulletEnvOptions{}, to, policy, eo, 7);
+  ASSERT_EQ(scene["tracks"].size(), 2u);
+  double moved = 0.0;
+  for (std::size_t e = 0; e < 2; ++e) {
+    const TorsoTrajectory& tr = eval.trajectories[e];
+    const nlohmann::json& torso = scene["tracks"][e]["torso"];
+    ASSERT_EQ(tr.x.size(), 15u);  // steps 0..14: the last state is replaced by the reset there
+    for (std::size_t t = 0; t < tr.x.size(); ++t) {
+      EXPECT_NEAR(torso[t][0].get<double>(), tr.x[t], 6e-5) << "episode " << e << " step " << t;
+      EXPECT_NEAR(torso[t][2].get<double>(), tr.z[t], 6e-5) << "episode " << e << " step " << t;
+      moved = std::max(moved, std::abs(tr.z[t] - tr.z[0]));
+    }
+  }
+  EXPECT_GT(moved, 1e-3) << "the robot should move";
   fs::remove_all(d);
 }
 

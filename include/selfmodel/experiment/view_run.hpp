@@ -26,7 +26,7 @@ struct ViewRequest {
   std::optional<std::string> task;        ///< task.name override of the policies
   std::vector<std::string> sets;          ///< `key=value` overrides of the policies' settings
   int episodes = 1;                       ///< deterministic real episodes per policy (≥ 1)
-  std::uint64_t seed = 0;                 ///< seed of the resets (as selfmodel-eval's)
+  std::uint64_t seed = 0;                 ///< as selfmodel-eval's: episode i starts as its episode i (i < 10)
   std::string model;                      ///< self-model: each episode's imagined twin (needs `data`)
   std::string data;                       ///< the model's dataset (clip box of the imagined env)
   std::filesystem::path filmstrip;        ///< also write this filmstrip SVG (empty: none)

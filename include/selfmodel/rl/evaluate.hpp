@@ -38,8 +38,13 @@ using ActionFunction = std::function<void(const Eigen::MatrixXd& obs, Eigen::Mat
 PolicyEvaluation evaluate_actions(VecEnv& env, const ActionFunction& act, int episodes,
                                   std::uint64_t seed, const EvalObserver& observer = {});
 
+/// The seed with which evaluate_policy and evaluate_actions reset the env in round `round`
+/// (>= 0): Rng(seed).derive("eval").derive(round).next_u64(). A run that resets a VecEnv with
+/// eval_reset_seed(seed) starts its env i where evaluation episode round·N + i starts.
+std::uint64_t eval_reset_seed(std::uint64_t seed, int round = 0);
+
 /// Runs `episodes` complete episodes, env.num_envs() at a time: round k resets the env with
-/// seed Rng(seed).derive("eval").derive(k).next_u64() and steps until every env has finished
+/// seed eval_reset_seed(seed, k) and steps until every env has finished
 /// one episode (extra episodes of the last round are ignored). Actions are the policy's mean
 /// if `deterministic`, else sampled from Rng(seed).derive("eval/noise"), clipped to [−1, 1].
 /// The policy's normaliser is used as is (frozen after load_policy). episodes ≥ 1.
