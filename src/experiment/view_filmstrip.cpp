@@ -109,7 +109,10 @@ std::string format_m(double x, bool sign = false) {
 std::string row_header(const ViewTrack& t, std::size_t frames) {
   const double x0 = t.torso.front()[0], x1 = t.torso.back()[0];
   std::string h = t.label + ": torso x " + format_m(x0) + " to " + format_m(x1) + " m (" + format_m(x1 - x0, true) +
-                  " m in " + std::to_string(t.frames.size() - 1) + " steps)";
+                  " m in " + std::to_string(t.frames.size() - 1) + " steps), torso z ";
+  double lo = t.torso.front()[2], hi = lo;
+  for (const auto& p : t.torso) lo = std::min(lo, p[2]), hi = std::max(hi, p[2]);
+  h += format_m(lo) + " to " + format_m(hi) + " m";
   if (t.frames.size() < frames) h += ", ended at step " + std::to_string(t.frames.size() - 1);
   return h;
 }

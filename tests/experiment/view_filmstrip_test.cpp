@@ -81,7 +81,7 @@ TEST(Filmstrip, OneRowPerTrackEachPanelCentredOnItsOwnTorso) {
   o.every = 5;     // frames 0, 5, 10, 15, 20
   o.decimals = 3;  // exact enough to compare panels
   const std::string svg = filmstrip_svg(scene, o);
-  EXPECT_NE(svg.find("walk: torso x 0.00 to 1.00 m (+1.00 m in 20 steps)"), std::string::npos) << svg.substr(0, 600);
+  EXPECT_NE(svg.find("walk: torso x 0.00 to 1.00 m (+1.00 m in 20 steps), torso z 0.75 to 0.75 m"), std::string::npos) << svg.substr(0, 600);
   EXPECT_NE(svg.find("walk (imagined): torso x 0.00 to -0.80 m (-0.80 m in 20 steps)"), std::string::npos);
   EXPECT_EQ(svg.find("+0.40 m in 20 steps"), std::string::npos) << "episode 1 is not drawn";
   for (const char* x : {"x = 0.25 m", "x = 1.00 m", "x = -0.40 m", "x = -0.80 m"})

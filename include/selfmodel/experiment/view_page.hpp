@@ -57,7 +57,7 @@ std::string filmstrip_svg(const ViewScene& scene, const FilmstripOptions& option
 
 /// A side view (world x to the right, z up) of the robot every `options.every` frames of
 /// episode `options.episode`: one row per track of that episode in scene order (each lane's real
-/// track, then its imagined twin), headed by the track's label and its torso's x displacement,
+/// track, then its imagined twin), headed by the track's label, its torso's x displacement and z range,
 /// one panel per sampled frame; each panel is centred on that track's own torso x (printed under
 /// it), all rows share one scale (px per m). Real tracks are solid, imagined ones dashed and
 /// translucent; each link's shapes are drawn as their projected outlines, far ones first. Writes
