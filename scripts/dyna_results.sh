@@ -101,6 +101,15 @@ figures() {
   cp "$OUT/fig.walk/path.svg" docs/figures/dyna_ant_fig4_path.svg
   cp "$OUT/$tag.dyna/dyna.svg" docs/figures/dyna_ant_walk_curve.svg
   cp "$OUT/$tag.jump/dyna.svg" docs/figures/dyna_ant_jump_curve.svg
+  # The same episodes as filmstrips (episode 0, seed 0; the real robot and the same policy's
+  # imagined episode in the model from the same start), and the README's gait still: the walk
+  # policy from the self-model against model-free PPO on the same |D| real steps, same start.
+  filmstrips "$B" ant "$OUT/$tag.dyna/policy.smpol" "$OUT/$tag.jump/policy.smpol" "$OUT/$tag.smself" \
+    "$OUT/ant.s0.npz" 0 "$OUT/fig" docs/figures/dyna_ant
+  $NICE "$B/selfmodel-view" --policy "$OUT/$tag.dyna/policy.smpol" --policy "$OUT/$tag.real/policy.smpol" \
+    --label "walk policy trained in the self-model (|D| = $max_size)" \
+    --label "model-free PPO on the same $max_size real steps" --episodes 1 --seed 0 -q --force \
+    --filmstrip docs/figures/dyna_ant_gait_filmstrip.svg --filmstrip-every 20 --out "$OUT/fig.gait.html" > /dev/null
 }
 
 summary() {

@@ -148,7 +148,8 @@ run_all() {
 # trained in the same self-model with no new real data (the walk run's model.smself; the
 # iterative rounds off), then 5 real episodes each of the walk policy, the jump policy (jump
 # task without its early end, so every trace is 100 steps) and no policy (all actions 0).
-# Writes docs/figures/transfer_<robot>_fig4_path.svg, _fig5_height.svg and the training curves.
+# Writes docs/figures/transfer_<robot>_fig4_path.svg, _fig5_height.svg, the training curves and
+# the filmstrips of the same episodes (_fig4_filmstrip.svg, _fig5_filmstrip.svg; figure_lib.sh).
 figures() {
   local size=${FIG_SIZE:-100000} seed=${FIG_SEED:-0}
   mkdir -p docs/figures
@@ -172,6 +173,8 @@ figures() {
     cp "$OUT/$tag.fig.walk/path.svg" "docs/figures/transfer_${robot}_fig4_path.svg"
     cp "$walk/dyna.svg" "docs/figures/transfer_${robot}_walk_curve.svg"
     cp "$OUT/$tag.jump/dyna.svg" "docs/figures/transfer_${robot}_jump_curve.svg"
+    filmstrips "$B" "$robot" "$walk/policy.smpol" "$OUT/$tag.jump/policy.smpol" "$jump_model" \
+      "$OUT/$robot.s$seed.npz" "$seed" "$OUT/$tag.fig" "docs/figures/transfer_${robot}"
   done
 }
 
