@@ -43,6 +43,15 @@ fs::path saved_policy(const fs::path& dir, const std::string& robot, std::uint64
   return f;
 }
 
+// Two 15-step episodes of a hopper policy.
+ViewRequest two_hopper_episodes(const fs::path& policy) {
+  ViewRequest r;
+  r.policies = {policy.string()};
+  r.sets = {"task.walk.episode_steps=15"};
+  r.episodes = 2;
+  return r;
+}
+
 void expect_same_pose(const Pose& a, const Pose& b, double tol, const std::string& where) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.position[k], b.position[k], tol) << where;
   if (tol == 0.0) {  // bit for bit
@@ -149,11 +158,7 @@ TEST(ViewRecord, PosingRefusesAnotherStateKind) {
 
 TEST(ViewRun, SameArgumentsSameBytesOtherSeedOtherBytes) {
   const fs::path d = test_support::scratch_dir("view_det");
-  const fs::path pol = saved_policy(d, "hopper", 1);
-  ViewRequest r;
-  r.policies = {pol.string()};
-  r.sets = {"task.walk.episode_steps=15"};
-  r.episodes = 2;
+  ViewRequest r = two_hopper_episodes(saved_policy(d, "hopper", 1));
   r.filmstrip = d / "a.svg";
   r.filmstrip_options.every = 5;
   write_view_file(r, {d / "a.html", false, {}});
@@ -179,10 +184,7 @@ TEST(ViewRun, SameArgumentsSameBytesOtherSeedOtherBytes) {
 TEST(ViewRun, RealEpisodesAreSelfmodelEvalsEpisodes) {
   const fs::path d = test_support::scratch_dir("view_eval");
   const fs::path pol = saved_policy(d, "hopper", 2);
-  ViewRequest r;
-  r.policies = {pol.string()};
-  r.sets = {"task.walk.episode_steps=15"};
-  r.episodes = 2;
+  ViewRequest r = two_hopper_episodes(pol);
   r.seed = 7;
   write_view_file(r, {d / "v.html", false, {}});
   const std::string page = read_file(d / "v.html");
