@@ -173,8 +173,10 @@ figures() {
     cp "$OUT/$tag.fig.walk/path.svg" "docs/figures/transfer_${robot}_fig4_path.svg"
     cp "$walk/dyna.svg" "docs/figures/transfer_${robot}_walk_curve.svg"
     cp "$OUT/$tag.jump/dyna.svg" "docs/figures/transfer_${robot}_jump_curve.svg"
+    local model_data=$walk/real_data.npz  # the iterative run's data (its final model's), else the collection
+    [[ -f $model_data ]] || model_data=$OUT/$robot.s$seed.npz
     filmstrips "$B" "$robot" "$walk/policy.smpol" "$OUT/$tag.jump/policy.smpol" "$jump_model" \
-      "$OUT/$robot.s$seed.npz" "$seed" "$OUT/$tag.fig" "docs/figures/transfer_${robot}"
+      "$model_data" "$seed" "$OUT/$tag.fig" "docs/figures/transfer_${robot}"
   done
 }
 
