@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by scripts/dyna_results.sh and scripts/transfer_bench.sh (source it).
 # Figure 5 of the paper, the torso height of episode 0 of three selfmodel-eval runs PREFIX.walk,
 # PREFIX.jump and PREFIX.none (each with trajectories.csv), as one SVG:
