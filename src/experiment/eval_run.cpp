@@ -97,15 +97,18 @@ PolicyEvalRun evaluate_policy_file(const PolicyEvalRequest& req) {
   out.title = model->name() + " / " + enum_to_string(task_opts.name);
   if (!req.model.empty()) {
     const eval_detail::ModelSetup ms = eval_detail::load_model_setup(req.model, req.data, setup);
+    // The diagnosis runs the evaluation's own episodes (its reset seeds), so that its real
+    // tracks and view.html show the episodes of trajectories.csv.
+    const std::uint64_t reset_seed = eval_reset_seed(seed);
     out.diagnosis = diagnose_transfer(model, env, ms.task, ms.model, ms.data, ms.options, setup.policy,
-                                      req.episodes, seed);
+                                      req.episodes, reset_seed);
     const TransferDiagnosis& dg = *out.diagnosis;
     j["diagnosis"] = {{"real_return", dg.real_return},
                       {"imagined_return", dg.imagined_return},
                       {"one_step_error_first", dg.mean_one_step.empty() ? 0.0 : dg.mean_one_step.front()},
                       {"one_step_error_last", dg.mean_one_step.empty() ? 0.0 : dg.mean_one_step.back()},
                       {"open_loop_error_last", dg.mean_open_loop.empty() ? 0.0 : dg.mean_open_loop.back()}};
-    out.view = diagnosis_view_scene(model, env, seed, dg, req.policy, out.title);
+    out.view = diagnosis_view_scene(model, env, reset_seed, dg, req.policy, out.title);
   }
   out.summary = std::move(j);
   return out;

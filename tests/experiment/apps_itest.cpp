@@ -251,6 +251,12 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
     EXPECT_TRUE(fs::exists(diag / f)) << f;
   EXPECT_NE(selfmodel::test_support::slurp(diag / "view.html").find("\"imagined\":true"), std::string::npos);
   EXPECT_NE(r.out.find("\"diagnosis\""), std::string::npos) << r.out;
+  {
+    // The diagnosis runs the evaluation's own episodes: the same real return.
+    std::ifstream in(diag / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_NEAR(s["diagnosis"]["real_return"].get<double>(), s["mean_return"].get<double>(), 1e-9) << s.dump();
+  }
   r = run_app_binary("selfmodel-eval", "--policy " + q(run / "policy.smpol") + " --model " +
                                            q(run / "model.smself") + " --episodes 2 -q");
   EXPECT_EQ(r.code, 2) << r.err;
