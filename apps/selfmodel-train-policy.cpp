@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                "Trains a PPO policy (Gaussian actor, value critic, CleanRL defaults) on a robot and "
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
   std::string env_kind, robot, task, model_path, data_path, sweep_path, cell_key;
-  std::int64_t steps = 0, budget = 0;
+  std::int64_t steps = 0, transitions = 0, budget = 0;
   int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1, update_threads = 1;
   app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
   app.cli().add_option("--model", model_path, "--env model: self-model file (env.model_file)");
@@ -27,9 +27,10 @@ int main(int argc, char** argv) {
   app.cli().add_option("--robot", robot, "robot name (hopper, ant, ...) or .yaml/.urdf path");
   app.cli().add_option("--task", task, "walk | jump | pybullet");
   app.cli().add_option("--steps", steps, "environment steps in total (ppo.total_steps)");
-  app.cli().add_option("--budget", budget,
-                       "small real-data budget: exactly N env steps with ~256 samples per update "
-                       "(4 envs x 64 steps, 4 minibatches; overrides --steps)");
+  app.cli().add_option("--transitions", transitions,
+                       "|D|, a small real-data budget: exactly N real env steps with ~256 samples per "
+                       "update (4 envs x 64 steps, 4 minibatches; overrides --steps)");
+  app.cli().add_option("--budget", budget, "deprecated name of --transitions");
   app.cli().add_option("--num-envs", num_envs, "environments stepped together (env.num_envs)");
   app.cli().add_option("--threads", threads, "env worker threads (env.threads)");
   app.cli().add_option("--update-threads", update_threads,
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     if (a.given("--cell") || a.given("--sweep")) {
       if (!a.given("--cell") || !a.given("--sweep"))
         throw ConfigError("--cell and --sweep go together: --sweep FILE --cell robot/task/d<|D|>/s<seed>/<arm>");
-      for (const char* flag : {"--config", "--env", "--robot", "--task", "--model", "--data", "--steps", "--budget",
+      for (const char* flag : {"--config", "--env", "--robot", "--task", "--model", "--data", "--steps", "--transitions", "--budget",
                                "--num-envs", "--threads", "--eval-every", "--rollout-length"})
         if (a.given(flag))
           throw ConfigError(std::string(flag) + ": not with --cell (the cell's settings come from --sweep; "
@@ -80,9 +81,19 @@ int main(int argc, char** argv) {
     a.override_if_given(config, "--rollout-length", "dyna.rollout_length", std::to_string(rollout_length));
     a.override_if_given(config, "--threads", "env.threads", std::to_string(threads));
     set_update_threads_flag(update_threads, "--update-threads");
-    if (a.given("--budget") && budget < 1)
-      throw ConfigError("--budget: expected an integer >= 1 (real env steps), found " + std::to_string(budget));
-    const TrainPolicyConfig cfg = load_train_policy_config(config, a.given("--budget") ? budget : 0);
+    std::string transitions_flag = "--transitions";
+    if (a.given("--budget")) {
+      if (a.given("--transitions"))
+        throw ConfigError("--budget and --transitions are both given; they are one setting: keep --transitions "
+                          "(--budget is its deprecated name)");
+      log_warn("--budget is deprecated, read as --transitions (rename it)");
+      transitions = budget;
+      transitions_flag = "--budget";
+    }
+    if (a.given(transitions_flag) && transitions < 1)
+      throw ConfigError(transitions_flag + ": expected an integer >= 1 (real env steps), found " +
+                        std::to_string(transitions));
+    const TrainPolicyConfig cfg = load_train_policy_config(config, a.given(transitions_flag) ? transitions : 0);
 
     const RunOutput out = a.run_output();
     const TrainPolicyResult res = train_policy_to_dir(cfg, out, a.progress());

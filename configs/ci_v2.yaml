@@ -15,7 +15,7 @@
 seed: 0
 robots: [hopper, walker2d, half_cheetah, ant, quadruped4, quadruped8, quadruped12, humanoid]
 seeds: 5
-data_sizes: [1000]
+transitions: [1000]
 tasks: [walk]
 arms: [self_model, self_model_iterative, model_free, random]
 episode_steps: 100

@@ -7,7 +7,7 @@
 seed: 0
 robots: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
 seeds: 5
-data_sizes: [200, 1000, 10000, 100000]
+transitions: [200, 1000, 10000, 100000]
 tasks: [walk]
 arms: [self_model, model_free, random]
 episode_steps: 100

@@ -12,7 +12,7 @@
 seed: 0
 robots: [ant, half_cheetah]
 seeds: 5
-data_sizes: [1000, 10000, 100000]
+transitions: [1000, 10000, 100000]
 tasks: [walk]
 arms: [self_model, mbpo10, model_free, random]
 episode_steps: 100

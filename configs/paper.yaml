@@ -8,7 +8,7 @@
 seed: 0
 robots: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
 seeds: 10
-data_sizes: [1000]
+transitions: [1000]
 tasks: [walk]
 arms: [self_model, model_free, random]
 episode_steps: 100

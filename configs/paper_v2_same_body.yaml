@@ -44,7 +44,7 @@
 seed: 0
 robots: [quadruped4, quadruped8, quadruped12]
 seeds: 10
-data_sizes: [1000, 10000]
+transitions: [1000, 10000]
 tasks: [walk]
 arms: [self_model, self_model_iterative, model_free, random]
 episode_steps: 100

@@ -6,7 +6,7 @@
 seed: 0
 robots: [quadruped12]
 seeds: 10
-data_sizes: [6000]
+transitions: [6000]
 tasks: [walk]
 arms: [self_model, model_free, random]
 episode_steps: 100

@@ -11,7 +11,7 @@
 # Arms (the script's names in brackets): self_model [plain]; self_model_iterative [iter, chosen:
 # configs/transfer.yaml's choice, 2 rounds]; model_free [modelfree]; random; and the variants
 # below. Pick a subset with --set 'arms=[...]' (development: --set 'robots=[hopper,
-# half_cheetah]' --set seed=100 --set data_sizes=[10000]).
+# half_cheetah]' --set seed=100 --set transitions=[10000]).
 #
 # As a sweep, every cell draws its streams from the root seed and its key (see cell_seeds): the
 # arms of one robot and seed share the random-motion data and the evaluation resets, but each
@@ -21,7 +21,7 @@
 seed: 0
 robots: [hopper, walker2d, half_cheetah, ant, quadruped12]
 seeds: 5
-data_sizes: [1000, 10000, 100000]
+transitions: [1000, 10000, 100000]
 tasks: [walk]
 arms: [self_model_iterative, self_model, pen01, halt, model_free, random]
 episode_steps: 100

@@ -4,7 +4,7 @@
 # episodes) of
 #   (a) PPO trained inside a self-model fitted on the first |D| random-motion transitions
 #       ($DYNA_STEPS imagined steps, 16 imagined envs, evaluated every $EVAL_EVERY updates),
-#   (b) PPO trained on |D| real transitions (selfmodel-train-policy --env real --budget |D|),
+#   (b) PPO trained on |D| real transitions (selfmodel-train-policy --env real --transitions |D|),
 #   (c) a random policy (uniform actions),
 # plus the imagined-minus-real gap of (a). Then the summary table (95% CIs over seeds) and
 # the Figure 4/5 plots for ant (seed 0, |D| = max size): path of the walk policy; torso height
@@ -55,7 +55,7 @@ run_robot() {
         --eval-every "$EVAL_EVERY" --seed "$seed" -q --force --out "$OUT/$tag.dyna" > "$OUT/$tag.dyna.log"
       # (b) model-free PPO on the same |D| real transitions, then its real evaluation
       [[ -f $OUT/$tag.real/summary.json ]] || $NICE "$B/selfmodel-train-policy" --env real \
-        --robot "$robot" --task walk --budget "$size" --seed "$seed" -q --force \
+        --robot "$robot" --task walk --transitions "$size" --seed "$seed" -q --force \
         --out "$OUT/$tag.real" > "$OUT/$tag.real.log"
       if [[ ! -f $OUT/$tag.real.eval.json ]]; then
         $NICE "$B/selfmodel-eval" --policy "$OUT/$tag.real/policy.smpol" --episodes 10 \

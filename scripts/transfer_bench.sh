@@ -14,7 +14,7 @@
 #   richplain plain Dyna with the richer state (torso height z and foot contacts appended;
 #             its own collection, same seed: the paper's values are identical)
 #   richchosen  configs/transfer.yaml with the richer state
-#   modelfree PPO on the same |D| real transitions (--budget |D|)
+#   modelfree PPO on the same |D| real transitions (--transitions |D|)
 #   random    uniform random actions
 # and writes $OUT/summary.md: real return, normalised score (R - R_rand) / (R_ref - R_rand)
 # (R_ref from configs/reference_returns.yaml), imagined/real ratio, paired differences with 95 %
@@ -99,7 +99,7 @@ run_all() {
               $NICE "$B/selfmodel-eval" --baseline random --robot "$robot" --task walk --episodes 10 \
                 --seed "$seed" -q > "$dir.json.tmp" && mv "$dir.json.tmp" "$dir.json";;
             modelfree)
-              $NICE "$B/selfmodel-train-policy" --env real --robot "$robot" --task walk --budget "$size" \
+              $NICE "$B/selfmodel-train-policy" --env real --robot "$robot" --task walk --transitions "$size" \
                 --seed "$seed" -q --force --out "$dir.train" > "$dir.log" 2>&1
               $NICE "$B/selfmodel-eval" --policy "$dir.train/policy.smpol" --episodes 10 --seed "$seed" \
                 -q > "$dir.json.tmp" && mv "$dir.json.tmp" "$dir.json";;

@@ -11,6 +11,7 @@
 
 #include "config_node.hpp"
 #include "selfmodel/core/io.hpp"
+#include "selfmodel/core/log.hpp"
 
 namespace selfmodel {
 
@@ -358,6 +359,27 @@ bool Config::erase(std::string_view path) {
       return true;
     }
   return false;
+}
+
+bool Config::rename_deprecated(std::string_view old_path, std::string_view new_key) {
+  const Node* old_node = find(*root_, old_path);
+  if (!old_node) return false;
+  auto parts = split_path(old_path);
+  const std::string last = parts.back();
+  parts.pop_back();
+  std::string parent;
+  for (const auto& p : parts) parent = parent.empty() ? p : parent + "." + p;
+  const std::string new_path = parent.empty() ? std::string(new_key) : parent + "." + std::string(new_key);
+  const std::string where = old_node->origin.describe();
+  if (const Node* n = find(*root_, new_path))
+    throw ConfigError("'" + std::string(old_path) + "' (at " + where + ") and '" + new_path + "' (at " +
+                      n->origin.describe() + ") are both given; they are one setting: keep '" + new_path +
+                      "' ('" + std::string(old_path) + "' is its deprecated name)");
+  Node* map = const_cast<Node*>(find(*root_, parent));
+  for (auto& k : map->keys)
+    if (k == last) k = std::string(new_key);
+  log_warn(where + ": '" + std::string(old_path) + "' is deprecated, read as '" + new_path + "' (rename it)");
+  return true;
 }
 
 void Config::check_keys(std::string_view path, const std::vector<std::string>& allowed) const {

@@ -117,11 +117,26 @@ void read_reference(const Config& cfg, ReferenceReturns& out) {
   }
 }
 
+// |D| was `data_sizes` in the sweep configs of earlier builds (and in sweep.yaml files they
+// wrote): the file's key and --set data_sizes=... are read as `transitions`, with a warning.
+void read_deprecated_keys(Config& cfg, const std::vector<std::string>& overrides) {
+  cfg.rename_deprecated("data_sizes", "transitions");
+  for (const std::string& a : overrides) {
+    const std::string key = a.substr(0, a.find('='));
+    if (key != "data_sizes") {
+      cfg.set(a);
+      continue;
+    }
+    log_warn("--set " + a + ": 'data_sizes' is deprecated, read as 'transitions' (rename it)");
+    cfg.set("transitions" + a.substr(key.size()), "--set " + a);
+  }
+}
+
 // `robot_base`: the directory relative robot paths are taken from (the config file's).
 SweepConfig load_from(Config cfg, const std::vector<std::string>& overrides, const fs::path& robot_base,
                       const std::function<Config(const std::string&)>& load_reference) {
   // The reference file fills `reference` first; the config's own values and --set win.
-  cfg.set_all(overrides);
+  read_deprecated_keys(cfg, overrides);
   SweepConfig out;
   if (cfg.has("reference_file")) {
     const std::string f = cfg.scalar("reference_file");
@@ -292,9 +307,9 @@ void validate_arms(const SweepConfig& c) {
       throw ConfigError("dyna.iterative.rounds: the arm " + a + " (self_model_iterative) needs at least 1 round, found " +
                         std::to_string(s.dyna.iterative.rounds));
     if (kind != Arm::kModelFree) continue;
-    for (int d : c.data_sizes)
+    for (int d : c.transitions)
       if (d % s.model_free.num_envs != 0)
-        throw ConfigError("data_sizes: |D| = " + std::to_string(d) + " is not a multiple of model_free.num_envs = " +
+        throw ConfigError("transitions: |D| = " + std::to_string(d) + " is not a multiple of model_free.num_envs = " +
                           std::to_string(s.model_free.num_envs) + (a == "model_free" ? "" : " of arm " + a) +
                           " (the model-free arm takes exactly |D| real steps)");
   }
@@ -305,15 +320,15 @@ void validate_arms(const SweepConfig& c) {
 void SweepConfig::validate() const {
   selfmodel::validate(*this);
   if (robots.empty()) throw ConfigError("robots: expected at least one robot, found an empty list");
-  if (data_sizes.empty()) throw ConfigError("data_sizes: expected at least one |D|, found an empty list");
+  if (transitions.empty()) throw ConfigError("transitions: expected at least one |D|, found an empty list");
   if (tasks.empty()) throw ConfigError("tasks: expected at least one task, found an empty list");
   check_unique(robots, "robots");
   check_unique(names_of(tasks), "tasks");
   {
     std::set<int> seen;
-    for (int d : data_sizes)
+    for (int d : transitions)
       if (!seen.insert(d).second)
-        throw ConfigError("data_sizes: " + std::to_string(d) + " is listed twice");
+        throw ConfigError("transitions: " + std::to_string(d) + " is listed twice");
   }
   check_unique(robot_names(), "robots (by name)");
   for (const auto& r : robots) {
@@ -350,9 +365,9 @@ void SweepConfig::validate() const {
   if (repro.axis != RobotAxis::kAll && axes.members(repro.axis).empty())
     throw ConfigError("repro.axis: '" + axis_name(repro.axis) + "' names an axis that axes." + axis_name(repro.axis) +
                       " does not set");
-  for (int d : data_sizes)
+  for (int d : transitions)
     if (d < 2 * episode_steps)
-      throw ConfigError("data_sizes: |D| = " + std::to_string(d) + " gives fewer than 2 episodes of " +
+      throw ConfigError("transitions: |D| = " + std::to_string(d) + " gives fewer than 2 episodes of " +
                         std::to_string(episode_steps) + " steps (the self-model needs a hold-out episode)");
   env.validate();
   model.validate();
@@ -404,8 +419,24 @@ std::vector<std::string> SweepConfig::robot_names() const {
 const std::string& SweepCell::label() const { return arm_label.empty() ? arm_name(arm) : arm_label; }
 
 std::string SweepCell::key() const {
-  return robot + "/" + enum_to_string(task) + "/d" + std::to_string(data_size) + "/s" + std::to_string(seed) + "/" + label();
+  return robot + "/" + enum_to_string(task) + "/d" + std::to_string(transitions) + "/s" + std::to_string(seed) + "/" + label();
 }
+
+namespace {
+
+// FNV-1a of a robot's files (the YAML, if any, then the URDF), each preceded by its size, so
+// that a path robot's cells change hash when its files change. (Meshes are not covered.)
+std::string robot_files_digest(const RobotModel& robot) {
+  std::string bytes;
+  for (const fs::path& f : {robot.yaml_path(), robot.urdf_path()}) {
+    if (f.empty()) continue;
+    const std::string text = read_file(f);
+    bytes += std::to_string(text.size()) + ":" + text;
+  }
+  return hex16(fnv1a64(bytes));
+}
+
+}  // namespace
 
 std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
   std::vector<SweepCell> cells;
@@ -413,15 +444,17 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
     SweepCell of_robot;
     of_robot.robot = robot_label(entry);
     if (is_robot_path(entry)) of_robot.robot_file = entry;
-    of_robot.dof = load_robot(of_robot.robot_source())->num_motors();
+    const std::shared_ptr<const RobotModel> robot = load_robot(of_robot.robot_source());
+    of_robot.dof = robot->num_motors();
+    if (!of_robot.robot_file.empty()) of_robot.robot_digest = robot_files_digest(*robot);
     for (TaskName task : config.tasks)
-      for (int d : config.data_sizes)
+      for (int d : config.transitions)
         for (int s = 0; s < config.seeds; ++s)
           for (const std::string& arm : config.arms) {
             SweepCell c = of_robot;
             c.index = cells.size();
             c.task = task;
-            c.data_size = d;
+            c.transitions = d;
             c.seed = s;
             c.arm = config.arm_kind(arm);
             c.arm_label = arm;
@@ -429,103 +462,6 @@ std::vector<SweepCell> enumerate_cells(const SweepConfig& config) {
           }
   }
   return cells;
-}
-
-CellEvaluation CellEvaluation::of(const PolicyEvaluation& evaluation) {
-  CellEvaluation e;
-  e.episodes = static_cast<int>(evaluation.returns.size());
-  e.mean_return = evaluation.ci.estimate;
-  e.ci95_lo = evaluation.ci.lo;
-  e.ci95_hi = evaluation.ci.hi;
-  e.stddev = sample_stddev(evaluation.returns);
-  e.returns = evaluation.returns;
-  e.lengths = evaluation.lengths;
-  return e;
-}
-
-namespace {
-
-// result.json writes a non-finite number as null (as PolicyEvaluation::to_json) and reads it
-// back as NaN.
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-double number_or_nan(const nlohmann::json& x) { return x.is_number() ? x.get<double>() : NAN; }
-
-}  // namespace
-
-nlohmann::json CellResult::to_json() const {
-  nlohmann::json r = details.is_object() ? details : nlohmann::json::object();
-  r["key"] = cell.key();
-  r["config_hash"] = config_hash;
-  r["robot"] = cell.robot;
-  r["dof"] = cell.dof;
-  r["task"] = enum_to_string(cell.task);
-  r["data_size"] = cell.data_size;
-  r["seed"] = cell.seed;
-  r["arm"] = cell.label();
-  if (cell.label() != arm_name(cell.arm)) r["base_arm"] = arm_name(cell.arm);  // a named variant
-  r["real_training_steps"] = real_training_steps;
-  r["mean_return"] = mean_return;
-  r["real_eval"] = {{"episodes", real_eval.episodes},
-                    {"mean_return", finite_or_null(real_eval.mean_return)},
-                    {"ci95", {finite_or_null(real_eval.ci95_lo), finite_or_null(real_eval.ci95_hi)}},
-                    {"stddev", finite_or_null(real_eval.stddev)},
-                    {"returns", real_eval.returns},
-                    {"lengths", real_eval.lengths}};
-  if (timing) r["timing"] = {{"wall_s", timing->wall_s}, {"cpu_s", timing->cpu_s}};
-  r["config"] = config;
-  return r;
-}
-
-CellResult CellResult::from_json(const nlohmann::json& j) {
-  static const std::set<std::string> kKnown = {"key", "config_hash", "robot", "dof", "task", "data_size", "seed",
-                                               "arm", "base_arm", "real_training_steps", "mean_return",
-                                               "real_eval", "timing", "config"};
-  CellResult c;
-  try {
-    c.cell.robot = j.value("robot", std::string());
-    c.cell.dof = j.value("dof", 0);
-    if (j.contains("task")) {
-      const std::string name = j["task"].get<std::string>();
-      try {
-        c.cell.task = enum_from_string<TaskName>(name);
-      } catch (const ConfigError& e) {
-        throw FormatError(std::string("cell result: task: ") + e.what());
-      }
-    }
-    c.cell.data_size = j.value("data_size", 0);
-    c.cell.seed = j.value("seed", 0);
-    if (j.contains("arm")) {
-      // A named variant keeps its name in `arm` and the arm it runs in `base_arm`.
-      const std::string name = j["arm"].get<std::string>();
-      const bool variant = j.contains("base_arm");
-      const std::string base = variant ? j["base_arm"].get<std::string>() : name;
-      const std::optional<Arm> arm = sweep_detail::arm_of(base);
-      if (!arm)
-        throw FormatError(std::string("cell result: ") + (variant ? "base_arm: " : "arm: ") +
-                          sweep_detail::bad_arm_message(base));
-      c.cell.arm = *arm;
-      c.cell.arm_label = name;
-    }
-    c.config_hash = j.at("config_hash").get<std::string>();
-    c.mean_return = number_or_nan(j.at("mean_return"));
-    const nlohmann::json& e = j.at("real_eval");
-    c.real_eval.episodes = e.at("episodes").get<int>();
-    c.real_eval.mean_return = number_or_nan(e.at("mean_return"));
-    c.real_eval.ci95_lo = number_or_nan(e.at("ci95").at(0));
-    c.real_eval.ci95_hi = number_or_nan(e.at("ci95").at(1));
-    c.real_eval.stddev = number_or_nan(e.at("stddev"));
-    if (e.contains("returns")) c.real_eval.returns = e["returns"].get<std::vector<double>>();
-    if (e.contains("lengths")) c.real_eval.lengths = e["lengths"].get<std::vector<int>>();
-    c.real_training_steps = j.value("real_training_steps", std::int64_t{0});
-    if (j.contains("timing"))
-      c.timing = CellTiming{number_or_nan(j["timing"].at("wall_s")), number_or_nan(j["timing"].at("cpu_s"))};
-    if (j.contains("config")) c.config = j["config"];
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (!kKnown.count(it.key())) c.details[it.key()] = it.value();
-  } catch (const nlohmann::json::exception& ex) {
-    throw FormatError(std::string("cell result: ") + ex.what());
-  }
-  return c;
 }
 
 CellSeeds cell_seeds(const SweepConfig& config, const SweepCell& cell) {
@@ -558,7 +494,7 @@ CellPlan cell_plan(const SweepConfig& config, const SweepCell& cell) {
   p.task.jump.episode_steps = config.episode_steps;
   // The random-motion collection: exactly |D| transitions in the evaluation env's state,
   // physics and resets, single-threaded.
-  p.collect.steps = cell.data_size;
+  p.collect.steps = cell.transitions;
   p.collect.episode_steps = config.episode_steps;
   p.collect.threads = 1;
   p.collect.state = p.eval_env.state;
@@ -571,22 +507,26 @@ CellPlan cell_plan(const SweepConfig& config, const SweepCell& cell) {
   if (cell.arm == Arm::kSelfModelIterative) p.train_env = env_with(1);
   if (cell.arm == Arm::kModelFree) {
     p.train_env = env_with(arm.model_free.num_envs);
-    p.ppo = ppo_options_for_budget(cell.data_size, arm.model_free.num_envs);
+    p.ppo = ppo_options_for_budget(cell.transitions, arm.model_free.num_envs);
   }
   return p;
 }
 
 nlohmann::json CellPlan::to_json() const {
-  // The keys of the first format; a named variant adds `base_arm` (its key and `arm` carry its
-  // name). The collection and train env are functions of what is listed, so not listed.
+  // The keys of the first format (|D| renamed `transitions`; plan_hash hashes the first
+  // spelling); a named variant adds `base_arm` (its key and `arm` carry its name). The
+  // collection and train env are functions of what is listed, so not listed.
   nlohmann::json j;
   j["format"] = 1;
   j["key"] = cell.key();
   j["robot"] = cell.robot;
-  if (!cell.robot_file.empty()) j["robot_file"] = cell.robot_file;  // a robot given by path
+  if (!cell.robot_file.empty()) {  // a robot given by path: its file and what the files hold
+    j["robot_file"] = cell.robot_file;
+    j["robot_files_digest"] = cell.robot_digest;
+  }
   j["dof"] = cell.dof;
   j["task"] = selfmodel::to_json(task);
-  j["data_size"] = cell.data_size;
+  j["transitions"] = cell.transitions;
   j["seed"] = cell.seed;
   j["arm"] = cell.label();
   if (cell.label() != arm_name(cell.arm)) j["base_arm"] = arm_name(cell.arm);
@@ -609,7 +549,15 @@ nlohmann::json cell_config_json(const SweepConfig& config, const SweepCell& cell
   return cell_plan(config, cell).to_json();
 }
 
-std::string sweep_detail::plan_hash(const nlohmann::json& plan) { return hex16(fnv1a64(plan.dump())); }
+std::string sweep_detail::plan_hash(const nlohmann::json& plan) {
+  // The hash is of the plan as the first format spelled it (|D| as `data_size`), so that the
+  // key's rename left every cell's hash, and so every finished cell, as it was.
+  if (!plan.is_object() || !plan.contains("transitions")) return hex16(fnv1a64(plan.dump()));
+  nlohmann::json first = plan;
+  first["data_size"] = first["transitions"];
+  first.erase("transitions");
+  return hex16(fnv1a64(first.dump()));
+}
 
 std::string cell_config_hash(const SweepConfig& config, const SweepCell& cell) {
   return sweep_detail::plan_hash(cell_config_json(config, cell));

@@ -65,7 +65,7 @@ std::vector<ArmRow> arm_table(const SweepConfig& config, const GroupSummary& gro
   // (robot, arm) → seed → real return, imagined return.
   std::map<std::pair<std::string, std::string>, PerSeed> real, imagined;
   for (const CellResult& r : rows) {
-    if (r.cell.task != group.task || r.cell.data_size != group.data_size || !std::isfinite(r.mean_return)) continue;
+    if (r.cell.task != group.task || r.cell.transitions != group.transitions || !std::isfinite(r.mean_return)) continue;
     const auto k = std::make_pair(r.cell.robot, r.cell.label());
     real[k][r.cell.seed] = r.mean_return;
     const nlohmann::json* ie = r.details.contains("imagined_eval") ? &r.details["imagined_eval"] : nullptr;
@@ -127,7 +127,7 @@ std::string arm_table_markdown(const GroupSummary& g) {
   std::map<std::string, std::vector<std::pair<std::string, double>>> by_arm;  // arm → (robot, mean normalised)
   std::vector<std::string> arm_order;
   for (const ArmRow& r : g.arm_rows) {
-    md << "| " << r.robot << " | " << g.data_size << " | " << r.arm << " | " << r.seeds << " | " << pm(r.real) << " | "
+    md << "| " << r.robot << " | " << g.transitions << " | " << r.arm << " | " << r.seeds << " | " << pm(r.real) << " | "
        << pm(r.normalised) << " | " << pm(r.minus_random) << " | " << pm(r.minus_model_free) << " | "
        << pm(r.minus_self_model) << " | " << pm(r.imagined_over_real) << " | " << pm(r.imagined) << " | "
        << pm(r.imagined_minus_real) << " |\n";
@@ -150,7 +150,7 @@ std::string arm_table_markdown(const GroupSummary& g) {
     for (const auto& [robot, x] : by_arm[arm]) names += (names.empty() ? "" : ", ") + robot;
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3f", v);
-    md << "| " << g.data_size << " | " << arm << " | " << buf << " | " << names << " |\n";
+    md << "| " << g.transitions << " | " << arm << " | " << buf << " | " << names << " |\n";
   }
   return md.str();
 }

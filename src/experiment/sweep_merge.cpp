@@ -216,7 +216,7 @@ void read_cells(const SweepConfig& config, const fs::path& out_dir, SweepSummary
   s.cells = cells.size();
   const std::size_t n_seeds = static_cast<std::size_t>(config.seeds);
   for (TaskName task : config.tasks)
-    for (int d : config.data_sizes)
+    for (int d : config.transitions)
       for (const auto& robot : config.robot_names()) {
         RobotRows rr;
         rr.robot = robot;
@@ -238,7 +238,7 @@ void read_cells(const SweepConfig& config, const fs::path& out_dir, SweepSummary
       throw FormatError(file.string() + ": key 'dof': " + std::to_string(r.cell.dof) + ", but " +
                         known.first->second.second.string() + " has " + std::to_string(known.first->second.first) +
                         " for robot " + c.robot);
-    for (auto& rr : groups[{enum_to_string(c.task), c.data_size}])
+    for (auto& rr : groups[{enum_to_string(c.task), c.transitions}])
       if (rr.robot == c.robot) rr.per_seed[c.label()][static_cast<std::size_t>(c.seed)] = r.mean_return;
     const int dof = r.cell.dof;
     r.cell = c;  // the enumerated identity, with the DoF the result records
@@ -271,7 +271,7 @@ SweepSummary summarise_sweep(const SweepConfig& config, const fs::path& out_dir)
     });
     GroupSummary& g = s.groups.emplace_back();
     g.task = enum_from_string<TaskName>(task);
-    g.data_size = d;
+    g.transitions = d;
     const std::string stem = task + "/d" + std::to_string(d);
     for (const auto& rr : rows)
       g.robots.push_back(robot_summary(rr, config, boot_root.derive("robot").derive(rr.robot + "/" + stem)));
@@ -324,7 +324,7 @@ ReproResult repro_check(const SweepConfig& config, const std::vector<GroupSummar
     const GroupSummary& g = groups.front();
     out.has_group = true;
     out.task = g.task;
-    out.data_size = g.data_size;
+    out.transitions = g.transitions;
     if (const RegressionSummary* r = g.regression(arm_name(config.repro.arm), config.repro.axis)) {
       const RegressionFit& f = r->by_metric.at(config.repro.metric);
       out.fit = f.fit;

@@ -67,7 +67,7 @@ std::string benefit_file(BenefitMetric metric, const std::string& stem) {
 }
 
 std::string group_title(const GroupSummary& g, const std::string& axis) {
-  return enum_to_string(g.task) + ", |D| = " + std::to_string(g.data_size) + (axis == "all" ? "" : ", " + axis + " axis");
+  return enum_to_string(g.task) + ", |D| = " + std::to_string(g.transitions) + (axis == "all" ? "" : ", " + axis + " axis");
 }
 
 // The pointwise 95 % band of the fitted line at each x: the fitted value ± 1.96 bootstrap
@@ -224,7 +224,7 @@ std::string write_sweep_plots(const SweepConfig& config, const GroupSummary& gro
         "as the slope's CI. Returns: the mean real return "
         "per arm per robot, robots in order of DoF, bars the 95% Student-t CI over seeds.\n\n"
      << "| axis | robots | benefit vs DoF | returns |\n|---|---|---|---|\n";
-  const std::string stem = enum_to_string(group.task) + "_d" + std::to_string(group.data_size);
+  const std::string stem = enum_to_string(group.task) + "_d" + std::to_string(group.transitions);
   for (const auto& [axis, members] : axes) {
     const std::vector<const RobotSummary*> robots = axis_robots(group, members);
     const std::string axis_stem = stem + (axis == "all" ? "" : "_" + axis);

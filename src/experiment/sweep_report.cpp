@@ -65,7 +65,7 @@ nlohmann::json robot_json(const RobotSummary& r) {
 nlohmann::json group_json(const GroupSummary& g) {
   nlohmann::json j;
   j["task"] = enum_to_string(g.task);
-  j["data_size"] = g.data_size;
+  j["transitions"] = g.transitions;
   j["robots"] = nlohmann::json::array();
   for (const auto& r : g.robots) j["robots"].push_back(robot_json(r));
   nlohmann::json paper = nlohmann::json::object(), further = nlohmann::json::array();
@@ -90,12 +90,12 @@ nlohmann::json group_json(const GroupSummary& g) {
 
 std::string results_csv(const SweepSummary& s) {
   std::ostringstream csv;
-  csv << "key,robot,dof,task,data_size,seed,arm,mean_return,ci95_lo,ci95_hi,stddev,episodes,real_training_steps,config_hash\n";
+  csv << "key,robot,dof,task,transitions,seed,arm,mean_return,ci95_lo,ci95_hi,stddev,episodes,real_training_steps,config_hash\n";
   for (const CellResult& r : s.rows) {
     const SweepCell& c = r.cell;
     char line[1024];
     std::snprintf(line, sizeof line, "%s,%s,%d,%s,%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%d,%lld,%s\n", c.key().c_str(),
-                  c.robot.c_str(), c.dof, enum_to_string(c.task).c_str(), c.data_size, c.seed, c.label().c_str(),
+                  c.robot.c_str(), c.dof, enum_to_string(c.task).c_str(), c.transitions, c.seed, c.label().c_str(),
                   r.mean_return, r.real_eval.ci95_lo, r.real_eval.ci95_hi, r.real_eval.stddev, r.real_eval.episodes,
                   static_cast<long long>(r.real_training_steps), r.config_hash.c_str());
     csv << line;
@@ -113,7 +113,7 @@ std::string timing_csv(const SweepSummary& s) {
 
 // The Markdown of one (task, |D|): the per-robot table, the regressions, the per-arm table.
 void group_markdown(const SweepConfig& config, const GroupSummary& g, std::ostringstream& md) {
-  md << "## " << enum_to_string(g.task) << ", |D| = " << g.data_size << "\n\n"
+  md << "## " << enum_to_string(g.task) << ", |D| = " << g.transitions << "\n\n"
      << "| robot | DoF | R_sm (95% CI) | R_mf (95% CI) | R_rand (95% CI) | R_ref | improvement % (95% CI) | R_sm − R_mf (m) | normalised gain |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const RobotSummary& r : g.robots) {
@@ -175,7 +175,7 @@ nlohmann::json ReproResult::to_json() const {
   out["min_slope"] = options.min_slope;
   if (has_group) {
     out["task"] = enum_to_string(task);
-    out["data_size"] = data_size;
+    out["transitions"] = transitions;
     out["r2_ci95"] = ci_json(r2_ci);
     out["slope_ci95"] = ci_json(slope_ci);
     if (options.arm != Arm::kSelfModel || options.axis != RobotAxis::kAll) {  // the paper's check keeps its keys
@@ -215,7 +215,7 @@ std::string ReproResult::claim_line() const {
   if (options.arm != Arm::kSelfModel || options.axis != RobotAxis::kAll)
     os << ", arm " << arm_name(options.arm) << ", axis " << axis_name(options.axis);
   os << ") vs DoF";
-  if (has_group) os << " (" << enum_to_string(task) << ", |D| = " << data_size << ")";
+  if (has_group) os << " (" << enum_to_string(task) << ", |D| = " << transitions << ")";
   os << ": slope " << num(fit.slope) << " (bootstrap 95% CI " << ci(slope_ci) << "), R^2 " << num(fit.r_squared)
      << " (bootstrap 95% CI " << ci(r2_ci) << "), p " << num(fit.p_value) << "; paper R^2 = 0.90; claim: slope > "
      << options.min_slope << yes(slope_ok) << ", R^2 >= " << options.min_r2 << yes(r2_ok);
@@ -255,7 +255,7 @@ std::string SweepSummary::brief_report(const SweepConfig& config, const std::str
     if (dof.count(robots[i])) os << " (" << dof[robots[i]] << ")";
   }
   os << "; seeds " << config.seeds << "; |D|";
-  for (int d : config.data_sizes) os << " " << d;
+  for (int d : config.transitions) os << " " << d;
   os << "; tasks";
   for (TaskName t : config.tasks) os << " " << enum_to_string(t);
   os << "; arms";
@@ -264,7 +264,7 @@ std::string SweepSummary::brief_report(const SweepConfig& config, const std::str
      << " cells finished\n";
   for (const GroupSummary& g : groups)
     for (const RegressionSummary& rg : g.regressions) {
-      os << "benefit of " << rg.arm << " over model_free vs DoF (" << enum_to_string(g.task) << ", |D| = " << g.data_size
+      os << "benefit of " << rg.arm << " over model_free vs DoF (" << enum_to_string(g.task) << ", |D| = " << g.transitions
          << ", robots: " << axis_name(rg.axis) << ")\n";
       for (const auto& [metric, f] : rg.by_metric)
         os << "  " << enum_to_string(metric) << ": slope " << g4(f.fit.slope) << " " << ci(f.slope_ci) << ", R^2 "

@@ -86,18 +86,18 @@ ArmResult run_cell_arm(const CellPlan& plan, const ArmContext& context) {
       // The same |D| random-motion data as the self_model arm (seeds.data); the iterative mode
       // uses its first share and spends the rest on real episodes of its policy.
       const Dataset data = collect_random_motion(context.robot, plan.collect, plan.seeds.data);
-      ArmResult r = run_iterative_arm(context, plan.train_env, data, cell.data_size, plan.model, plan.dyna,
+      ArmResult r = run_iterative_arm(context, plan.train_env, data, cell.transitions, plan.model, plan.dyna,
                                       plan.seeds.train);
-      if (r.real_transitions != cell.data_size)
+      if (r.real_transitions != cell.transitions)
         throw Error("self_model_iterative arm of " + cell.key() + " used " + std::to_string(r.real_transitions) +
-                    " real transitions, expected exactly |D| = " + std::to_string(cell.data_size));
+                    " real transitions, expected exactly |D| = " + std::to_string(cell.transitions));
       return r;
     }
     case Arm::kModelFree: {
       ArmResult r = run_model_free_arm(context, plan.train_env, plan.ppo, plan.seeds.train);
-      if (r.real_transitions != cell.data_size)
+      if (r.real_transitions != cell.transitions)
         throw Error("model-free arm of " + cell.key() + " took " + std::to_string(r.real_transitions) +
-                    " real steps, expected exactly |D| = " + std::to_string(cell.data_size));
+                    " real steps, expected exactly |D| = " + std::to_string(cell.transitions));
       return r;
     }
     case Arm::kRandom:
@@ -195,7 +195,7 @@ std::vector<SweepCell> shard_cells(const std::vector<SweepCell>& cells, int shar
   auto rank = [](Arm arm) { return is_self_model_arm(arm) ? 0 : arm == Arm::kModelFree ? 1 : 2; };
   std::stable_sort(out.begin(), out.end(), [&](const SweepCell& a, const SweepCell& b) {
     if (rank(a.arm) != rank(b.arm)) return rank(a.arm) < rank(b.arm);
-    if (a.data_size != b.data_size) return a.data_size > b.data_size;
+    if (a.transitions != b.transitions) return a.transitions > b.transitions;
     return a.dof > b.dof;
   });
   return out;

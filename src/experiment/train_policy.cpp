@@ -63,13 +63,13 @@ void write_policy_files(const RunDir& run, PpoResult& res, const PolicyProvenanc
 
 }  // namespace
 
-TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) {
+TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t transitions) {
   TrainPolicyConfig cfg;
-  if (budget > 0) {
-    // Budget mode: 4 envs unless given, and the budget presets underneath any --set.
+  if (transitions > 0) {
+    // |D| mode: 4 envs unless given, and the budget presets underneath any --set.
     if (!config.has("env.num_envs")) config.set("env.num_envs=4");
     cfg.env.bullet.num_envs = std::stoi(config.scalar("env.num_envs"));
-    cfg.ppo = ppo_options_for_budget(budget, cfg.env.bullet.num_envs);
+    cfg.ppo = ppo_options_for_budget(transitions, cfg.env.bullet.num_envs);
   }
   // PyBullet's reward needs PyBullet's observation.
   if (config.has("task.name") && config.scalar("task.name") == "pybullet" && !config.has("env.state.kind"))
@@ -78,7 +78,7 @@ TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) 
   const bool imagined = cfg.env.kind == EnvKind::kModel;
   cfg.env.bullet.validate();
   if (imagined) {
-    if (budget > 0) throw ConfigError("--budget is for --env real (a real-data budget)");
+    if (transitions > 0) throw ConfigError("--transitions is for --env real (a real-data budget |D|)");
     if (cfg.env.data.empty())
       throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
                         "and clip box), and optionally --model M");

@@ -3,7 +3,7 @@
 seed: 3
 robots: [hopper, ant]
 seeds: 2
-data_sizes: [200]
+transitions: [200]
 tasks: [walk]
 arms: [self_model, model_free, random]
 episode_steps: 100

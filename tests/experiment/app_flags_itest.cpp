@@ -46,7 +46,14 @@ TEST(AppFlags, TrainPolicyRefusesTypedZeros) {
   expect_refused(run_app_binary("selfmodel-train-policy", base + " --steps 0"), {"ppo.total_steps = 0", "at --steps 0"}, "--steps 0");
   expect_refused(run_app_binary("selfmodel-train-policy", base + " --num-envs 0"), {"num_envs", ">= 1"}, "--num-envs 0");
   expect_refused(run_app_binary("selfmodel-train-policy", base + " --threads 0"), {"threads", ">= 1"}, "--threads 0");
-  expect_refused(run_app_binary("selfmodel-train-policy", base + " --budget 0"), {"--budget", ">= 1", "found 0"}, "--budget 0");
+  expect_refused(run_app_binary("selfmodel-train-policy", base + " --transitions 0"), {"--transitions", ">= 1", "found 0"},
+                 "--transitions 0");
+  // --budget, the deprecated name, is still read (and named in its errors); both at once are refused.
+  const AppResult old_name = run_app_binary("selfmodel-train-policy", base + " --budget 0");
+  expect_refused(old_name, {"--budget", ">= 1", "found 0"}, "--budget 0");
+  EXPECT_NE(old_name.err.find("--budget is deprecated, read as --transitions"), std::string::npos) << old_name.err;
+  expect_refused(run_app_binary("selfmodel-train-policy", base + " --budget 8 --transitions 8"),
+                 {"--budget and --transitions are both given"}, "--budget 8 --transitions 8");
   expect_refused(run_app_binary("selfmodel-train-policy",
                                 "--env model --robot hopper --task walk --data x.npz --eval-every -1 -q --out " + q(d / "m")),
                  {"eval_every", "-1"}, "--eval-every -1");

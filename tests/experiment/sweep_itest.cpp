@@ -154,7 +154,7 @@ TEST(SweepIterativeItest, SpendsExactlyDAndIsDeterministic) {
   SweepConfig c = tiny();
   c.robots = {"hopper"};
   c.seeds = 1;
-  c.data_sizes = {400};  // 200 random transitions (2 episodes: a hold-out one), 2 rounds of 100
+  c.transitions = {400};  // 200 random transitions (2 episodes: a hold-out one), 2 rounds of 100
   c.arms = {"self_model_iterative", "model_free"};
   c.dyna.iterative.rounds = 2;
   c.validate();

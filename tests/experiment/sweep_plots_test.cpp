@@ -35,7 +35,7 @@ fs::path temp_dir(const std::string& name) {
 SweepConfig six_robots() {
   return load_sweep_config_text(
       "seed: 7\nrobots: [hopper, walker2d, half_cheetah, ant, quadruped4, quadruped8]\nseeds: 3\n"
-      "data_sizes: [1000]\narms: [self_model, self_model_iterative, model_free, random]\n"
+      "transitions: [1000]\narms: [self_model, self_model_iterative, model_free, random]\n"
       "dyna:\n  iterative:\n    rounds: 2\nbootstrap_resamples: 200\n"
       "reference:\n  hopper: 5.1\n  walker2d: 3.0\n  half_cheetah: 4.0\n  ant: 4.0\n"
       "axes:\n  morphology: [hopper, walker2d, half_cheetah, ant]\n  same_body: [quadruped4, quadruped8]\n",
@@ -51,7 +51,7 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   r["results_revision"] = results_revision();
   if (!dof.is_null()) r["dof"] = dof;
   r["mean_return"] = ret;
-  r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.data_size;
+  r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.transitions;
   r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};
   write_json(out / "cells" / cell.key() / "result.json", r);
 }

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/io.hpp"
+#include "selfmodel/core/version.hpp"
 #include "selfmodel/experiment/sweep.hpp"
 #include "selfmodel/experiment/sweep_summary.hpp"
 #include "selfmodel/sim/robot_model.hpp"
@@ -88,6 +90,51 @@ TEST(SweepRobotFiles, ARobotFromAUrdfAndAYamlRunsThroughTheSweep) {
   const SweepConfig again = load_sweep_config(out / "sweep.yaml");
   EXPECT_EQ(again.reference.get("cart2"), 1.5);
   EXPECT_EQ(cell_config_hash(again, cells[3]), cell_config_hash(config, cells[3]));
+}
+
+TEST(SweepRobotFiles, APathRobotsHashCoversItsFilesContents) {
+  const fs::path d = scratch_dir("sweep_robot_files_hash");
+  const fs::path yaml = write_cart_robot(d / "r", "cart4");
+  const fs::path urdf = d / "r/cart4.urdf";
+  write_atomic(d / "sweep.yaml", tiny_with("[hopper, r/cart4.yaml]", 1, ""));
+  auto hashes = [&] {
+    const SweepConfig c = load_sweep_config(d / "sweep.yaml");
+    std::map<std::string, std::string> out;
+    for (const SweepCell& cell : enumerate_cells(c)) out[cell.key()] = cell_config_hash(c, cell);
+    return out;
+  };
+  const std::map<std::string, std::string> before = hashes();
+  ASSERT_EQ(before.size(), 6u);
+  // A finished cell of the path robot (result.json with this hash and this build's revision).
+  const SweepConfig config = load_sweep_config(d / "sweep.yaml");
+  const SweepCell cell = find_cell(config, "cart4/walk/d200/s0/model_free");
+  const fs::path out = d / "out";
+  write_json(out / "cells" / cell.key() / "result.json",
+             {{"key", cell.key()}, {"config_hash", before.at(cell.key())}, {"results_revision", results_revision()},
+              {"mean_return", 0.0}, {"real_eval", {{"episodes", 1}, {"mean_return", 0.0}, {"ci95", {0, 0}}, {"stddev", 0}}}});
+  ASSERT_EQ(cell_state(config, cell, out), CellState::kFinished);
+
+  auto changed = [&](const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+    for (const auto& [key, h] : a) {
+      const bool path_robot = key.rfind("cart4/", 0) == 0;
+      EXPECT_EQ(h != b.at(key), path_robot) << key;  // the shipped robot's cells keep theirs
+    }
+  };
+  const std::string urdf_text = slurp(urdf), yaml_text = slurp(yaml);
+  write_atomic(urdf, urdf_text + "<!-- edited -->\n");
+  const std::map<std::string, std::string> urdf_edited = hashes();
+  changed(before, urdf_edited);
+  const SweepConfig edited = load_sweep_config(d / "sweep.yaml");
+  EXPECT_EQ(cell_state(edited, find_cell(edited, cell.key()), out), CellState::kStale);  // resume reruns it
+  write_atomic(urdf, urdf_text);
+  std::string noisier = yaml_text;
+  noisier.replace(noisier.find("reset_noise: 0.05"), 17, "reset_noise: 0.06");
+  write_atomic(yaml, noisier);
+  changed(before, hashes());
+  // Back to the same bytes: the same hashes (contents, not modification times).
+  write_atomic(yaml, yaml_text);
+  EXPECT_EQ(hashes(), before);
+  EXPECT_EQ(cell_state(load_sweep_config(d / "sweep.yaml"), cell, out), CellState::kFinished);
 }
 
 TEST(SweepRobotFiles, BadRobotEntriesAreRefusedByName) {

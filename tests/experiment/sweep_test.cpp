@@ -32,7 +32,7 @@ fs::path temp_dir(const std::string& name) {
 
 SweepConfig three_robots() {
   return load_sweep_config_text(
-      "seed: 7\nrobots: [hopper, walker2d, ant]\nseeds: 2\ndata_sizes: [1000]\nbootstrap_resamples: 200\n"
+      "seed: 7\nrobots: [hopper, walker2d, ant]\nseeds: 2\ntransitions: [1000]\nbootstrap_resamples: 200\n"
       "reference:\n  hopper: 5.1\n  ant: 4.0\n",
       "<test>", "");
 }
@@ -40,7 +40,7 @@ SweepConfig three_robots() {
 TEST(SweepConfigTest, DefaultsFollowTheProtocol) {
   const SweepConfig c = load_sweep_config_text("", "<empty>", "");
   EXPECT_EQ(c.robots, (std::vector<std::string>{"hopper", "walker2d", "half_cheetah", "ant", "quadruped12", "humanoid"}));
-  EXPECT_EQ(c.data_sizes, std::vector<int>{1000});
+  EXPECT_EQ(c.transitions, std::vector<int>{1000});
   EXPECT_EQ(c.eval_episodes, 10);
   EXPECT_EQ(c.episode_steps, 100);
   EXPECT_EQ(c.arms, (std::vector<std::string>{"self_model", "model_free", "random"}));
@@ -54,7 +54,7 @@ TEST(SweepConfigTest, ShippedConfigsLoad) {
     EXPECT_EQ(c.episode_steps, 100);
   }
   const SweepConfig q = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/quadruped12_d6000.yaml");
-  EXPECT_EQ(q.data_sizes, std::vector<int>{6000});
+  EXPECT_EQ(q.transitions, std::vector<int>{6000});
   const SweepConfig ci = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/ci.yaml");
   EXPECT_EQ(ci.seeds, 5);
   const SweepConfig paper = load_sweep_config(fs::path(SELFMODEL_SOURCE_DIR) / "configs/paper.yaml");
@@ -114,8 +114,8 @@ TEST(SweepConfigTest, BadValuesAreRefused) {
   bad("tasks: [walk, fly]\n", "tasks[1]: expected one of {walk, jump, pybullet}, found \"fly\" at <test>:1");
   bad("tasks: [walk, walk]\n", "tasks: 'walk' is listed twice");
   bad("arms: [random, random]\n", "arms: 'random' is listed twice");
-  bad("data_sizes: [1002]\n", "multiple of model_free.num_envs");
-  bad("data_sizes: [100]\n", "hold-out");
+  bad("transitions: [1002]\n", "multiple of model_free.num_envs");
+  bad("transitions: [100]\n", "hold-out");
   bad("seeds: 0\n", "seeds");
   bad("seeds: two\n", "seeds");
   bad("repro:\n  metric: r2\n", "repro.metric");
@@ -192,7 +192,7 @@ TEST(SweepCellsTest, SeedsDeriveFromKeyPartsOnly) {
   EXPECT_NE(sm.eval, s1.eval);
   // Another |D| shares the collection (a prefix) but not the training stream.
   SweepConfig c2 = c;
-  c2.data_sizes = {400, 1000};
+  c2.transitions = {400, 1000};
   const auto cells2 = enumerate_cells(c2);
   EXPECT_EQ(cell_seeds(c2, cells2[0]).data, sm.data);
   EXPECT_NE(cell_seeds(c2, cells2[0]).train, sm.train);
@@ -314,7 +314,7 @@ void fake_result(const SweepConfig& c, const SweepCell& cell, const fs::path& ou
   r["results_revision"] = results_revision();
   r["dof"] = cell.dof;  // the report's DoF comes from here
   r["mean_return"] = ret;
-  r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.data_size;
+  r["real_training_steps"] = cell.arm == Arm::kRandom ? 0 : cell.transitions;
   r["real_eval"] = {{"episodes", 10}, {"mean_return", ret}, {"ci95", {ret - 0.1, ret + 0.1}}, {"stddev", 0.2}};
   write_json(out / "cells" / cell.key() / "result.json", r);
 }

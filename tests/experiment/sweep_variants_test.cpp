@@ -27,7 +27,7 @@ fs::path temp_dir(const std::string& name) {
 }
 
 const char* const kBase =
-    "seed: 7\nrobots: [hopper, ant]\nseeds: 3\ndata_sizes: [1000]\nbootstrap_resamples: 100\n"
+    "seed: 7\nrobots: [hopper, ant]\nseeds: 3\ntransitions: [1000]\nbootstrap_resamples: 100\n"
     "reference:\n  hopper: 5.1\n  ant: 4.0\n";
 
 SweepConfig with_variants() {

@@ -342,6 +342,12 @@ class Config {
   /// a section that a caller reads by hand before load_options (which refuses unknown keys).
   bool erase(std::string_view path);
 
+  /// Reads a key under its deprecated name: if `old_path` exists it becomes `new_key` in the
+  /// same mapping (its value and origin kept) and a warning naming where it was given (file:line
+  /// or --set) and the new key is logged. Returns whether `old_path` was there. Throws
+  /// ConfigError naming both keys and where each was given if the new key exists as well.
+  bool rename_deprecated(std::string_view old_path, std::string_view new_key);
+
   /// Whether the dotted path (e.g. "ppo.adam.beta1"; "" is the root) exists.
   bool has(std::string_view path) const;
   /// Whether the dotted path exists and is a mapping (the root always is).

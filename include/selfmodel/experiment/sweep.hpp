@@ -169,7 +169,9 @@ struct SweepConfig {
   std::vector<std::string> robots = {"hopper", "walker2d", "half_cheetah", "ant", "quadruped12",
                                      "humanoid"};
   int seeds = 5;                       ///< seeds 0..n−1 per (robot, task, |D|)
-  std::vector<int> data_sizes = {1000};  ///< |D| values (random-motion transitions)
+  /// |D| values: random-motion transitions (YAML `transitions`; the deprecated `data_sizes` is
+  /// read with a warning).
+  std::vector<int> transitions = {1000};
   std::vector<TaskName> tasks = {TaskName::kWalk};  ///< tasks (walk, jump: a self-model can score them)
   /// Arm names: self_model (the paper's Dyna), self_model_iterative (dyna.iterative with its
   /// rounds under the same |D|), model_free, random, or a name of `variants`.
@@ -215,7 +217,7 @@ struct SweepConfig {
     v("seed", seed, "root seed of the sweep");
     v("robots", robots, "robot names (DoF = motor count)");
     v("seeds", seeds, "seeds 0..n-1 per robot", Range::at_least(1));
-    v("data_sizes", data_sizes, "|D| values: random-motion transitions", Range::at_least(1));
+    v("transitions", transitions, "|D| values: random-motion transitions", Range::at_least(1));
     v("tasks", tasks, "task names: walk, jump", EnumStyle::kQuoted);
     // (The help text is as before variants: sweep.yaml, which carries it, keeps its bytes.)
     v("arms", arms, "arms: self_model, self_model_iterative, model_free, random");
@@ -273,11 +275,14 @@ struct SweepCell {
   std::string robot;      ///< the robot's name (robot_label of its SweepConfig::robots entry)
   /// A robot given by path: its file (as in SweepConfig::robots); empty for a shipped robot.
   std::string robot_file;
+  /// A robot given by path: 16 hex digits of FNV-1a over its YAML and URDF contents (in the
+  /// plan, so editing the files changes the cell's hash and resume reruns it); empty otherwise.
+  std::string robot_digest;
   /// What load_robot takes: robot_file, or the shipped name `robot`.
   const std::string& robot_source() const;
   int dof = 0;            ///< the robot's motor count
   TaskName task = TaskName::kWalk;  ///< the task (its name in keys and files: enum_to_string)
-  int data_size = 0;      ///< |D|
+  int transitions = 0;    ///< |D| (real transitions)
   int seed = 0;           ///< seed index 0..n−1
   Arm arm = Arm::kSelfModel;  ///< the base arm it runs
   /// The arm's name in the sweep (a variant's name; empty: arm_name(arm)).
@@ -370,7 +375,7 @@ struct CellResult {
   nlohmann::json details = nlohmann::json::object();
   std::optional<CellTiming> timing;      ///< absent in result files that carry none
   nlohmann::json config;                 ///< cell_config_json when it ran
-  /// The result.json object: key, config_hash, robot, dof, task, data_size, seed, arm,
+  /// The result.json object: key, config_hash, robot, dof, task, transitions, seed, arm,
   /// real_training_steps, mean_return, real_eval, timing, config and the details' keys.
   nlohmann::json to_json() const;
   /// Reads a result.json object: config_hash, mean_return and real_eval (episodes,
@@ -402,7 +407,7 @@ CellResult cell_result(const CellPlan& plan, const ArmResult& arm);
 /// Runs one cell and writes out_dir/cells/<key>/result.json (atomically, last). The arm runs
 /// through the steps of experiment/arms.hpp with the cell's seeds; its ArmResult becomes the
 /// CellResult. Returns the result JSON (CellResult::to_json): {key, config_hash, robot, dof,
-/// task, data_size, seed, arm, mean_return, real_eval, timing, config, ...arm details}.
+/// task, transitions, seed, arm, mean_return, real_eval, timing, config, ...arm details}.
 /// Single-threaded. On failure nothing but possibly run.json is written and it throws:
 /// ConfigError or RobotError for a bad config or robot, IoError if a file cannot be written,
 /// Error if an arm used other than exactly |D| real steps.

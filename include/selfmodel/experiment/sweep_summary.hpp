@@ -93,7 +93,7 @@ struct ArmRow {
 /// What the merge found for one (task, |D|).
 struct GroupSummary {
   TaskName task = TaskName::kWalk;
-  int data_size = 0;
+  int transitions = 0;
   std::vector<RobotSummary> robots;  ///< by DoF, then name; robots without results last
   /// regressions[0]: self_model on every robot (the paper's); then each further self-model arm
   /// on every robot, then every self-model arm on each axis of config.axes.
@@ -121,7 +121,7 @@ struct SanityResult {
 struct ReproResult {
   ReproOptions options;  ///< the config's repro section (metric, arm, axis, thresholds)
   TaskName task = TaskName::kWalk;
-  int data_size = 0;
+  int transitions = 0;
   bool has_group = false;  ///< false: no group, no figures
   LinearFit fit;           ///< the checked regression (NaN: none)
   ConfidenceInterval slope_ci{NAN, NAN, NAN, 0.95}, r2_ci{NAN, NAN, NAN, 0.95};

@@ -69,13 +69,13 @@ struct TrainPolicyConfig {
 };
 
 /// Loads `config` (the file plus any --set, already applied) into a TrainPolicyConfig and
-/// validates the sections the run uses. `budget` > 0 is a small real-data budget of exactly
-/// that many real env steps: env.num_envs defaults to 4 (set in `config` when absent) and the
+/// validates the sections the run uses. `transitions` > 0 is |D|, a small real-data budget of
+/// exactly that many real env steps (selfmodel-train-policy --transitions): env.num_envs defaults to 4 (set in `config` when absent) and the
 /// PPO options start from ppo_options_for_budget, underneath any ppo.* key of `config`; 0 means
-/// no budget. Task `pybullet` without env.state.kind sets env.state.kind=pybullet in `config`.
+/// none. Task `pybullet` without env.state.kind sets env.state.kind=pybullet in `config`.
 /// Throws ConfigError for an unknown env.kind (naming the valid kinds), a budget with env.kind model, env.kind model
 /// without env.data, or a bad field.
-TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget = 0);
+TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t transitions = 0);
 
 /// What train_policy_run did.
 struct TrainPolicyResult {
