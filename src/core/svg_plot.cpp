@@ -94,19 +94,22 @@ bool overlaps(const PlacedLabel& a, const PlacedLabel& b) {
   return a.x0 < b.x1 + 1 && b.x0 < a.x1 + 1 && std::abs(a.cy - b.cy) < kLabelHeight;
 }
 
-}  // namespace
+// The plot's frame: the data ranges shown, the margins and plot area (px), and the maps from
+// data to pixels.
+struct Frame {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  double ml = 70, mr = 20, mt = 36, mb = 50;  // margins
+  double pw = 0, ph = 0;                      // plot area
+  bool categorical = false;
+  bool rotate = false;                                 // category names turned by 35°
+  std::vector<std::pair<double, double>> legend_pos;  // top legend: (x, baseline y) per entry
+  double X(double x) const { return ml + (x - x0) / (x1 - x0) * pw; }
+  double Y(double y) const { return mt + ph - (y - y0) / (y1 - y0) * ph; }
+};
 
-double svg_text_width(const std::string& text, double font_size) {
-  // 0.62 em per character is a little wider than the average sans-serif glyph, so estimates err
-  // towards more room; bytes after the first of a UTF-8 sequence (0b10xxxxxx) add nothing.
-  double n = 0;
-  for (unsigned char c : text)
-    if ((c & 0xC0) != 0x80) n += 1;
-  return 0.62 * font_size * n;
-}
-
-std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOptions& opt) {
-  check_sizes(series, opt.bands);
+// The data ranges of the series, bands, point labels and reference lines, widened when empty
+// and padded as the options say.
+void data_ranges(const std::vector<SvgSeries>& series, const SvgPlotOptions& opt, Frame& f) {
   Range xr, yr;
   for (const SvgSeries& s : series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
@@ -127,8 +130,8 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
   double x0 = xr.lo, x1 = xr.hi, y0 = yr.lo, y1 = yr.hi;
   if (!std::isfinite(x0)) { x0 = 0; x1 = 1; }
   if (!std::isfinite(y0)) { y0 = 0; y1 = 1; }
-  const bool categorical = !opt.x_categories.empty();
-  if (categorical) {
+  f.categorical = !opt.x_categories.empty();
+  if (f.categorical) {
     x0 = -0.5;
     x1 = static_cast<double>(opt.x_categories.size()) - 0.5;
   }
@@ -137,7 +140,7 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
   };
   widen(x0, x1);
   widen(y0, y1);
-  if (!categorical && opt.x_padding > 0) {
+  if (!f.categorical && opt.x_padding > 0) {
     const double d = (x1 - x0) * opt.x_padding;
     x0 -= d; x1 += d;
   }
@@ -145,10 +148,13 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
     const double d = (y1 - y0) * opt.y_padding;
     y0 -= d; y1 += d;
   }
+  f.x0 = x0; f.x1 = x1; f.y0 = y0; f.y1 = y1;
+}
 
-  // Legend entries: the series, then the bands.
+// Legend entries: the series, then the bands; `colors` gets each series' colour.
+std::vector<LegendEntry> legend_entries(const std::vector<SvgSeries>& series, const SvgPlotOptions& opt,
+                                        std::vector<std::string>& colors) {
   std::size_t pal = 0;
-  std::vector<std::string> colors;
   std::vector<LegendEntry> legend;
   for (const SvgSeries& s : series) {
     colors.push_back(s.color.empty() ? kPalette[pal++ % 10] : s.color);
@@ -165,25 +171,27 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       e.opacity = b.opacity;
       legend.push_back(e);
     }
+  return legend;
+}
 
-  // Margins (px): the subtitle, a legend above and rotated category names take room.
+// Margins (px): the subtitle, a legend above and rotated category names take room; then the
+// plot area, and with equal_aspect the tighter axis grown.
+void layout(const SvgPlotOptions& opt, const std::vector<LegendEntry>& legend, Frame& f) {
   double ml = 70, mr = 20, mt = 36, mb = 50;
   if (!opt.subtitle.empty()) mt += 14;
   const double pw0 = opt.width - ml - mr;
-  std::vector<std::pair<double, double>> legend_pos;  // top legend: (x, baseline y) per entry
   if (opt.legend_above && !legend.empty()) {
     double cx = ml, row = 0;
     for (const LegendEntry& e : legend) {
       const double w = 26 + svg_text_width(e.label, 12) + 16;
       if (cx > ml && cx + w > ml + pw0) { cx = ml; row += 1; }
-      legend_pos.emplace_back(cx, mt + 2 + 16 * row);
+      f.legend_pos.emplace_back(cx, mt + 2 + 16 * row);
       cx += w;
     }
     mt += 16 * (row + 1) + 6;
   }
-  bool rotate = false;
   double cat_lines = 1;
-  if (categorical) {
+  if (f.categorical) {
     double widest = 0;                 // a line of a name
     std::vector<double> joined_width;  // each whole name on one line (as turned)
     for (const std::string& c : opt.x_categories) {
@@ -197,8 +205,8 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       joined_width.push_back(joined);
     }
     const double n = static_cast<double>(opt.x_categories.size());
-    rotate = widest > pw0 / n - 6;
-    if (rotate) {  // turned by 35° they reach down sin 35° ≈ 0.57 and left cos 35° ≈ 0.82 of their width
+    f.rotate = widest > pw0 / n - 6;
+    if (f.rotate) {  // turned by 35° they reach down sin 35° ≈ 0.57 and left cos 35° ≈ 0.82 of their width
       mb += *std::max_element(joined_width.begin(), joined_width.end()) * 0.6;
       for (int pass = 0; pass < 2; ++pass) {  // a wider left margin narrows the slots: settle it twice
         const double slot = (opt.width - ml - mr) / n;
@@ -211,34 +219,34 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
   }
   const double pw = opt.width - ml - mr, ph = opt.height - mt - mb;
   if (opt.equal_aspect) {  // grow the tighter axis so one unit is the same length on both
-    const double s = std::max((x1 - x0) / pw, (y1 - y0) / ph);
-    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-    x0 = cx - 0.5 * s * pw; x1 = cx + 0.5 * s * pw;
-    y0 = cy - 0.5 * s * ph; y1 = cy + 0.5 * s * ph;
+    const double s = std::max((f.x1 - f.x0) / pw, (f.y1 - f.y0) / ph);
+    const double cx = 0.5 * (f.x0 + f.x1), cy = 0.5 * (f.y0 + f.y1);
+    f.x0 = cx - 0.5 * s * pw; f.x1 = cx + 0.5 * s * pw;
+    f.y0 = cy - 0.5 * s * ph; f.y1 = cy + 0.5 * s * ph;
   }
-  auto X = [&](double x) { return ml + (x - x0) / (x1 - x0) * pw; };
-  auto Y = [&](double y) { return mt + ph - (y - y0) / (y1 - y0) * ph; };
+  f.ml = ml; f.mr = mr; f.mt = mt; f.mb = mb; f.pw = pw; f.ph = ph;
+}
 
-  std::ostringstream o;
-  o.precision(5);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << opt.width << "\" height=\"" << opt.height
-    << "\" viewBox=\"0 0 " << opt.width << ' ' << opt.height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+// Title, subtitle, grid and ticks (or category names), the plot's box, axis labels and the
+// reference lines.
+void draw_axes(std::ostream& o, const SvgPlotOptions& opt, const Frame& f) {
+  const double ml = f.ml, mt = f.mt, pw = f.pw, ph = f.ph;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   if (!opt.title.empty())
     o << "<text x=\"" << opt.width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(opt.title) << "</text>\n";
   if (!opt.subtitle.empty())
     o << "<text x=\"" << opt.width / 2 << "\" y=\"38\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">"
       << xml_escape(opt.subtitle) << "</text>\n";
-  // Grid and ticks.
-  const double ys = nice_step(y0, y1, 6);
-  if (categorical) {
+  const double ys = nice_step(f.y0, f.y1, 6);
+  if (f.categorical) {
     for (std::size_t k = 0; k < opt.x_categories.size(); ++k) {
       const double xk = static_cast<double>(k);
       if (k > 0)  // a light line between two categories
         o << "<line x1=\"" << X(xk - 0.5) << "\" y1=\"" << mt << "\" x2=\"" << X(xk - 0.5) << "\" y2=\"" << mt + ph
           << "\" stroke=\"#e5e5e5\"/>";
       const std::vector<std::string> lines = split_lines(opt.x_categories[k]);
-      if (rotate) {
+      if (f.rotate) {
         o << "<text class=\"category\" transform=\"translate(" << X(xk) << ',' << mt + ph + 14
           << ") rotate(-35)\" text-anchor=\"end\">" << xml_escape(lines[0]);
         for (std::size_t l = 1; l < lines.size(); ++l) o << ' ' << xml_escape(lines[l]);
@@ -251,13 +259,13 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       }
     }
   } else {
-    const double xs = nice_step(x0, x1, 6);
-    for (double v = std::ceil(x0 / xs) * xs; v <= x1 + 1e-9 * xs; v += xs)
+    const double xs = nice_step(f.x0, f.x1, 6);
+    for (double v = std::ceil(f.x0 / xs) * xs; v <= f.x1 + 1e-9 * xs; v += xs)
       o << "<line x1=\"" << X(v) << "\" y1=\"" << mt << "\" x2=\"" << X(v) << "\" y2=\"" << mt + ph
         << "\" stroke=\"#e5e5e5\"/><text x=\"" << X(v) << "\" y=\"" << mt + ph + 16
         << "\" text-anchor=\"middle\">" << fmt(v) << "</text>\n";
   }
-  for (double v = std::ceil(y0 / ys) * ys; v <= y1 + 1e-9 * ys; v += ys)
+  for (double v = std::ceil(f.y0 / ys) * ys; v <= f.y1 + 1e-9 * ys; v += ys)
     o << "<line x1=\"" << ml << "\" y1=\"" << Y(v) << "\" x2=\"" << ml + pw << "\" y2=\"" << Y(v)
       << "\" stroke=\"#e5e5e5\"/><text x=\"" << ml - 6 << "\" y=\"" << Y(v) + 4
       << "\" text-anchor=\"end\">" << fmt(v) << "</text>\n";
@@ -273,8 +281,14 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
       << "\" stroke=\"black\" stroke-dasharray=\"6,4\"/><text x=\"" << ml + pw - 4 << "\" y=\"" << Y(h.first) - 4
       << "\" text-anchor=\"end\">" << xml_escape(h.second) << "</text>\n";
   }
-  // Bands and series, clipped to the plot area.
-  o << "<clipPath id=\"plot\"><rect x=\"" << ml << "\" y=\"" << mt << "\" width=\"" << pw << "\" height=\"" << ph << "\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n";
+}
+
+// Bands and series (lines, markers, error bars), clipped to the plot area.
+void draw_data(std::ostream& o, const std::vector<SvgSeries>& series, const std::vector<std::string>& colors,
+               const SvgPlotOptions& opt, const Frame& f) {
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
+  o << "<clipPath id=\"plot\"><rect x=\"" << f.ml << "\" y=\"" << f.mt << "\" width=\"" << f.pw << "\" height=\"" << f.ph << "\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n";
   for (const SvgBand& b : opt.bands) {
     const std::string color = b.color.empty() ? "#1f77b4" : b.color;
     std::size_t k = 0;
@@ -320,9 +334,16 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
     flush();
   }
   o << "</g>\n";
-  // Point labels: right of the point or else left of it, at the nearest height (in half-label
-  // steps) where the label overlaps no marker, no reference line's text and no label placed
-  // before it.
+}
+
+// Point labels: right of the point or else left of it, at the nearest height (in half-label
+// steps) where the label overlaps no marker, no reference line's text and no label placed
+// before it.
+void draw_point_labels(std::ostream& o, const std::vector<SvgSeries>& series, const SvgPlotOptions& opt,
+                       const Frame& f) {
+  const double ml = f.ml, mt = f.mt, pw = f.pw, ph = f.ph;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   std::vector<PlacedLabel> taken;
   for (const SvgSeries& s : series)
     if (s.markers)
@@ -369,18 +390,51 @@ std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOpt
     o << "<text class=\"point-label\" x=\"" << (right ? p.x0 : p.x1) << "\" y=\"" << p.cy + 4 << "\" text-anchor=\""
       << (right ? "start" : "end") << "\" font-size=\"" << kLabelFont << "\">" << xml_escape(l.text) << "</text>\n";
   }
+}
+
+// The legend: above the plot at layout's positions, or inside its top-left corner.
+void draw_legend(std::ostream& o, const std::vector<LegendEntry>& legend, const Frame& f) {
   for (std::size_t k = 0; k < legend.size(); ++k) {
     const LegendEntry& e = legend[k];
-    if (!legend_pos.empty()) {
-      legend_glyph(o, e, legend_pos[k].first, legend_pos[k].second);
-      o << "<text x=\"" << legend_pos[k].first + 26 << "\" y=\"" << legend_pos[k].second << "\">" << xml_escape(e.label)
+    if (!f.legend_pos.empty()) {
+      legend_glyph(o, e, f.legend_pos[k].first, f.legend_pos[k].second);
+      o << "<text x=\"" << f.legend_pos[k].first + 26 << "\" y=\"" << f.legend_pos[k].second << "\">" << xml_escape(e.label)
         << "</text>\n";
       continue;
     }
-    const double ly = mt + 14 + 16.0 * static_cast<double>(k);
-    legend_glyph(o, e, ml + 10, ly);
-    o << "<text x=\"" << ml + 36 << "\" y=\"" << ly << "\">" << xml_escape(e.label) << "</text>\n";
+    const double ly = f.mt + 14 + 16.0 * static_cast<double>(k);
+    legend_glyph(o, e, f.ml + 10, ly);
+    o << "<text x=\"" << f.ml + 36 << "\" y=\"" << ly << "\">" << xml_escape(e.label) << "</text>\n";
   }
+}
+
+}  // namespace
+
+double svg_text_width(const std::string& text, double font_size) {
+  // 0.62 em per character is a little wider than the average sans-serif glyph, so estimates err
+  // towards more room; bytes after the first of a UTF-8 sequence (0b10xxxxxx) add nothing.
+  double n = 0;
+  for (unsigned char c : text)
+    if ((c & 0xC0) != 0x80) n += 1;
+  return 0.62 * font_size * n;
+}
+
+std::string svg_line_plot(const std::vector<SvgSeries>& series, const SvgPlotOptions& opt) {
+  check_sizes(series, opt.bands);
+  Frame f;
+  data_ranges(series, opt, f);
+  std::vector<std::string> colors;
+  const std::vector<LegendEntry> legend = legend_entries(series, opt, colors);
+  layout(opt, legend, f);
+  std::ostringstream o;
+  o.precision(5);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << opt.width << "\" height=\"" << opt.height
+    << "\" viewBox=\"0 0 " << opt.width << ' ' << opt.height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  draw_axes(o, opt, f);
+  draw_data(o, series, colors, opt, f);
+  draw_point_labels(o, series, opt, f);
+  draw_legend(o, legend, f);
   o << "</svg>\n";
   return o.str();
 }

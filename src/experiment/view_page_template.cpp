@@ -4,6 +4,11 @@
 
 namespace selfmodel::view_detail {
 
+// The script's one immediately-invoked function (about 127 lines) is the page's module scope,
+// not one job: it reads top to bottom as scene, lanes, ground, link geometry, actors, controls
+// and the animation loop, and every job in it is a named function of under 20 lines (place,
+// sideView, drawCurve, info, report, show, tick, ...). Splitting the scope itself would only
+// thread the shared scene, camera and state through extra parameters.
 const char* const kPageTemplate = R"SMVIEW(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">
 <title>@TITLE@</title>

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "selfmodel/core/error.hpp"
@@ -70,13 +71,218 @@ nlohmann::json PpoSummary::to_json() const {
           {"learner_share", wall_s > 0 ? (inference_s + update_s) / wall_s : 0.0}};
 }
 
+namespace {
+
+// The policy train_ppo starts from: a copy of `initial` (dims checked) or a fresh one drawn
+// from `init_rng`. Without normalize_obs its normaliser stays at mean 0, var 1 (≈ identity, no
+// clip), frozen.
+GaussianPolicy initial_policy(const PpoOptions& options, int obs_dim, int act_dim, const GaussianPolicy* initial,
+                              Rng& init_rng) {
+  if (initial) {
+    if (initial->obs_dim() != obs_dim || initial->action_dim() != act_dim)
+      throw ConfigError("train_ppo: the initial policy has obs/action dims " +
+                        std::to_string(initial->obs_dim()) + "/" + std::to_string(initial->action_dim()) +
+                        ", the env " + std::to_string(obs_dim) + "/" + std::to_string(act_dim));
+    GaussianPolicy policy = *initial;
+    policy.normalizer().set_frozen(!options.normalize_obs);
+    return policy;
+  }
+  PolicyNetOptions net = options.policy;
+  if (!options.normalize_obs) net.obs_clip = 0.0;
+  GaussianPolicy policy(obs_dim, act_dim, net, init_rng);
+  policy.normalizer().set_frozen(!options.normalize_obs);
+  return policy;
+}
+
+// One train_ppo run's state shared by its steps (CleanRL's ppo_continuous_action.py, in order):
+// rollout → advantages → ppo_update → the update's statistics. Timings accumulate in env_s
+// (env.step and reset), inference_s (sampling, values, normalisers) and update_s.
+class PpoRun {
+ public:
+  PpoRun(VecEnv& env, const PpoOptions& options, GaussianPolicy& policy, std::int64_t steps_per_env)
+      : env_(env),
+        options_(options),
+        policy_(policy),
+        obs_rms_(policy.normalizer()),
+        n_(env.num_envs()),
+        ret_rms_(1, options.reward_eps, 0.0),
+        disc_return_(Eigen::MatrixXd::Zero(1, n_)),
+        buf_(env.obs_dim(), env.action_dim(), n_,
+             static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env))),
+        raw_obs_(env.obs_dim(), n_),
+        obs_norm_(env.obs_dim(), n_),
+        clipped_(env.action_dim(), n_),
+        vals_(n_),
+        trunc_obs_(env.obs_dim(), n_),
+        trunc_vals_(n_) {
+    trunc_idx_.reserve(static_cast<std::size_t>(n_));
+  }
+
+  // Resets the env with `seed` and normalises the first observations.
+  void reset(std::uint64_t seed) {
+    const auto t0 = Clock::now();
+    env_.reset(seed, raw_obs_);
+    env_s += seconds_since(t0);
+    obs_rms_.update(raw_obs_);
+    obs_rms_.normalize(raw_obs_, obs_norm_);
+  }
+
+  // T steps of every env into the rollout buffer; episodes that end are counted in `st`
+  // (episodes, and their return and length sums in ret_sum / len_sum).
+  void rollout(int T, Rng& act_rng, PpoUpdateStats& st, PpoSummary& sum) {
+    ret_sum = len_sum = 0.0;
+    for (int t = 0; t < T; ++t) {
+      auto t0 = Clock::now();
+      const Eigen::Index c0 = static_cast<Eigen::Index>(t) * n_;
+      buf_.obs.middleCols(c0, n_) = obs_norm_;
+      policy_.sample_normalized(obs_norm_, act_rng, buf_.actions.middleCols(c0, n_), buf_.log_probs.segment(c0, n_));
+      policy_.value_normalized(obs_norm_, vals_);
+      buf_.values.row(t) = vals_.transpose();
+      clipped_ = buf_.actions.middleCols(c0, n_).cwiseMax(-1.0).cwiseMin(1.0);
+      inference_s += seconds_since(t0);
+
+      t0 = Clock::now();
+      env_.step(clipped_, step_);
+      env_s += seconds_since(t0);
+
+      t0 = Clock::now();
+      record_step(t, st, sum);
+      if (options_.normalize_reward) normalize_rewards(t);
+      obs_rms_.update(step_.obs);
+      obs_rms_.normalize(step_.obs, obs_norm_);
+      bootstrap_truncated(t);
+      inference_s += seconds_since(t0);
+    }
+  }
+
+  // GAE over the T collected steps (bootstrapping from the state after the rollout) and the
+  // explained variance of the old values; returns the update's start time for update_s.
+  Clock::time_point advantages(int T, PpoUpdateStats& st) {
+    const auto t0 = Clock::now();
+    policy_.value_normalized(obs_norm_, vals_);
+    for (int t = 0; t < T; ++t)
+      for (int i = 0; i < n_; ++i)
+        if (buf_.done(t, i) == 0.0) buf_.next_values(t, i) = t + 1 < T ? buf_.values(t + 1, i) : vals_[i];
+    buf_.steps = T;
+    buf_.finish(options_.gamma, options_.gae_lambda);
+    const Eigen::MatrixXd v_old = buf_.values.topRows(T);
+    const Eigen::Map<const Eigen::ArrayXd> y(buf_.returns.data(), buf_.returns.size());
+    const Eigen::ArrayXd res = y - Eigen::Map<const Eigen::ArrayXd>(v_old.data(), v_old.size());
+    const double vy = variance(y);
+    st.explained_variance = vy == 0.0 ? NAN : 1.0 - variance(res) / vy;
+    return t0;
+  }
+
+  RolloutBuffer& buffer() { return buf_; }
+  // Mean return of the last (up to 20) episodes; nullopt if none ended.
+  std::optional<double> recent_return() const {
+    if (recent_returns_.empty()) return std::nullopt;
+    return std::accumulate(recent_returns_.begin(), recent_returns_.end(), 0.0) /
+           static_cast<double>(recent_returns_.size());
+  }
+
+  double env_s = 0.0, inference_s = 0.0, update_s = 0.0;
+  double ret_sum = 0.0, len_sum = 0.0;  ///< over the episodes that ended in this rollout
+
+ private:
+  // Step t's rewards, terminations and dones into the buffer; ended episodes into `st`.
+  void record_step(int t, PpoUpdateStats& st, PpoSummary& sum) {
+    trunc_idx_.clear();
+    for (int i = 0; i < n_; ++i) {
+      const double r = step_.reward[i];
+      if (step_.numerical_failure[i]) ++sum.numerical_failures;
+      if (options_.normalize_reward) disc_return_(0, i) = disc_return_(0, i) * options_.gamma + r;
+      buf_.terminated(t, i) = step_.terminated[i] ? 1.0 : 0.0;
+      buf_.done(t, i) = step_.done(i) ? 1.0 : 0.0;
+      buf_.rewards(t, i) = r;
+      if (step_.done(i)) {
+        ++st.episodes;
+        ret_sum += step_.episode_return[i];
+        len_sum += step_.episode_length[i];
+        recent_returns_.push_back(step_.episode_return[i]);
+        if (recent_returns_.size() > 20) recent_returns_.pop_front();
+        if (!step_.terminated[i]) trunc_idx_.push_back(i);
+      }
+    }
+  }
+
+  // gym's NormalizeReward: update with the discounted returns, scale by their std, then
+  // forget the return of episodes that ended.
+  void normalize_rewards(int t) {
+    ret_rms_.update(disc_return_);
+    const double inv = 1.0 / std::sqrt(ret_rms_.var()[0] + options_.reward_eps);
+    for (int i = 0; i < n_; ++i) {
+      double r = buf_.rewards(t, i) * inv;
+      if (options_.reward_clip > 0) r = std::clamp(r, -options_.reward_clip, options_.reward_clip);
+      buf_.rewards(t, i) = r;
+      if (step_.done(i)) disc_return_(0, i) = 0.0;
+    }
+  }
+
+  // Truncated episodes bootstrap from the value of their last observation.
+  void bootstrap_truncated(int t) {
+    if (trunc_idx_.empty()) return;
+    const Eigen::Index m = static_cast<Eigen::Index>(trunc_idx_.size());
+    for (Eigen::Index q = 0; q < m; ++q) trunc_obs_.col(q) = step_.final_obs.col(trunc_idx_[q]);
+    obs_rms_.normalize(trunc_obs_.leftCols(m), trunc_obs_.leftCols(m));
+    policy_.value_normalized(trunc_obs_.leftCols(m), trunc_vals_.head(m));
+    for (Eigen::Index q = 0; q < m; ++q) buf_.next_values(t, trunc_idx_[q]) = trunc_vals_[q];
+  }
+
+  VecEnv& env_;
+  const PpoOptions& options_;
+  GaussianPolicy& policy_;
+  RunningMeanStd& obs_rms_;
+  const int n_;
+  RunningMeanStd ret_rms_;
+  Eigen::MatrixXd disc_return_;  // per-env discounted return (1 × N)
+  RolloutBuffer buf_;
+  Eigen::MatrixXd raw_obs_, obs_norm_, clipped_;
+  Eigen::VectorXd vals_;
+  Eigen::MatrixXd trunc_obs_;
+  Eigen::VectorXd trunc_vals_;
+  std::vector<int> trunc_idx_;
+  VecStep step_;
+  std::deque<double> recent_returns_;
+};
+
+// The update's figures from ppo_update's result and the policy after it.
+void fill_update_stats(PpoUpdateStats& st, const PpoUpdateResult& ur, const GaussianPolicy& policy, double ret_sum,
+                       double len_sum) {
+  st.policy_loss = ur.last.policy_loss;
+  st.value_loss = ur.last.value_loss;
+  st.entropy = ur.last.entropy;
+  st.epochs_run = ur.epochs_run;
+  if (st.episodes > 0) {
+    st.episode_return = ret_sum / st.episodes;
+    st.episode_length = len_sum / st.episodes;
+  }
+  st.approx_kl = ur.approx_kl;
+  st.old_approx_kl = ur.old_approx_kl;
+  st.clip_fraction = ur.clip_fraction;
+  st.grad_norm = ur.grad_norm;
+  st.std_mean = 0.0;
+  for (int k = 0; k < policy.action_dim(); ++k) st.std_mean += std::exp(policy.log_std()[k]) / policy.action_dim();
+}
+
+void report_update(const PpoCallbacks& callbacks, const PpoUpdateStats& st, std::int64_t total_steps) {
+  ProgressEvent ev;
+  ev.stage = "ppo";
+  ev.done = st.env_steps;
+  ev.total = total_steps;
+  ev.unit = "steps";
+  ev.metrics = {{"return", st.episode_return}, {"kl", st.approx_kl}, {"clip", st.clip_fraction},
+                {"ev", st.explained_variance}, {"std", st.std_mean}};
+  report_progress(callbacks.progress, ev);
+}
+
+}  // namespace
+
 PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
                     const PpoCallbacks& callbacks, const GaussianPolicy* initial) {
   options.validate();
   const auto t_start = Clock::now();
   const int N = env.num_envs();
-  const int obs_dim = env.obs_dim();
-  const int act_dim = env.action_dim();
   if (options.total_steps % N != 0)
     throw ConfigError("ppo.total_steps: expected a multiple of the env's num_envs = " +
                       std::to_string(N) + " (so that exactly total_steps steps are collected), found " +
@@ -92,181 +298,50 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
 
   PpoResult result;
   GaussianPolicy& policy = result.policy;
-  if (initial) {
-    if (initial->obs_dim() != obs_dim || initial->action_dim() != act_dim)
-      throw ConfigError("train_ppo: the initial policy has obs/action dims " +
-                        std::to_string(initial->obs_dim()) + "/" + std::to_string(initial->action_dim()) +
-                        ", the env " + std::to_string(obs_dim) + "/" + std::to_string(act_dim));
-    policy = *initial;
-    policy.normalizer().set_frozen(!options.normalize_obs);
-  } else {
-    PolicyNetOptions net = options.policy;
-    if (!options.normalize_obs) net.obs_clip = 0.0;
-    policy = GaussianPolicy(obs_dim, act_dim, net, init_rng);
-    // Without normalisation the normaliser stays at mean 0, var 1 (≈ identity, no clip).
-    policy.normalizer().set_frozen(!options.normalize_obs);
-  }
-  RunningMeanStd& obs_rms = policy.normalizer();
-  RunningMeanStd ret_rms(1, options.reward_eps, 0.0);
-  Eigen::MatrixXd disc_return = Eigen::MatrixXd::Zero(1, N);  // per-env discounted return
-
+  policy = initial_policy(options, env.obs_dim(), env.action_dim(), initial, init_rng);
   PpoOptimizer opt(policy, options);
-
-  RolloutBuffer buf(obs_dim, act_dim, N, static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env)));
-  Eigen::MatrixXd raw_obs(obs_dim, N), obs_norm(obs_dim, N), clipped(act_dim, N);
-  Eigen::VectorXd vals(N);
-  Eigen::MatrixXd trunc_obs(obs_dim, N);
-  Eigen::VectorXd trunc_vals(N);
-  std::vector<int> trunc_idx;
-  trunc_idx.reserve(static_cast<std::size_t>(N));
-  VecStep step;
-
-  const auto t_reset = Clock::now();
-  env.reset(seed, raw_obs);
-  double env_s = seconds_since(t_reset), inference_s = 0.0, update_s = 0.0;
-  obs_rms.update(raw_obs);
-  obs_rms.normalize(raw_obs, obs_norm);
+  PpoRun run(env, options, policy, steps_per_env);
+  run.reset(seed);
 
   PpoUpdateScratch scratch;
-  std::deque<double> recent_returns;
   PpoSummary& sum = result.summary;
   std::int64_t collected = 0;
   bool stop = false;
-
   for (int u = 1; u <= num_updates && !stop; ++u) {
     const auto t_update = Clock::now();
-    const double env_s0 = env_s, inf_s0 = inference_s, upd_s0 = update_s;
+    const double env_s0 = run.env_s, inf_s0 = run.inference_s, upd_s0 = run.update_s;
     const int T = static_cast<int>(std::min<std::int64_t>(options.num_steps, steps_per_env - collected / N));
     const double frac = 1.0 - static_cast<double>(u - 1) / num_updates;
     const double lr_now = options.anneal_lr ? frac * options.lr : options.lr;
     opt.set_lr(lr_now);
-
     PpoUpdateStats st;
     st.update = u;
     st.lr = lr_now;
-    double ret_sum = 0.0, len_sum = 0.0;
 
-    // ---- rollout
-    for (int t = 0; t < T; ++t) {
-      auto t0 = Clock::now();
-      const Eigen::Index c0 = static_cast<Eigen::Index>(t) * N;
-      buf.obs.middleCols(c0, N) = obs_norm;
-      policy.sample_normalized(obs_norm, act_rng, buf.actions.middleCols(c0, N),
-                               buf.log_probs.segment(c0, N));
-      policy.value_normalized(obs_norm, vals);
-      buf.values.row(t) = vals.transpose();
-      clipped = buf.actions.middleCols(c0, N).cwiseMax(-1.0).cwiseMin(1.0);
-      inference_s += seconds_since(t0);
-
-      t0 = Clock::now();
-      env.step(clipped, step);
-      env_s += seconds_since(t0);
-
-      t0 = Clock::now();
-      trunc_idx.clear();
-      for (int i = 0; i < N; ++i) {
-        double r = step.reward[i];
-        if (step.numerical_failure[i]) ++sum.numerical_failures;
-        if (options.normalize_reward) {
-          disc_return(0, i) = disc_return(0, i) * options.gamma + r;
-        }
-        buf.terminated(t, i) = step.terminated[i] ? 1.0 : 0.0;
-        buf.done(t, i) = step.done(i) ? 1.0 : 0.0;
-        buf.rewards(t, i) = r;
-        if (step.done(i)) {
-          ++st.episodes;
-          ret_sum += step.episode_return[i];
-          len_sum += step.episode_length[i];
-          recent_returns.push_back(step.episode_return[i]);
-          if (recent_returns.size() > 20) recent_returns.pop_front();
-          if (!step.terminated[i]) trunc_idx.push_back(i);
-        }
-      }
-      if (options.normalize_reward) {
-        // gym's NormalizeReward: update with the discounted returns, scale by their std,
-        // then forget the return of episodes that ended.
-        ret_rms.update(disc_return);
-        const double inv = 1.0 / std::sqrt(ret_rms.var()[0] + options.reward_eps);
-        for (int i = 0; i < N; ++i) {
-          double r = buf.rewards(t, i) * inv;
-          if (options.reward_clip > 0) r = std::clamp(r, -options.reward_clip, options.reward_clip);
-          buf.rewards(t, i) = r;
-          if (step.done(i)) disc_return(0, i) = 0.0;
-        }
-      }
-      obs_rms.update(step.obs);
-      obs_rms.normalize(step.obs, obs_norm);
-      // Truncated episodes bootstrap from the value of their last observation.
-      if (!trunc_idx.empty()) {
-        const Eigen::Index m = static_cast<Eigen::Index>(trunc_idx.size());
-        for (Eigen::Index q = 0; q < m; ++q) trunc_obs.col(q) = step.final_obs.col(trunc_idx[q]);
-        obs_rms.normalize(trunc_obs.leftCols(m), trunc_obs.leftCols(m));
-        policy.value_normalized(trunc_obs.leftCols(m), trunc_vals.head(m));
-        for (Eigen::Index q = 0; q < m; ++q) buf.next_values(t, trunc_idx[q]) = trunc_vals[q];
-      }
-      inference_s += seconds_since(t0);
-    }
+    run.rollout(T, act_rng, st, sum);
     collected += static_cast<std::int64_t>(T) * N;
-
-    // ---- advantages
-    auto t0 = Clock::now();
-    policy.value_normalized(obs_norm, vals);  // bootstrap from the state after the rollout
-    for (int t = 0; t < T; ++t)
-      for (int i = 0; i < N; ++i)
-        if (buf.done(t, i) == 0.0) buf.next_values(t, i) = t + 1 < T ? buf.values(t + 1, i) : vals[i];
-    buf.steps = T;
-    buf.finish(options.gamma, options.gae_lambda);
-    {
-      const Eigen::MatrixXd v_old = buf.values.topRows(T);
-      const Eigen::Map<const Eigen::ArrayXd> y(buf.returns.data(), buf.returns.size());
-      const Eigen::ArrayXd res = y - Eigen::Map<const Eigen::ArrayXd>(v_old.data(), v_old.size());
-      const double vy = variance(y);
-      st.explained_variance = vy == 0.0 ? NAN : 1.0 - variance(res) / vy;
-    }
-
-    // ---- epochs of minibatch updates
-    const Eigen::Index nb = buf.size();
-    const PpoUpdateResult ur = ppo_update(policy, buf, options, opt, mb_rng, scratch, ppo_update_threads());
+    const auto t0 = run.advantages(T, st);
+    const PpoUpdateResult ur = ppo_update(policy, run.buffer(), options, opt, mb_rng, scratch, ppo_update_threads());
     if (ur.non_finite) {
       sum.stop_reason = PpoStopReason::kNonFiniteLoss;
       sum.message = "non-finite loss or gradient at update " + std::to_string(u) +
                     "; kept the policy before that minibatch";
       stop = true;
     }
-    st.policy_loss = ur.last.policy_loss;
-    st.value_loss = ur.last.value_loss;
-    st.entropy = ur.last.entropy;
-    st.epochs_run = ur.epochs_run;
-    update_s += seconds_since(t0);
+    run.update_s += seconds_since(t0);
 
+    fill_update_stats(st, ur, policy, run.ret_sum, run.len_sum);
     st.env_steps = collected;
-    st.batch_size = static_cast<int>(nb);
-    if (st.episodes > 0) {
-      st.episode_return = ret_sum / st.episodes;
-      st.episode_length = len_sum / st.episodes;
-    }
-    st.approx_kl = ur.approx_kl;
-    st.old_approx_kl = ur.old_approx_kl;
-    st.clip_fraction = ur.clip_fraction;
-    st.grad_norm = ur.grad_norm;
-    st.std_mean = 0.0;
-    for (int k = 0; k < act_dim; ++k) st.std_mean += std::exp(policy.log_std()[k]) / act_dim;
+    st.batch_size = static_cast<int>(run.buffer().size());
     const double dt = seconds_since(t_update);
     st.steps_per_s = dt > 0 ? static_cast<double>(T) * N / dt : 0.0;
-    st.env_s = env_s - env_s0;
-    st.learner_s = (inference_s - inf_s0) + (update_s - upd_s0);
+    st.env_s = run.env_s - env_s0;
+    st.learner_s = (run.inference_s - inf_s0) + (run.update_s - upd_s0);
     sum.updates = u;
     sum.episodes += st.episodes;
     result.history.push_back(st);
 
-    ProgressEvent ev;
-    ev.stage = "ppo";
-    ev.done = collected;
-    ev.total = options.total_steps;
-    ev.unit = "steps";
-    ev.metrics = {{"return", st.episode_return}, {"kl", st.approx_kl}, {"clip", st.clip_fraction},
-                  {"ev", st.explained_variance}, {"std", st.std_mean}};
-    report_progress(callbacks.progress, ev);
+    report_update(callbacks, st, options.total_steps);
     if (callbacks.on_update && !callbacks.on_update(st) && !stop) {
       sum.stop_reason = PpoStopReason::kCancelled;
       sum.message = "cancelled by the on_update callback after update " + std::to_string(u);
@@ -279,12 +354,10 @@ PpoResult train_ppo(VecEnv& env, const PpoOptions& options, std::uint64_t seed,
     sum.message = "collected the budget of " + std::to_string(options.total_steps) + " env steps in " +
                   std::to_string(sum.updates) + " updates";
   sum.env_steps = collected;
-  if (!recent_returns.empty())
-    sum.final_return = std::accumulate(recent_returns.begin(), recent_returns.end(), 0.0) /
-                       static_cast<double>(recent_returns.size());
-  sum.env_s = env_s;
-  sum.inference_s = inference_s;
-  sum.update_s = update_s;
+  if (const std::optional<double> r = run.recent_return()) sum.final_return = *r;
+  sum.env_s = run.env_s;
+  sum.inference_s = run.inference_s;
+  sum.update_s = run.update_s;
   sum.wall_s = seconds_since(t_start);
   policy.normalizer().set_frozen(true);
   return result;

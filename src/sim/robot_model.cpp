@@ -236,11 +236,191 @@ ActuatorInfo read_actuator(const fs::path& file, const YAML::Node& defaults, con
   return a;
 }
 
+// build()'s steps for a robot YAML, each reading its keys of `root` (the YAML of `file`) into
+// `impl` and `u`. `locked` first: locked joints leave the motor set (the DoF indices are renumbered).
+void read_locked(const fs::path& file, const YAML::Node& root, ParsedUrdf& u, RobotModel::Impl& impl) {
+  if (root["locked"]) {
+    const auto& L = root["locked"];
+    if (!L.IsSequence()) yfail(file, L, "locked must be a list of {joint, angle} or joint names");
+    for (const auto& e : L) {
+      LockedJoint lj;
+      if (e.IsScalar()) {
+        lj.joint = e.as<std::string>();
+      } else {
+        check_keys(file, e, "locked entry", {"joint", "angle"});
+        if (!e["joint"]) yfail(file, e, "locked entry needs 'joint'");
+        lj.joint = get_string(file, e["joint"], "locked.joint");
+        if (e["angle"]) lj.angle = get_double(file, e["angle"], "locked.angle");
+      }
+      const int j = find_joint(u, lj.joint);
+      if (j < 0) yfail(file, e, "locked joint '" + lj.joint + "' does not exist in " + impl.urdf_path.string());
+      if (u.joints[j].type == JointType::kFixed) yfail(file, e, "locked joint '" + lj.joint + "' is not movable");
+      const auto& ji = u.joints[j];
+      if (ji.limited && (lj.angle < ji.lower || lj.angle > ji.upper))
+        yfail(file, e, "locked angle of '" + lj.joint + "' is outside the joint limits [" +
+                                std::to_string(ji.lower) + ", " + std::to_string(ji.upper) + "]");
+      for (const auto& o : impl.locked)
+        if (o.joint == lj.joint) yfail(file, e, "joint '" + lj.joint + "' is locked twice");
+      impl.locked.push_back(lj);
+    }
+    for (const auto& lj : impl.locked) lock_joint(u, find_joint(u, lj.joint), lj.angle);
+    int dof = 0;
+    for (auto& j : u.joints)
+      if (j.type != JointType::kFixed) j.dof_index = dof++;
+    u.num_dofs = dof;
+  }
+}
+
+// `motors` (action order) with their actuators.
+void read_motors(const fs::path& file, const YAML::Node& root, const ParsedUrdf& u, RobotModel::Impl& impl) {
+  if (!root["motors"]) throw RobotError(file.string() + ": missing required key 'motors'");
+  const auto& M = root["motors"];
+  if (!M.IsSequence()) yfail(file, M, "motors must be a list of {joint, max_torque}");
+  for (const auto& e : M) {
+    check_keys(file, e, "motor entry", {"joint", "max_torque", "actuator"});
+    if (!e["joint"] || !e["max_torque"]) yfail(file, e, "a motor entry needs 'joint' and 'max_torque'");
+    MotorInfo m;
+    m.joint = get_string(file, e["joint"], "motors.joint");
+    m.max_torque = get_double(file, e["max_torque"], "motors.max_torque");
+    if (m.max_torque <= 0) yfail(file, e["max_torque"], "max_torque of '" + m.joint + "' must be > 0");
+    for (const auto& lj : impl.locked)
+      if (lj.joint == m.joint) yfail(file, e, "joint '" + m.joint + "' is both a motor and locked");
+    const int j = find_joint(u, m.joint);
+    if (j < 0) yfail(file, e, "motor joint '" + m.joint + "' does not exist in " + impl.urdf_path.string());
+    if (u.joints[j].type == JointType::kFixed) yfail(file, e, "motor joint '" + m.joint + "' is a fixed joint");
+    for (const auto& o : impl.motors)
+      if (o.joint == m.joint) yfail(file, e, "motor joint '" + m.joint + "' is listed twice");
+    m.actuator = read_actuator(file, root["actuator"], e["actuator"], u.joints[j]);
+    impl.motors.push_back(m);
+  }
+}
+
+// `torso`, `feet`, `base` and `reset_noise`.
+void read_body_and_pose(const fs::path& file, const YAML::Node& root, const ParsedUrdf& u, RobotModel::Impl& impl) {
+  impl.torso = root["torso"] ? get_string(file, root["torso"], "torso") : u.links[0].name;
+  if (find_link(u, impl.torso) < 0)
+    yfail(file, root["torso"], "torso link '" + impl.torso + "' does not exist in " + impl.urdf_path.string());
+  if (root["feet"]) {
+    impl.feet = get_string_list(file, root["feet"], "feet");
+    for (std::size_t i = 0; i < impl.feet.size(); ++i)
+      if (find_link(u, impl.feet[i]) < 0)
+        yfail(file, root["feet"][i], "foot link '" + impl.feet[i] + "' does not exist in " + impl.urdf_path.string());
+  }
+  if (root["base"]) {
+    const auto& B = root["base"];
+    check_keys(file, B, "base", {"position", "rpy"});
+    if (B["position"]) impl.base_position = get_vec3(file, B["position"], "base.position");
+    if (B["rpy"]) {
+      const auto r = get_vec3(file, B["rpy"], "base.rpy");
+      impl.base_orientation = quaternion_from_rpy(r[0], r[1], r[2]);
+    }
+  }
+  if (root["reset_noise"]) {
+    impl.reset_noise = get_double(file, root["reset_noise"], "reset_noise");
+    if (impl.reset_noise < 0) yfail(file, root["reset_noise"], "reset_noise must be >= 0");
+  }
+}
+
+// `alive`: when an episode ends early.
+void read_alive(const fs::path& file, const YAML::Node& root, const ParsedUrdf& u, RobotModel::Impl& impl) {
+  if (root["alive"]) {
+    const auto& A = root["alive"];
+    check_keys(file, A, "alive", {"min_z", "max_abs_pitch", "bonus", "forbidden_contacts"});
+    if (A["min_z"] && !A["min_z"].IsNull()) impl.alive.min_z = get_double(file, A["min_z"], "alive.min_z");
+    if (A["max_abs_pitch"] && !A["max_abs_pitch"].IsNull()) {
+      impl.alive.max_abs_pitch = get_double(file, A["max_abs_pitch"], "alive.max_abs_pitch");
+      if (*impl.alive.max_abs_pitch <= 0) yfail(file, A["max_abs_pitch"], "alive.max_abs_pitch must be > 0");
+    }
+    if (A["bonus"]) impl.alive.bonus = get_double(file, A["bonus"], "alive.bonus");
+    if (A["forbidden_contacts"]) {
+      impl.alive.forbidden_contacts = get_string_list(file, A["forbidden_contacts"], "alive.forbidden_contacts");
+      for (std::size_t i = 0; i < impl.alive.forbidden_contacts.size(); ++i) {
+        const int l = find_link(u, impl.alive.forbidden_contacts[i]);
+        if (l < 0)
+          yfail(file, A["forbidden_contacts"][i],
+                "forbidden contact link '" + impl.alive.forbidden_contacts[i] + "' does not exist");
+        impl.forbidden_contact_links.push_back(l);
+      }
+    }
+  }
+}
+
+// `collision`, `friction` (into the URDF's link descriptions) and `pybullet`.
+void read_contacts_and_reward(const fs::path& file, const YAML::Node& root, ParsedUrdf& u, RobotModel::Impl& impl) {
+  if (root["collision"]) {
+    const auto& C = root["collision"];
+    check_keys(file, C, "collision", {"self_collision", "exclude_all_parents", "deterministic_overlapping_pairs"});
+    if (C["self_collision"]) impl.self_collision = get_bool(file, C["self_collision"], "collision.self_collision");
+    if (C["exclude_all_parents"])
+      impl.exclude_all_parents = get_bool(file, C["exclude_all_parents"], "collision.exclude_all_parents");
+    if (C["deterministic_overlapping_pairs"])
+      impl.deterministic_overlapping_pairs =
+          get_bool(file, C["deterministic_overlapping_pairs"], "collision.deterministic_overlapping_pairs");
+  }
+  if (root["friction"]) {
+    const auto& F = root["friction"];
+    check_keys(file, F, "friction", {"default", "links"});
+    double def = 0.8;
+    if (F["default"]) def = get_double(file, F["default"], "friction.default");
+    if (def < 0) yfail(file, F["default"], "friction.default must be >= 0");
+    for (auto& d : u.desc)
+      if (!d.contact.lateral_friction) d.friction = def;  // a URDF <contact> value stays
+    if (F["links"]) {
+      if (!F["links"].IsMap()) yfail(file, F["links"], "friction.links must be a mapping link: friction");
+      for (const auto& kv : F["links"]) {
+        const auto ln = key_name(file, kv.first, "friction.links");
+        const int l = find_link(u, ln);
+        if (l < 0) yfail(file, kv.first, "friction link '" + ln + "' does not exist");
+        const double f = get_double(file, kv.second, "friction of " + ln);
+        if (f < 0) yfail(file, kv.second, "friction of '" + ln + "' must be >= 0");
+        u.desc[l].friction = f;
+      }
+    }
+  }
+  if (root["pybullet"]) {
+    const auto& P = root["pybullet"];
+    check_keys(file, P, "pybullet", {"electricity_cost", "stall_torque_cost", "initial_z"});
+    if (P["electricity_cost"]) impl.reward.electricity_cost = get_double(file, P["electricity_cost"], "electricity_cost");
+    if (P["stall_torque_cost"])
+      impl.reward.stall_torque_cost = get_double(file, P["stall_torque_cost"], "stall_torque_cost");
+    if (P["initial_z"] && !P["initial_z"].IsNull())
+      impl.reward.initial_z = get_double(file, P["initial_z"], "initial_z");
+  }
+}
+
+// The robot of a YAML file: the YAML parsed and checked, its URDF parsed into `u`, then every
+// section read.
+void read_robot_yaml(const fs::path& file, ParsedUrdf& u, UrdfOptions& options, RobotModel::Impl& impl) {
+  YAML::Node root;
+  const std::string text = read_text(file, "robot YAML");
+  check_before_parse(file, text, false);
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw RobotError(file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw RobotError(file.string() + ": the robot YAML must be a mapping");
+  check_keys(file, root, "robot YAML",
+             {"name", "urdf", "torso", "motors", "locked", "feet", "base", "reset_noise", "alive", "collision",
+              "friction", "pybullet", "inertia", "cylinder", "package_paths", "actuator"});
+  if (!root["urdf"]) throw RobotError(file.string() + ": missing required key 'urdf'");
+  const fs::path up = get_string(file, root["urdf"], "urdf");
+  impl.urdf_path = up.is_absolute() ? up : (file.parent_path() / up).lexically_normal();
+  read_urdf_options(file, root, options);
+  u = parse_urdf(impl.urdf_path, options);
+  impl.name = root["name"] ? get_string(file, root["name"], "name") : file.stem().string();
+  read_locked(file, root, u, impl);
+  read_motors(file, root, u, impl);
+  read_body_and_pose(file, root, u, impl);
+  read_alive(file, root, u, impl);
+  read_contacts_and_reward(file, root, u, impl);
+}
+
 std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::path& yaml_file) {
   auto impl = std::make_shared<RobotModel::Impl>();
   impl->urdf_path = urdf_file;
   impl->yaml_path = yaml_file;
-  YAML::Node root;
   ParsedUrdf u;
   UrdfOptions options;
   if (yaml_file.empty()) {
@@ -252,156 +432,7 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
     impl->torso = u.links[0].name;
     impl->self_collision = false;
   } else {
-    const std::string text = read_text(yaml_file, "robot YAML");
-    check_before_parse(yaml_file, text, false);
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw RobotError(yaml_file.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
-                       std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-    }
-    if (!root.IsMap()) throw RobotError(yaml_file.string() + ": the robot YAML must be a mapping");
-    check_keys(yaml_file, root, "robot YAML",
-               {"name", "urdf", "torso", "motors", "locked", "feet", "base", "reset_noise", "alive", "collision",
-                "friction", "pybullet", "inertia", "cylinder", "package_paths", "actuator"});
-    if (!root["urdf"]) throw RobotError(yaml_file.string() + ": missing required key 'urdf'");
-    const fs::path up = get_string(yaml_file, root["urdf"], "urdf");
-    impl->urdf_path = up.is_absolute() ? up : (yaml_file.parent_path() / up).lexically_normal();
-    read_urdf_options(yaml_file, root, options);
-    u = parse_urdf(impl->urdf_path, options);
-    impl->name = root["name"] ? get_string(yaml_file, root["name"], "name") : yaml_file.stem().string();
-    // locked joints first (they leave the motor set)
-    if (root["locked"]) {
-      const auto& L = root["locked"];
-      if (!L.IsSequence()) yfail(yaml_file, L, "locked must be a list of {joint, angle} or joint names");
-      for (const auto& e : L) {
-        LockedJoint lj;
-        if (e.IsScalar()) {
-          lj.joint = e.as<std::string>();
-        } else {
-          check_keys(yaml_file, e, "locked entry", {"joint", "angle"});
-          if (!e["joint"]) yfail(yaml_file, e, "locked entry needs 'joint'");
-          lj.joint = get_string(yaml_file, e["joint"], "locked.joint");
-          if (e["angle"]) lj.angle = get_double(yaml_file, e["angle"], "locked.angle");
-        }
-        const int j = find_joint(u, lj.joint);
-        if (j < 0) yfail(yaml_file, e, "locked joint '" + lj.joint + "' does not exist in " + impl->urdf_path.string());
-        if (u.joints[j].type == JointType::kFixed) yfail(yaml_file, e, "locked joint '" + lj.joint + "' is not movable");
-        const auto& ji = u.joints[j];
-        if (ji.limited && (lj.angle < ji.lower || lj.angle > ji.upper))
-          yfail(yaml_file, e, "locked angle of '" + lj.joint + "' is outside the joint limits [" +
-                                  std::to_string(ji.lower) + ", " + std::to_string(ji.upper) + "]");
-        for (const auto& o : impl->locked)
-          if (o.joint == lj.joint) yfail(yaml_file, e, "joint '" + lj.joint + "' is locked twice");
-        impl->locked.push_back(lj);
-      }
-      for (const auto& lj : impl->locked) lock_joint(u, find_joint(u, lj.joint), lj.angle);
-      int dof = 0;
-      for (auto& j : u.joints)
-        if (j.type != JointType::kFixed) j.dof_index = dof++;
-      u.num_dofs = dof;
-    }
-    if (!root["motors"]) throw RobotError(yaml_file.string() + ": missing required key 'motors'");
-    const auto& M = root["motors"];
-    if (!M.IsSequence()) yfail(yaml_file, M, "motors must be a list of {joint, max_torque}");
-    for (const auto& e : M) {
-      check_keys(yaml_file, e, "motor entry", {"joint", "max_torque", "actuator"});
-      if (!e["joint"] || !e["max_torque"]) yfail(yaml_file, e, "a motor entry needs 'joint' and 'max_torque'");
-      MotorInfo m;
-      m.joint = get_string(yaml_file, e["joint"], "motors.joint");
-      m.max_torque = get_double(yaml_file, e["max_torque"], "motors.max_torque");
-      if (m.max_torque <= 0) yfail(yaml_file, e["max_torque"], "max_torque of '" + m.joint + "' must be > 0");
-      for (const auto& lj : impl->locked)
-        if (lj.joint == m.joint) yfail(yaml_file, e, "joint '" + m.joint + "' is both a motor and locked");
-      const int j = find_joint(u, m.joint);
-      if (j < 0) yfail(yaml_file, e, "motor joint '" + m.joint + "' does not exist in " + impl->urdf_path.string());
-      if (u.joints[j].type == JointType::kFixed) yfail(yaml_file, e, "motor joint '" + m.joint + "' is a fixed joint");
-      for (const auto& o : impl->motors)
-        if (o.joint == m.joint) yfail(yaml_file, e, "motor joint '" + m.joint + "' is listed twice");
-      m.actuator = read_actuator(yaml_file, root["actuator"], e["actuator"], u.joints[j]);
-      impl->motors.push_back(m);
-    }
-    impl->torso = root["torso"] ? get_string(yaml_file, root["torso"], "torso") : u.links[0].name;
-    if (find_link(u, impl->torso) < 0)
-      yfail(yaml_file, root["torso"], "torso link '" + impl->torso + "' does not exist in " + impl->urdf_path.string());
-    if (root["feet"]) {
-      impl->feet = get_string_list(yaml_file, root["feet"], "feet");
-      for (std::size_t i = 0; i < impl->feet.size(); ++i)
-        if (find_link(u, impl->feet[i]) < 0)
-          yfail(yaml_file, root["feet"][i], "foot link '" + impl->feet[i] + "' does not exist in " + impl->urdf_path.string());
-    }
-    if (root["base"]) {
-      const auto& B = root["base"];
-      check_keys(yaml_file, B, "base", {"position", "rpy"});
-      if (B["position"]) impl->base_position = get_vec3(yaml_file, B["position"], "base.position");
-      if (B["rpy"]) {
-        const auto r = get_vec3(yaml_file, B["rpy"], "base.rpy");
-        impl->base_orientation = quaternion_from_rpy(r[0], r[1], r[2]);
-      }
-    }
-    if (root["reset_noise"]) {
-      impl->reset_noise = get_double(yaml_file, root["reset_noise"], "reset_noise");
-      if (impl->reset_noise < 0) yfail(yaml_file, root["reset_noise"], "reset_noise must be >= 0");
-    }
-    if (root["alive"]) {
-      const auto& A = root["alive"];
-      check_keys(yaml_file, A, "alive", {"min_z", "max_abs_pitch", "bonus", "forbidden_contacts"});
-      if (A["min_z"] && !A["min_z"].IsNull()) impl->alive.min_z = get_double(yaml_file, A["min_z"], "alive.min_z");
-      if (A["max_abs_pitch"] && !A["max_abs_pitch"].IsNull()) {
-        impl->alive.max_abs_pitch = get_double(yaml_file, A["max_abs_pitch"], "alive.max_abs_pitch");
-        if (*impl->alive.max_abs_pitch <= 0) yfail(yaml_file, A["max_abs_pitch"], "alive.max_abs_pitch must be > 0");
-      }
-      if (A["bonus"]) impl->alive.bonus = get_double(yaml_file, A["bonus"], "alive.bonus");
-      if (A["forbidden_contacts"]) {
-        impl->alive.forbidden_contacts = get_string_list(yaml_file, A["forbidden_contacts"], "alive.forbidden_contacts");
-        for (std::size_t i = 0; i < impl->alive.forbidden_contacts.size(); ++i) {
-          const int l = find_link(u, impl->alive.forbidden_contacts[i]);
-          if (l < 0)
-            yfail(yaml_file, A["forbidden_contacts"][i],
-                  "forbidden contact link '" + impl->alive.forbidden_contacts[i] + "' does not exist");
-          impl->forbidden_contact_links.push_back(l);
-        }
-      }
-    }
-    if (root["collision"]) {
-      const auto& C = root["collision"];
-      check_keys(yaml_file, C, "collision", {"self_collision", "exclude_all_parents", "deterministic_overlapping_pairs"});
-      if (C["self_collision"]) impl->self_collision = get_bool(yaml_file, C["self_collision"], "collision.self_collision");
-      if (C["exclude_all_parents"])
-        impl->exclude_all_parents = get_bool(yaml_file, C["exclude_all_parents"], "collision.exclude_all_parents");
-      if (C["deterministic_overlapping_pairs"])
-        impl->deterministic_overlapping_pairs =
-            get_bool(yaml_file, C["deterministic_overlapping_pairs"], "collision.deterministic_overlapping_pairs");
-    }
-    if (root["friction"]) {
-      const auto& F = root["friction"];
-      check_keys(yaml_file, F, "friction", {"default", "links"});
-      double def = 0.8;
-      if (F["default"]) def = get_double(yaml_file, F["default"], "friction.default");
-      if (def < 0) yfail(yaml_file, F["default"], "friction.default must be >= 0");
-      for (auto& d : u.desc)
-        if (!d.contact.lateral_friction) d.friction = def;  // a URDF <contact> value stays
-      if (F["links"]) {
-        if (!F["links"].IsMap()) yfail(yaml_file, F["links"], "friction.links must be a mapping link: friction");
-        for (const auto& kv : F["links"]) {
-          const auto ln = key_name(yaml_file, kv.first, "friction.links");
-          const int l = find_link(u, ln);
-          if (l < 0) yfail(yaml_file, kv.first, "friction link '" + ln + "' does not exist");
-          const double f = get_double(yaml_file, kv.second, "friction of " + ln);
-          if (f < 0) yfail(yaml_file, kv.second, "friction of '" + ln + "' must be >= 0");
-          u.desc[l].friction = f;
-        }
-      }
-    }
-    if (root["pybullet"]) {
-      const auto& P = root["pybullet"];
-      check_keys(yaml_file, P, "pybullet", {"electricity_cost", "stall_torque_cost", "initial_z"});
-      if (P["electricity_cost"]) impl->reward.electricity_cost = get_double(yaml_file, P["electricity_cost"], "electricity_cost");
-      if (P["stall_torque_cost"])
-        impl->reward.stall_torque_cost = get_double(yaml_file, P["stall_torque_cost"], "stall_torque_cost");
-      if (P["initial_z"] && !P["initial_z"].IsNull())
-        impl->reward.initial_z = get_double(yaml_file, P["initial_z"], "initial_z");
-    }
+    read_robot_yaml(yaml_file, u, options, *impl);
   }
   for (auto& m : impl->motors) m.joint_index = find_joint(u, m.joint);
   impl->torso_index = find_link(u, impl->torso);
@@ -413,9 +444,6 @@ std::shared_ptr<const RobotModel> build(const fs::path& urdf_file, const fs::pat
   impl->link_desc = std::move(u.desc);
   impl->total_mass = u.total_mass;
   impl->num_dofs = u.num_dofs;
-  if (impl->fixed_base && root && root["base"] && root["base"]["position"]) {
-    // allowed: places the fixed base
-  }
   return std::make_shared<RobotModel>(impl);
 }
 

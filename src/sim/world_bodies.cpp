@@ -12,51 +12,60 @@
 
 namespace selfmodel {
 
-std::vector<int> World::Impl::build_bodies() {
-  const auto& links = model->links;
-  const auto& joints = model->joints;
-  const auto& desc = model->link_desc;
-  const int n = static_cast<int>(links.size()) - 1;
-  auto inertial_frame = [&](int l) { return btTransform(bq(desc[l].inertial_quat), bv(desc[l].inertial_xyz)); };
-  auto joint_origin = [&](int l) { return btTransform(bq(desc[l].joint_quat), bv(desc[l].joint_xyz)); };
+namespace {
 
-  // Bodies. Each original link either starts a Bullet body of its own or, across a fixed
-  // joint, joins its parent's body: a fixed joint is a rigid attachment, so the merged body
-  // moves as the links did (Featherstone's Coriolis and gyroscopic terms, gravity and contact
-  // Jacobians of a rigid group are those of one body with the summed spatial inertia). Three
-  // things are per link in Bullet and are kept so:
-  //  - contacts: one collider per original link with shapes (a manifold is per collider pair
-  //    and holds at most 4 points), at that link's own COM frame with its own compound (the
-  //    contact breaking threshold depends on the shape's extent about the collider origin);
-  //    the one whose frame is the body's COM frame is the body's link.m_collider, the others
-  //    are ExtraColliders that RobotWorld moves (all in the robot's one island);
-  //  - self-collision: decided on the original tree (allowed_pairs); a link does not join a
-  //    body that holds a link it may collide with (then it stays a Bullet link of its own);
-  //  - damping: btMultiBody damps every link at its own COM (force m v (k + k|v|), torque
-  //    I w (k + k|w|)), which does not add up over links; for a body with more than one
-  //    massive link, correct_damping() applies the difference before every substep.
-  // With one massive link (the MJCF ports' massless joint links above a massive link) the
-  // body's COM frame is that link's inertial frame and nothing is summed. The children of a
-  // fixed base are not merged into it.
+btTransform inertial_frame(const RobotModel::Impl& model, int l) {
+  return btTransform(bq(model.link_desc[l].inertial_quat), bv(model.link_desc[l].inertial_xyz));
+}
+btTransform joint_origin(const RobotModel::Impl& model, int l) {
+  return btTransform(bq(model.link_desc[l].joint_quat), bv(model.link_desc[l].joint_xyz));
+}
+
+// One Bullet body: the original link whose joint is its joint, and its original links.
+struct Body {
+  int root = 0;                       // original link whose joint is this body's joint
+  std::vector<int> members, massive;  // original links (link order)
+};
+
+// Bodies. Each original link either starts a Bullet body of its own or, across a fixed
+// joint, joins its parent's body: a fixed joint is a rigid attachment, so the merged body
+// moves as the links did (Featherstone's Coriolis and gyroscopic terms, gravity and contact
+// Jacobians of a rigid group are those of one body with the summed spatial inertia). Three
+// things are per link in Bullet and are kept so:
+//  - contacts: one collider per original link with shapes (a manifold is per collider pair
+//    and holds at most 4 points), at that link's own COM frame with its own compound (the
+//    contact breaking threshold depends on the shape's extent about the collider origin);
+//    the one whose frame is the body's COM frame is the body's link.m_collider, the others
+//    are ExtraColliders that RobotWorld moves (all in the robot's one island);
+//  - self-collision: decided on the original tree (allowed_pairs); a link does not join a
+//    body that holds a link it may collide with (then it stays a Bullet link of its own);
+//  - damping: btMultiBody damps every link at its own COM (force m v (k + k|v|), torque
+//    I w (k + k|w|)), which does not add up over links; for a body with more than one
+//    massive link, correct_damping() applies the difference before every substep.
+// With one massive link (the MJCF ports' massless joint links above a massive link) the
+// body's COM frame is that link's inertial frame and nothing is summed. The children of a
+// fixed base are not merged into it.
+// Fills body_of (original link -> body) and root_to_link (body root link frame -> link frame).
+std::vector<Body> group_links(const RobotModel::Impl& model, bool merge_fixed_links,
+                              const std::vector<char>& allowed_pairs, std::vector<int>& body_of,
+                              std::vector<btTransform>& root_to_link) {
+  const auto& links = model.links;
+  const int n = static_cast<int>(links.size()) - 1;
   auto allowed = [&](int a, int b) { return allowed_pairs[static_cast<std::size_t>(a * (n + 1) + b)] != 0; };
-  struct Body {
-    int root = 0;                        // original link whose joint is this body's joint
-    std::vector<int> members, massive;   // original links (link order)
-  };
   std::vector<Body> bodies;
   body_of.assign(n + 1, 0);
-  std::vector<btTransform> root_to_link(n + 1, btTransform::getIdentity());  // body root link frame -> link frame
+  root_to_link.assign(n + 1, btTransform::getIdentity());
   bodies.push_back({0, {0}, {}});
   for (int l = 1; l <= n; ++l) {
     const int p = links[l].parent;
     const int pb = body_of[p];
-    bool merge = options.merge_fixed_links && joints[l - 1].type == JointType::kFixed && !(pb == 0 && model->fixed_base);
-    if (merge && !desc[l].shapes.empty())
+    bool merge = merge_fixed_links && model.joints[l - 1].type == JointType::kFixed && !(pb == 0 && model.fixed_base);
+    if (merge && !model.link_desc[l].shapes.empty())
       for (int m : bodies[static_cast<std::size_t>(pb)].members)
-        if (!desc[m].shapes.empty() && allowed(m, l)) merge = false;
+        if (!model.link_desc[m].shapes.empty() && allowed(m, l)) merge = false;
     if (merge) {
       body_of[l] = pb;
-      root_to_link[l] = root_to_link[p] * joint_origin(l);
+      root_to_link[l] = root_to_link[p] * joint_origin(model, l);
     } else {
       body_of[l] = static_cast<int>(bodies.size());
       bodies.push_back({l, {}, {}});
@@ -65,6 +74,104 @@ std::vector<int> World::Impl::build_bodies() {
   }
   for (int l = 0; l <= n; ++l)
     if (links[l].mass > 0) bodies[static_cast<std::size_t>(body_of[l])].massive.push_back(l);  // massless => zero inertia
+  return bodies;
+}
+
+// Mass, principal inertia and COM frame (in the root link's frame) of a body of several
+// massive links: combined COM; inertia about it by the parallel-axis theorem in the first
+// massive link's inertial axes, diagonalised (axes kept when it is diagonal to rounding, as
+// for the symmetric Ant torso with its four legs).
+struct Inertial {
+  double mass = 0;
+  btVector3 inertia{0, 0, 0};
+  btTransform root_to_com;
+};
+Inertial combine_massive_links(const RobotModel::Impl& model, const Body& b,
+                               const std::vector<btTransform>& root_to_link) {
+  const auto& links = model.links;
+  double mass = 0;
+  btVector3 com(0, 0, 0);
+  for (int l : b.massive) {
+    mass += links[l].mass;
+    com += links[l].mass * (root_to_link[l] * inertial_frame(model, l)).getOrigin();
+  }
+  com /= mass;
+  const btMatrix3x3 axes0 = (root_to_link[b.massive[0]] * inertial_frame(model, b.massive[0])).getBasis();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (int l : b.massive) {
+    const btTransform frame = root_to_link[l] * inertial_frame(model, l);
+    const btMatrix3x3 rot = axes0.transpose() * frame.getBasis();  // link inertial axes -> axes0
+    const btVector3 d = axes0.transpose() * (frame.getOrigin() - com);
+    const btVector3 in = bv(links[l].inertia_diagonal);
+    Eigen::Matrix3d r, dd;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        r(i, j) = rot[i][j];
+        dd(i, j) = d[i] * d[j];
+      }
+    inertia += r * Eigen::Vector3d(in.x(), in.y(), in.z()).asDiagonal() * r.transpose();
+    inertia += links[l].mass * (d.length2() * Eigen::Matrix3d::Identity() - dd);
+  }
+  Inertial out;
+  btMatrix3x3 axes = axes0;
+  const double scale = inertia.diagonal().cwiseAbs().maxCoeff();
+  const double off = std::max({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))});
+  if (off <= 1e-12 * scale) {
+    out.inertia = btVector3(inertia(0, 0), inertia(1, 1), inertia(2, 2));
+  } else {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+    Eigen::Matrix3d v = eig.eigenvectors();
+    if (v.determinant() < 0) v.col(2) = -v.col(2);
+    const btMatrix3x3 vb(v(0, 0), v(0, 1), v(0, 2), v(1, 0), v(1, 1), v(1, 2), v(2, 0), v(2, 1), v(2, 2));
+    axes = axes0 * vb;
+    out.inertia = btVector3(eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2));
+  }
+  out.mass = mass;
+  btQuaternion q;
+  axes.getRotation(q);
+  out.root_to_com = btTransform(q, com);
+  return out;
+}
+
+// Bullet link k − 1 of `mb`: body k's joint (from its root link `l`) to its parent body, then
+// no joint damping or friction, the URDF limits and the parent-collision flag.
+void setup_link(btMultiBody& mb, const RobotModel::Impl& model, int k, int l, int parent_body,
+                const btTransform& offset_a, const btTransform& offset_b, double mass, const btVector3& inertia) {
+  const auto& j = model.joints[l - 1];
+  const btQuaternion parent_rot_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
+  const btVector3 axis = quatRotate(offset_b.getRotation(), bv(j.axis));  // not normalised
+  switch (j.type) {
+    case JointType::kFixed:
+      mb.setupFixed(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, offset_a.getOrigin(),
+                    -offset_b.getOrigin(), true);
+      break;
+    case JointType::kRevolute:
+    case JointType::kContinuous:
+      mb.setupRevolute(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+                       -offset_b.getOrigin(), true);
+      break;
+    case JointType::kPrismatic:
+      mb.setupPrismatic(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
+                        -offset_b.getOrigin(), true);
+      break;
+  }
+  auto& link = mb.getLink(k - 1);
+  link.m_jointDamping = 0;
+  link.m_jointFriction = 0;
+  if (j.limited) {
+    link.m_jointLowerLimit = j.lower;
+    link.m_jointUpperLimit = j.upper;
+  }
+  if (model.exclude_all_parents) link.m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
+}
+
+}  // namespace
+
+std::vector<int> World::Impl::build_bodies() {
+  const auto& links = model->links;
+  const int n = static_cast<int>(links.size()) - 1;
+  std::vector<btTransform> root_to_link;  // body root link frame -> link frame
+  const std::vector<Body> bodies = group_links(*model, options.merge_fixed_links, allowed_pairs, body_of, root_to_link);
   const int nb = static_cast<int>(bodies.size()) - 1;  // Bullet links
 
   // Each body's COM frame (in its root link's frame), mass and principal inertia.
@@ -80,13 +187,13 @@ std::vector<int> World::Impl::build_bodies() {
       // The one massive link (else the root) gives the frame, mass and inertia, exactly as
       // without merging; for it link_to_body is computed exactly as without merging too.
       const int f = b.massive.empty() ? b.root : b.massive[0];
-      const btTransform root_to_com = root_to_link[f] * inertial_frame(f);
+      const btTransform root_to_com = root_to_link[f] * inertial_frame(*model, f);
       for (int l : b.members) {
         if (l == f) {
-          link_to_body[l] = inertial_frame(l).inverse();
+          link_to_body[l] = inertial_frame(*model, l).inverse();
         } else {
           link_to_body[l] = root_to_com.inverse() * root_to_link[l];
-          body_to_com[l] = link_to_body[l] * inertial_frame(l);
+          body_to_com[l] = link_to_body[l] * inertial_frame(*model, l);
           com_is_body[l] = 0;
         }
       }
@@ -94,57 +201,17 @@ std::vector<int> World::Impl::build_bodies() {
       body_inertia[k] = bv(links[f].inertia_diagonal);
       continue;
     }
-    // Several massive links: combined COM; inertia about it by the parallel-axis theorem in
-    // the first massive link's inertial axes, diagonalised (axes kept when it is diagonal to
-    // rounding, as for the symmetric Ant torso with its four legs).
-    double mass = 0;
-    btVector3 com(0, 0, 0);
-    for (int l : b.massive) {
-      mass += links[l].mass;
-      com += links[l].mass * (root_to_link[l] * inertial_frame(l)).getOrigin();
-    }
-    com /= mass;
-    const btMatrix3x3 axes0 = (root_to_link[b.massive[0]] * inertial_frame(b.massive[0])).getBasis();
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-    for (int l : b.massive) {
-      const btTransform frame = root_to_link[l] * inertial_frame(l);
-      const btMatrix3x3 rot = axes0.transpose() * frame.getBasis();  // link inertial axes -> axes0
-      const btVector3 d = axes0.transpose() * (frame.getOrigin() - com);
-      const btVector3 in = bv(links[l].inertia_diagonal);
-      Eigen::Matrix3d r, dd;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          r(i, j) = rot[i][j];
-          dd(i, j) = d[i] * d[j];
-        }
-      inertia += r * Eigen::Vector3d(in.x(), in.y(), in.z()).asDiagonal() * r.transpose();
-      inertia += links[l].mass * (d.length2() * Eigen::Matrix3d::Identity() - dd);
-    }
-    btMatrix3x3 axes = axes0;
-    const double scale = inertia.diagonal().cwiseAbs().maxCoeff();
-    const double off = std::max({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))});
-    if (off <= 1e-12 * scale) {
-      body_inertia[k] = btVector3(inertia(0, 0), inertia(1, 1), inertia(2, 2));
-    } else {
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
-      Eigen::Matrix3d v = eig.eigenvectors();
-      if (v.determinant() < 0) v.col(2) = -v.col(2);
-      const btMatrix3x3 vb(v(0, 0), v(0, 1), v(0, 2), v(1, 0), v(1, 1), v(1, 2), v(2, 0), v(2, 1), v(2, 2));
-      axes = axes0 * vb;
-      body_inertia[k] = btVector3(eig.eigenvalues()(0), eig.eigenvalues()(1), eig.eigenvalues()(2));
-    }
-    body_mass[k] = mass;
-    btQuaternion q;
-    axes.getRotation(q);
-    const btTransform root_to_com(q, com);
+    const Inertial in = combine_massive_links(*model, b, root_to_link);
+    body_mass[k] = in.mass;
+    body_inertia[k] = in.inertia;
     for (int l : b.members) {
-      link_to_body[l] = root_to_com.inverse() * root_to_link[l];
-      body_to_com[l] = link_to_body[l] * inertial_frame(l);
+      link_to_body[l] = in.root_to_com.inverse() * root_to_link[l];
+      body_to_com[l] = link_to_body[l] * inertial_frame(*model, l);
       com_is_body[l] = 0;
     }
     DampedBody db;
     db.body = k;
-    db.mass = mass;
+    db.mass = in.mass;
     db.inertia = body_inertia[k];
     for (int l : b.massive)
       db.members.push_back({links[l].mass, bv(links[l].inertia_diagonal), body_to_com[l].getBasis(), body_to_com[l].getOrigin()});
@@ -157,40 +224,10 @@ std::vector<int> World::Impl::build_bodies() {
   mb = std::make_unique<btMultiBody>(nb, body_mass[0], body_inertia[0], model->fixed_base, false);
   mb->setHasSelfCollision(model->self_collision);
   for (int k = 1; k <= nb; ++k) {
-    const Body& b = bodies[static_cast<std::size_t>(k)];
-    const int l = b.root;
-    const auto& j = joints[l - 1];
+    const int l = bodies[static_cast<std::size_t>(k)].root;
     const int parent = links[l].parent;
-    const int parent_body = body_of[parent];
-    const btTransform offset_a = link_to_body[parent] * joint_origin(l);
-    const btTransform offset_b = link_to_body[l];
-    const btQuaternion parent_rot_to_this = offset_b.getRotation() * offset_a.inverse().getRotation();
-    const btVector3 axis = quatRotate(offset_b.getRotation(), bv(j.axis));  // not normalised
-    const double mass = body_mass[k];
-    const btVector3 inertia = body_inertia[k];
-    switch (j.type) {
-      case JointType::kFixed:
-        mb->setupFixed(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, offset_a.getOrigin(),
-                       -offset_b.getOrigin(), true);
-        break;
-      case JointType::kRevolute:
-      case JointType::kContinuous:
-        mb->setupRevolute(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
-                          -offset_b.getOrigin(), true);
-        break;
-      case JointType::kPrismatic:
-        mb->setupPrismatic(k - 1, mass, inertia, parent_body - 1, parent_rot_to_this, axis, offset_a.getOrigin(),
-                           -offset_b.getOrigin(), true);
-        break;
-    }
-    auto& link = mb->getLink(k - 1);
-    link.m_jointDamping = 0;
-    link.m_jointFriction = 0;
-    if (j.limited) {
-      link.m_jointLowerLimit = j.lower;
-      link.m_jointUpperLimit = j.upper;
-    }
-    if (model->exclude_all_parents) link.m_flags |= BT_MULTIBODYLINKFLAGS_DISABLE_ALL_PARENT_COLLISION;
+    setup_link(*mb, *model, k, l, body_of[parent], link_to_body[parent] * joint_origin(*model, l), link_to_body[l],
+               body_mass[k], body_inertia[k]);
   }
   mb->finalizeMultiDof();
   mb->setBaseWorldTransform(base_start);
