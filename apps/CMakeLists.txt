@@ -12,10 +12,11 @@ foreach(src ${SELFMODEL_APP_SRCS})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 
-# selfmodel-sweep without arguments runs an embedded copy of configs/ci.yaml.
-set(_sweep_cfgs ${CMAKE_SOURCE_DIR}/configs/ci.yaml ${CMAKE_SOURCE_DIR}/configs/reference_returns.yaml)
+# selfmodel-sweep without arguments (the main job) runs an embedded copy of configs/ci_v2.yaml,
+# protocol v2 at CI scale (README's first paragraph).
+set(_sweep_cfgs ${CMAKE_SOURCE_DIR}/configs/ci_v2.yaml ${CMAKE_SOURCE_DIR}/configs/reference_returns.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_sweep_cfgs})
-file(READ ${CMAKE_SOURCE_DIR}/configs/ci.yaml SELFMODEL_CI_YAML)
+file(READ ${CMAKE_SOURCE_DIR}/configs/ci_v2.yaml SELFMODEL_MAIN_JOB_YAML)
 file(READ ${CMAKE_SOURCE_DIR}/configs/reference_returns.yaml SELFMODEL_REFERENCE_YAML)
 configure_file(sweep_embedded_configs.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/selfmodel/sweep_embedded_configs.hpp @ONLY)

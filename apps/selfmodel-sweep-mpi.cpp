@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   app::App app("selfmodel-sweep-mpi",
                "The DoF-versus-benefit sweep over MPI ranks: rank 0 hands out cells, then merges. "
-               "Without --config runs the embedded configs/ci.yaml into runs/sweep-ci.",
+               "Without --config runs the embedded configs/ci_v2.yaml into runs/sweep-ci-v2.",
                app::kConfigFile | app::kSet | app::kOut | app::kVerbosity);
   const int rc = app::run_app(argc, argv, app, [&](app::App& a) {
     const SweepConfig config = app::load_sweep_from_flags(a.flags());

@@ -1,8 +1,8 @@
 // selfmodel-sweep: the DoF-versus-benefit sweep (docs/results.md, docs/cluster.md).
 //   selfmodel-sweep [run|merge|status] --config FILE --out DIR [--jobs N] [--set k=v] [--cells i/n]
-// With no arguments: runs the CI-scale sweep of the embedded configs/ci.yaml into runs/sweep-ci,
-// merges it and prints what it ran and found: the protocol, every metric's slope and R² with
-// their CIs, then the claim line. `run` skips finished cells (resume) and, when it ran the
+// With no arguments (the main job): runs protocol v2 at CI scale, the embedded configs/ci_v2.yaml,
+// into runs/sweep-ci-v2, merges it and prints what it ran and found: the protocol, every
+// metric's slope and R² with their CIs, then the claim line. `run` skips finished cells (resume) and, when it ran the
 // whole sweep (no shard), merges at the end. A shard comes from --cells i/n or
 // from SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (minus SLURM_ARRAY_TASK_MIN).
 #include <cstdlib>
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   using namespace selfmodel;
   app::App app("selfmodel-sweep",
                "The DoF-versus-benefit sweep: runs, merges or lists the cells robot x task x |D| x seed x arm. "
-               "Without arguments runs the CI-scale sweep (embedded configs/ci.yaml) into runs/sweep-ci.",
+               "Without arguments runs protocol v2 at CI scale (embedded configs/ci_v2.yaml) into runs/sweep-ci-v2.",
                app::kConfigFile | app::kSet | app::kOut | app::kVerbosity);
   std::string command = "run";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -5,12 +5,12 @@
 # file is ever read), and finally lets it finish. results.csv and summary.json must then be
 # byte-identical to the reference. Prints the figures (kills, kills that hit a running sweep,
 # cells finished between kills) and exits 1 on any difference.
-#   bash scripts/kill_resume.sh [KILLS (20)] [CONFIG (embedded CI config)] [JOBS (2)] [WORK (runs/kill_resume)]
+#   bash scripts/kill_resume.sh [KILLS (20)] [CONFIG (the embedded main-job config, configs/ci_v2.yaml)] [JOBS (2)] [WORK (runs/kill_resume)]
 # Random kill moments come from $RANDOM seeded by KILL_RESUME_SEED (default 1), uniform in
 # [KILL_MIN_S, KILL_MAX_S] seconds after each start (defaults 0.2 and 2 x reference time / KILLS,
 # so that the kills spread over the whole sweep instead of landing after it has finished).
-# The CI sweep (configs/ci.yaml, 90 cells, ~4 min on 2 idle cores per run):
-#   nice -n 10 bash scripts/kill_resume.sh 20
+# The v1 CI sweep (configs/ci.yaml, 90 cells, ~4 min on 2 idle cores per run):
+#   nice -n 10 bash scripts/kill_resume.sh 20 configs/ci.yaml
 #
 # selfmodel-train-policy (not resumable: a killed run is rerun from the start with --force):
 #   bash scripts/kill_resume.sh policy [KILLS (20)] [WORK (runs/kill_resume_policy)]

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: the DoF-versus-benefit sweep at CI scale (the embedded configs/ci.yaml), one job
-# per core, into runs/sweep-ci; prints the R² of the benefit on DoF against the paper's 0.90.
+# The main job: the DoF-versus-benefit sweep, protocol v2 at CI scale (the embedded
+# configs/ci_v2.yaml), one job per core, into runs/sweep-ci-v2; ends with a brief report: the
+# protocol, every benefit metric's slope and R² on DoF with their CIs, and the claim line.
 # Running it again resumes (finished cells are skipped). Any argument is passed on, e.g.
 #   bash scripts/main-job.sh --out runs/my-sweep --jobs 2
 set -euo pipefail

@@ -26,10 +26,11 @@ execute_process(COMMAND ${SWEEP} status --config ${CONFIG} --out ${WORK_DIR}/app
 if(NOT rc EQUAL 0 OR NOT out MATCHES "12 finished, 0 missing, 0 stale, 0 failed")
   message(FATAL_ERROR "selfmodel-sweep status: ${rc} ${out}")
 endif()
-# Without --config: the embedded configs/ci.yaml (6 robots x 5 seeds x 3 arms = 90 cells).
+# Without --config: the embedded configs/ci_v2.yaml (8 robots x 5 seeds x 4 arms = 160 cells).
 execute_process(COMMAND ${SWEEP} status --out ${WORK_DIR}/embedded RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "0 finished, 90 missing, 0 stale, 0 failed")
-  message(FATAL_ERROR "selfmodel-sweep status with the embedded ci.yaml: ${rc} ${out}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "0 finished, 160 missing, 0 stale, 0 failed"
+   OR NOT out MATCHES "humanoid/walk/d1000/s4/self_model_iterative")
+  message(FATAL_ERROR "selfmodel-sweep status with the embedded ci_v2.yaml: ${rc} ${out}")
 endif()
 file(WRITE ${WORK_DIR}/bad.yaml "seeds: 2\nrobots: [hopper, octopus]\n")
 execute_process(COMMAND ${SWEEP} run --config ${WORK_DIR}/bad.yaml --out ${WORK_DIR}/bad
