@@ -170,8 +170,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
     summary["imagined_eval"] = arm.imagined_eval->to_json();
     summary["real_eval"] = arm.dyna_real_eval->to_json();
     summary["imagined_minus_real"] = arm.imagined_eval->ci.estimate - arm.dyna_real_eval->ci.estimate;
-    summary["model_transitions"] = arm.real_transitions;
-    summary["real_transitions"] = arm.real_transitions;
+    summary["transitions"] = arm.real_transitions;  // |D| (model_transitions and real_transitions before)
     out.imagined_eval = arm.imagined_eval;
     out.real_eval = arm.dyna_real_eval;
   } else {
@@ -238,7 +237,7 @@ TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::
     summary["imagined_eval"] = arm.imagined_eval->to_json();
   }
   summary["real_eval"] = arm.real_eval->to_json();
-  summary["real_transitions"] = arm.real_transitions;
+  summary["transitions"] = arm.real_transitions;  // |D|
   const StateLayout layout(*context.robot, plan.eval_env.state);
   const BulletEnvOptions& env = imagined ? plan.eval_env : plan.train_env;
   write_policy_files(run, *arm.ppo, PolicyProvenance{context.robot->name(), task_name, plan.task, env, layout.signature(),

@@ -199,7 +199,7 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
       }
     std::ifstream in(run / "summary.json");
     const nlohmann::json s = nlohmann::json::parse(in);
-    EXPECT_EQ(s["real_transitions"], 500);
+    EXPECT_EQ(s["transitions"], 500);
   }
   // The guards on a plain Dyna run: HALT calibrated on the data, the penalty, their columns.
   const fs::path guarded = d / "guarded";
@@ -217,7 +217,7 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
     EXPECT_NE(header.find("halt_rate,mean_penalty,mean_disagreement"), std::string::npos) << header;
     std::ifstream in(guarded / "summary.json");
     const nlohmann::json s = nlohmann::json::parse(in);
-    EXPECT_EQ(s["real_transitions"], 500);
+    EXPECT_EQ(s["transitions"], 500);
     EXPECT_GT(s["disagreement_on_data"]["max"].get<double>(), 0.0);
   }
   // Iterative mode: exactly |D| real transitions, rounds.csv, the final model and the real data.
@@ -231,7 +231,7 @@ TEST(TrainPolicyApp, TransferConfigIterativeModeAndDiagnostics) {
   {
     std::ifstream in(iter / "summary.json");
     const nlohmann::json s = nlohmann::json::parse(in);
-    EXPECT_EQ(s["real_transitions"], 400);
+    EXPECT_EQ(s["transitions"], 400);
     ASSERT_EQ(s["rounds"].size(), 3u);
     EXPECT_EQ(s["rounds"][2]["real_transitions"], 400);
     EXPECT_EQ(selfmodel::load_dataset(iter / "real_data.npz").num_transitions(), 400);

@@ -5,15 +5,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/io.hpp"
 #include "selfmodel/core/log.hpp"
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "support/app_runner.hpp"
 
 namespace selfmodel {
 namespace {
@@ -35,12 +35,11 @@ class WarningCapture {
   LogSink previous_;
 };
 
+// `text` as file `name` of this process's scratch directory.
 fs::path write_config(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("selfmodel_sweep_transitions_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
+  static const fs::path dir = test_support::scratch_dir("sweep_transitions");
+  write_atomic(dir / name, text);
+  return dir / name;
 }
 
 const char* kBase = "seed: 3\nrobots: [hopper, ant]\nseeds: 2\n";
