@@ -92,10 +92,11 @@ void check_names_utf8(const fs::path& file, const std::string& robot_name, const
   for (const auto& j : u.joints) check("a joint name", j.name);
 }
 
-ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
-  const std::string xml = read_text(file, "URDF");
-  check_before_parse(file, xml, true);
-  options.mesh.urdf_dir = file.parent_path();
+namespace {
+
+// urdfdom's model of `xml` (its console errors captured), after the checks that come before
+// our own reading: <capsule> (urdfdom drops it silently), parser errors, the link count.
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const fs::path& file, const std::string& xml) {
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> errors;
   {
@@ -123,30 +124,34 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
   if (static_cast<int>(model->links_.size()) > kMaxLinks)
     fail(file, "<robot>", "too many links (" + std::to_string(model->links_.size()) + ", limit " +
                               std::to_string(kMaxLinks) + ")");
+  return model;
+}
 
-  // Our own tree, from the joints in file order (never trusting urdfdom's parent pointers).
-  std::map<std::string, std::vector<urdf::JointConstSharedPtr>> children;
+// Our own tree, from the joints in file order (never trusting urdfdom's parent pointers):
+// `children` gets each link's child joints in file order; returns the one root link.
+std::string link_tree(const fs::path& file, const std::string& xml, const urdf::ModelInterface& model,
+                      std::map<std::string, std::vector<urdf::JointConstSharedPtr>>& children) {
   std::map<std::string, int> parent_count;
   std::vector<std::string> order = joint_file_order(xml);
   std::set<std::string> seen;
   std::vector<urdf::JointConstSharedPtr> joints;
   for (const auto& n : order) {
-    auto it = model->joints_.find(n);
-    if (it != model->joints_.end() && seen.insert(n).second) joints.push_back(it->second);
+    auto it = model.joints_.find(n);
+    if (it != model.joints_.end() && seen.insert(n).second) joints.push_back(it->second);
   }
-  for (const auto& [n, j] : model->joints_)
+  for (const auto& [n, j] : model.joints_)
     if (seen.insert(n).second) joints.push_back(j);
   for (const auto& j : joints) {
     const std::string where = "joint '" + j->name + "'";
-    if (!model->getLink(j->parent_link_name)) fail(file, where, "parent link '" + j->parent_link_name + "' does not exist");
-    if (!model->getLink(j->child_link_name)) fail(file, where, "child link '" + j->child_link_name + "' does not exist");
+    if (!model.getLink(j->parent_link_name)) fail(file, where, "parent link '" + j->parent_link_name + "' does not exist");
+    if (!model.getLink(j->child_link_name)) fail(file, where, "child link '" + j->child_link_name + "' does not exist");
     if (j->parent_link_name == j->child_link_name) fail(file, where, "a joint's parent and child must differ (cycle)");
     if (++parent_count[j->child_link_name] > 1)
       fail(file, where, "link '" + j->child_link_name + "' has more than one parent joint (not a tree)");
     children[j->parent_link_name].push_back(j);
   }
   std::vector<std::string> roots;
-  for (const auto& [n, l] : model->links_)
+  for (const auto& [n, l] : model.links_)
     if (!parent_count.count(n)) roots.push_back(n);
   if (roots.size() != 1) {
     std::string list;
@@ -154,6 +159,84 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
     fail(file, "<robot>", "the links must form one tree with exactly one root (found " +
                               std::to_string(roots.size()) + " roots" + (list.empty() ? " (cycle)" : ": " + list) + ")");
   }
+  return roots[0];
+}
+
+// The joint `j` above link `index` (its origin into `desc`); a movable joint takes the next DoF
+// index from `num_dofs`.
+JointInfo read_joint(const fs::path& file, const urdf::Joint& j, int index, LinkDesc& desc, int& num_dofs) {
+  const std::string where = "joint '" + j.name + "'";
+  check_pose(file, where + " <origin>", j.parent_to_joint_origin_transform);
+  const auto& o = j.parent_to_joint_origin_transform;
+  desc.joint_xyz = {o.position.x, o.position.y, o.position.z};
+  desc.joint_quat = quat_of(o.rotation);
+  JointInfo ji;
+  ji.name = j.name;
+  ji.child_link = index;
+  switch (j.type) {
+    case urdf::Joint::FIXED: ji.type = JointType::kFixed; break;
+    case urdf::Joint::REVOLUTE: ji.type = JointType::kRevolute; break;
+    case urdf::Joint::CONTINUOUS: ji.type = JointType::kContinuous; break;
+    case urdf::Joint::PRISMATIC: ji.type = JointType::kPrismatic; break;
+    case urdf::Joint::PLANAR: fail(file, where, "planar joints are not supported");
+    case urdf::Joint::FLOATING: fail(file, where, "floating joints are not supported (a free root is implied)");
+    default: fail(file, where, "unknown joint type");
+  }
+  if (j.dynamics && (j.dynamics->damping != 0.0 || j.dynamics->friction != 0.0))
+    fail(file, where + " <dynamics>",
+         "joint damping and friction are not supported (found damping " + std::to_string(j.dynamics->damping) +
+             ", friction " + std::to_string(j.dynamics->friction) + "); remove them or set them to 0");
+  if (ji.type != JointType::kFixed) {
+    if (!finite3(j.axis.x, j.axis.y, j.axis.z)) fail(file, where + " <axis>", "axis must be finite numbers");
+    if (j.axis.x == 0 && j.axis.y == 0 && j.axis.z == 0) fail(file, where + " <axis>", "axis must be non-zero");
+    ji.axis = {j.axis.x, j.axis.y, j.axis.z};  // not normalised (PyBullet)
+    ji.dof_index = num_dofs++;
+  }
+  if (ji.type == JointType::kRevolute || ji.type == JointType::kPrismatic) {
+    if (!j.limits) fail(file, where, "revolute and prismatic joints need a <limit>");
+    const auto& L = *j.limits;
+    if (!std::isfinite(L.lower) || !std::isfinite(L.upper))
+      fail(file, where + " <limit>", "lower and upper must be finite numbers");
+    if (L.lower > L.upper)
+      fail(file, where + " <limit>", "lower must be <= upper (found lower " + std::to_string(L.lower) +
+                                         " > upper " + std::to_string(L.upper) + ")");
+    if (!std::isfinite(L.effort) || L.effort < 0) fail(file, where + " <limit>", "effort must be a finite number >= 0");
+    if (!std::isfinite(L.velocity) || L.velocity < 0)
+      fail(file, where + " <limit>", "velocity must be a finite number >= 0");
+    ji.limited = true;
+    ji.lower = L.lower;
+    ji.upper = L.upper;
+  }
+  return ji;
+}
+
+// A massless link on a movable joint needs mass somewhere below it, else its articulated
+// inertia is singular (Bullet would produce NaN); and the robot needs some mass.
+void check_masses(const fs::path& file, const ParsedUrdf& out) {
+  std::vector<double> subtree(out.links.size(), 0.0);
+  for (int i = static_cast<int>(out.links.size()) - 1; i >= 0; --i) {
+    subtree[i] += out.links[i].mass;
+    if (out.links[i].parent >= 0) subtree[out.links[i].parent] += subtree[i];
+  }
+  for (std::size_t i = 1; i < out.links.size(); ++i) {
+    const auto& j = out.joints[i - 1];
+    if (j.type != JointType::kFixed && subtree[i] <= 0.0)
+      fail(file, "link '" + out.links[i].name + "'",
+           "massless link with nothing massive below it on movable joint '" + j.name +
+               "' (massless links are allowed only as intermediates)");
+  }
+  if (out.total_mass <= 0.0) fail(file, "<robot>", "the robot has no mass");
+}
+
+}  // namespace
+
+ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
+  const std::string xml = read_text(file, "URDF");
+  check_before_parse(file, xml, true);
+  options.mesh.urdf_dir = file.parent_path();
+  const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(file, xml);
+  std::map<std::string, std::vector<urdf::JointConstSharedPtr>> children;
+  const std::string root = link_tree(file, xml, *model, children);
 
   const std::map<std::string, ContactInfo> contacts = read_contact_tags(file, xml);
   ParsedUrdf out;
@@ -164,7 +247,7 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
     int parent;
     urdf::JointConstSharedPtr joint;
   };
-  std::vector<Item> stack{{roots[0], -1, nullptr}};
+  std::vector<Item> stack{{root, -1, nullptr}};
   std::set<std::string> visited;
   while (!stack.empty()) {
     Item it = stack.back();
@@ -181,52 +264,7 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
       if (desc.contact.lateral_friction) desc.friction = *desc.contact.lateral_friction;
     }
     const int index = static_cast<int>(out.links.size());
-    if (it.joint) {
-      const auto& j = *it.joint;
-      const std::string where = "joint '" + j.name + "'";
-      check_pose(file, where + " <origin>", j.parent_to_joint_origin_transform);
-      const auto& o = j.parent_to_joint_origin_transform;
-      desc.joint_xyz = {o.position.x, o.position.y, o.position.z};
-      desc.joint_quat = quat_of(o.rotation);
-      JointInfo ji;
-      ji.name = j.name;
-      ji.child_link = index;
-      switch (j.type) {
-        case urdf::Joint::FIXED: ji.type = JointType::kFixed; break;
-        case urdf::Joint::REVOLUTE: ji.type = JointType::kRevolute; break;
-        case urdf::Joint::CONTINUOUS: ji.type = JointType::kContinuous; break;
-        case urdf::Joint::PRISMATIC: ji.type = JointType::kPrismatic; break;
-        case urdf::Joint::PLANAR: fail(file, where, "planar joints are not supported");
-        case urdf::Joint::FLOATING: fail(file, where, "floating joints are not supported (a free root is implied)");
-        default: fail(file, where, "unknown joint type");
-      }
-      if (j.dynamics && (j.dynamics->damping != 0.0 || j.dynamics->friction != 0.0))
-        fail(file, where + " <dynamics>",
-             "joint damping and friction are not supported (found damping " + std::to_string(j.dynamics->damping) +
-                 ", friction " + std::to_string(j.dynamics->friction) + "); remove them or set them to 0");
-      if (ji.type != JointType::kFixed) {
-        if (!finite3(j.axis.x, j.axis.y, j.axis.z)) fail(file, where + " <axis>", "axis must be finite numbers");
-        if (j.axis.x == 0 && j.axis.y == 0 && j.axis.z == 0) fail(file, where + " <axis>", "axis must be non-zero");
-        ji.axis = {j.axis.x, j.axis.y, j.axis.z};  // not normalised (PyBullet)
-        ji.dof_index = out.num_dofs++;
-      }
-      if (ji.type == JointType::kRevolute || ji.type == JointType::kPrismatic) {
-        if (!j.limits) fail(file, where, "revolute and prismatic joints need a <limit>");
-        const auto& L = *j.limits;
-        if (!std::isfinite(L.lower) || !std::isfinite(L.upper))
-          fail(file, where + " <limit>", "lower and upper must be finite numbers");
-        if (L.lower > L.upper)
-          fail(file, where + " <limit>", "lower must be <= upper (found lower " + std::to_string(L.lower) +
-                                             " > upper " + std::to_string(L.upper) + ")");
-        if (!std::isfinite(L.effort) || L.effort < 0) fail(file, where + " <limit>", "effort must be a finite number >= 0");
-        if (!std::isfinite(L.velocity) || L.velocity < 0)
-          fail(file, where + " <limit>", "velocity must be a finite number >= 0");
-        ji.limited = true;
-        ji.lower = L.lower;
-        ji.upper = L.upper;
-      }
-      out.joints.push_back(ji);
-    }
+    if (it.joint) out.joints.push_back(read_joint(file, *it.joint, index, desc, out.num_dofs));
     out.total_mass += info.mass;
     out.links.push_back(info);
     out.desc.push_back(desc);
@@ -237,23 +275,8 @@ ParsedUrdf parse_urdf(const fs::path& file, UrdfOptions& options) {
   }
   if (visited.size() != model->links_.size())
     fail(file, "<robot>", "some links are not connected to the root (cycle or disconnected part)");
-
   out.fixed_base = out.links[0].mass == 0.0;
-  // A massless link on a movable joint needs mass somewhere below it, else its articulated
-  // inertia is singular (Bullet would produce NaN).
-  std::vector<double> subtree(out.links.size(), 0.0);
-  for (int i = static_cast<int>(out.links.size()) - 1; i >= 0; --i) {
-    subtree[i] += out.links[i].mass;
-    if (out.links[i].parent >= 0) subtree[out.links[i].parent] += subtree[i];
-  }
-  for (std::size_t i = 1; i < out.links.size(); ++i) {
-    const auto& j = out.joints[i - 1];
-    if (j.type != JointType::kFixed && subtree[i] <= 0.0)
-      fail(file, "link '" + out.links[i].name + "'",
-           "massless link with nothing massive below it on movable joint '" + j.name +
-               "' (massless links are allowed only as intermediates)");
-  }
-  if (out.total_mass <= 0.0) fail(file, "<robot>", "the robot has no mass");
+  check_masses(file, out);
   return out;
 }
 
