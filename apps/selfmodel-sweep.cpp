@@ -1,5 +1,6 @@
 // selfmodel-sweep: the DoF-versus-benefit sweep (docs/results.md, docs/cluster.md).
 //   selfmodel-sweep [run|merge|status] --config FILE --out DIR [--jobs N] [--set k=v] [--cells i/n]
+//   selfmodel-sweep status --hashes --config FILE   (each cell's key and config hash)
 // With no arguments (the main job): runs protocol v2 at CI scale, the embedded configs/ci_v2.yaml,
 // into runs/sweep-ci-v2, merges it and prints what it ran and found: the protocol, every
 // metric's slope and R² with their CIs, then the claim line. `run` skips finished cells (resume) and, when it ran the
@@ -39,17 +40,23 @@ int main(int argc, char** argv) {
   std::string command = "run";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string cells;
+  bool hashes = false;
   app.cli().add_option("command", command, "run (default), merge or status")
       ->check(CLI::IsMember({"run", "merge", "status"}));
   app.cli().add_option("--jobs", jobs, "cells run at once (default: the number of cores)")
       ->check(CLI::PositiveNumber);
   app.cli().add_option("--cells", cells, "run only shard i of n (cell index mod n == i), e.g. 0/4");
+  app.cli().add_flag("--hashes", hashes, "status: print each cell's key and config hash instead of its state");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
     const SweepConfig config = app::load_sweep_from_flags(a.flags());
     const std::filesystem::path out = a.flags().out.empty() ? app::kDefaultSweepOut : a.flags().out;
     if (command == "status") {
-      std::cout << sweep_status(config, out);
+      if (!hashes) {
+        std::cout << sweep_status(config, out);
+        return 0;
+      }
+      for (const SweepCell& c : enumerate_cells(config)) std::cout << c.key() << " " << cell_config_hash(config, c) << "\n";
       return 0;
     }
     if (command == "merge") {

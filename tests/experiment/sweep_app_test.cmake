@@ -26,6 +26,13 @@ execute_process(COMMAND ${SWEEP} status --config ${CONFIG} --out ${WORK_DIR}/app
 if(NOT rc EQUAL 0 OR NOT out MATCHES "12 finished, 0 missing, 0 stale, 0 failed")
   message(FATAL_ERROR "selfmodel-sweep status: ${rc} ${out}")
 endif()
+# status --hashes: one "key hash" line per cell (12), each hash 16 hex digits.
+execute_process(COMMAND ${SWEEP} status --hashes --config ${CONFIG} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+string(REGEX MATCHALL "[a-z0-9_]+/walk/d200/s[01]/[a-z_]+ [0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]\n" lines "${out}")
+list(LENGTH lines n)
+if(NOT rc EQUAL 0 OR NOT n EQUAL 12)
+  message(FATAL_ERROR "selfmodel-sweep status --hashes: expected 12 'key hash' lines, found ${n}: ${rc} ${out}")
+endif()
 # Without --config: the embedded configs/ci_v2.yaml (8 robots x 5 seeds x 4 arms = 160 cells).
 execute_process(COMMAND ${SWEEP} status --out ${WORK_DIR}/embedded RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "0 finished, 160 missing, 0 stale, 0 failed"
