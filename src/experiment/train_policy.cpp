@@ -63,13 +63,13 @@ void write_policy_files(const RunDir& run, PpoResult& res, const PolicyProvenanc
 
 }  // namespace
 
-TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) {
+TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t transitions) {
   TrainPolicyConfig cfg;
-  if (budget > 0) {
-    // Budget mode: 4 envs unless given, and the budget presets underneath any --set.
+  if (transitions > 0) {
+    // |D| mode: 4 envs unless given, and the budget presets underneath any --set.
     if (!config.has("env.num_envs")) config.set("env.num_envs=4");
     cfg.env.bullet.num_envs = std::stoi(config.scalar("env.num_envs"));
-    cfg.ppo = ppo_options_for_budget(budget, cfg.env.bullet.num_envs);
+    cfg.ppo = ppo_options_for_budget(transitions, cfg.env.bullet.num_envs);
   }
   // PyBullet's reward needs PyBullet's observation.
   if (config.has("task.name") && config.scalar("task.name") == "pybullet" && !config.has("env.state.kind"))
@@ -78,7 +78,7 @@ TrainPolicyConfig load_train_policy_config(Config& config, std::int64_t budget) 
   const bool imagined = cfg.env.kind == EnvKind::kModel;
   cfg.env.bullet.validate();
   if (imagined) {
-    if (budget > 0) throw ConfigError("--budget is for --env real (a real-data budget)");
+    if (transitions > 0) throw ConfigError("--transitions is for --env real (a real-data budget |D|)");
     if (cfg.env.data.empty())
       throw ConfigError("--env model needs --data D (the self-model's dataset: episode starts "
                         "and clip box), and optionally --model M");
@@ -170,8 +170,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
     summary["imagined_eval"] = arm.imagined_eval->to_json();
     summary["real_eval"] = arm.dyna_real_eval->to_json();
     summary["imagined_minus_real"] = arm.imagined_eval->ci.estimate - arm.dyna_real_eval->ci.estimate;
-    summary["model_transitions"] = arm.real_transitions;
-    summary["real_transitions"] = arm.real_transitions;
+    summary["transitions"] = arm.real_transitions;  // |D| (model_transitions and real_transitions before)
     out.imagined_eval = arm.imagined_eval;
     out.real_eval = arm.dyna_real_eval;
   } else {
@@ -238,7 +237,7 @@ TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::
     summary["imagined_eval"] = arm.imagined_eval->to_json();
   }
   summary["real_eval"] = arm.real_eval->to_json();
-  summary["real_transitions"] = arm.real_transitions;
+  summary["transitions"] = arm.real_transitions;  // |D|
   const StateLayout layout(*context.robot, plan.eval_env.state);
   const BulletEnvOptions& env = imagined ? plan.eval_env : plan.train_env;
   write_policy_files(run, *arm.ppo, PolicyProvenance{context.robot->name(), task_name, plan.task, env, layout.signature(),
