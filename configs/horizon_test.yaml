@@ -25,9 +25,10 @@
 seed: 0
 robots: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
 seeds: 5
+# data_sizes (the |D| axis's older key, read as `transitions`): the binary of its run predates the rename
 data_sizes: [1000, 10000]
 tasks: [walk]
-arms: [self_model_iterative, self_model, model_free, random]
+arms: [horizon, self_model_iterative, self_model, model_free, random]
 episode_steps: 100
 eval_episodes: 10
 dyna:
@@ -37,6 +38,13 @@ dyna:
   iterative:
     rounds: 2
 reference_file: reference_returns.yaml
+# T1's choice (docs/runs/horizon_dev/README.md, "Round T1: outcome"): the iterative mode with the
+# multi-step fit of round M2 (w1ms10), full imagined episodes.
+variants:
+  horizon:
+    arm: self_model_iterative
+    set:
+      model: {rollout_loss: {horizon: 10, decay: 0.9, warm_start_selection: one_step}, selection_horizon: 25, grad_clip: 10}
 axes:
   morphology: [hopper, walker2d, half_cheetah, ant, quadruped12, humanoid]
 repro:

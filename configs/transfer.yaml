@@ -1,5 +1,5 @@
-# The transfer configuration (issue 12): how PPO trains inside the self-model so that the policy
-# works on the real robot. Use:
+# The transfer configuration: how PPO trains inside the self-model so that the policy works on
+# the real robot. Use:
 #   selfmodel-train-policy --env model --config configs/transfer.yaml --robot R --task walk \
 #       --data D --set model.transitions=|D| --steps N --seed S --out DIR
 # (--data: random-motion data with at least |D| transitions; the iterative mode spends exactly
@@ -7,36 +7,28 @@
 # real episodes of the current policy, and fits its models itself.) Everything not set here is
 # at its default.
 #
-# Chosen by development round 2 (docs/dyna.md, "Development round 2"): seeds 100-104, hopper and
-# half_cheetah, |D| = 10k, 300032 imagined steps, decision rule written before the runs (highest
-# mean over the two robots of the mean normalised score (R - R_rand) / (R_ref - R_rand)). This
-# file replaces an earlier one-seed choice (penalty 0.01), which had been run on test
-# seed 0 of hopper only; that test run played no part in this choice. Mean normalised score
-# (hopper | half_cheetah | average), 5 seeds each:
-#   iter (2 rounds)          0.254 | 0.149 | 0.202   <- chosen
-#   iter + penalty 0.01      0.257 | 0.086 | 0.172
-#   model-free PPO, same |D| 0.129 | 0.123 | 0.126
-#   penalty 0.003            0.143 | 0.097 | 0.120
-#   plain Dyna               0.131 | 0.100 | 0.115
-#   gaussian + max-sigma 0.01 0.162 | 0.067 | 0.115
-#   penalty 0.01             0.167 | 0.055 | 0.111
-#   HALT c 0.5, kappa -1     0.141 | 0.081 | 0.111
-#   gaussian members         0.101 | 0.051 | 0.076
-#   penalty 0.03             0.100 | 0.026 | 0.063
-# Reasons:
-#  * iterative self-modelling, 2 rounds, half of |D| as random motion, sampled (noisy) actions
-#    in the policy's real episodes (the defaults of dyna.iterative): the best arm on both robots'
-#    average and the only one clearly above model-free PPO on half of its budget in real data;
-#    the refits on the policy's own states shrink the model error where the policy goes.
-#  * no uncertainty penalty or HALT: every penalty lost real return on half_cheetah (0.10 plain
-#    against 0.03-0.10 penalised) while helping hopper; added to the iterative mode (iterpen01)
-#    it helped hopper by 0.003 and cost half_cheetah 0.06. HALT changed little (c = 0.5 fires
-#    rarely; smaller c with kappa = 0 rewarded halting in the one-seed trial).
-#  * deterministic members (the paper's, K = 5): gaussian members (K = 7, E = 5) transferred
-#    worse with and without the max-sigma penalty.
-#  * the paper's 2m+5 state, full 100-step episodes from the episode starts, random member per
-#    step (the defaults); 300032 imagined steps (a multiple of the 16 imagined envs), the budget
-#    of every development run: not tuned. --steps overrides it.
+# It is configs/transfer_v1.yaml (the iterative mode with 2 rounds, chosen in development round 2
+# of docs/dyna.md; its reasons are written there) with the self-model fitted for the horizon the
+# policy uses it at, chosen in the development rounds of docs/runs/horizon_dev/README.md (seeds
+# 100-102, rules written before each round):
+#  * model: round M2's `w1ms10`. A one-step fit first, early-stopped on the one-step error as
+#    before; then the 10-step unrolled loss (step h weighs 0.9^(h-1)), early-stopped and its
+#    members kept on the held-out open-loop error over 1..25 steps, gradient norm clipped at 10.
+#    At |D| = 10k it kept the one-step error within 3 % of the one-step fit's and brought the
+#    25-step error below the linear model's on all five robots (model/linear 0.81; the one-step
+#    fit 1.11), at about 3x the fit time (30 s against 11 s of CPU).
+#  * imagined episodes: full 100-step episodes from the episode starts, as before. Round T1 (|D| =
+#    10k, 3 seeds) ranked iter_auto (one-step fit, branches of h*) 0.213, this arm 0.205,
+#    iter_ms_auto 0.195 in mean normalised score, today's choice 0.108 and model-free PPO 0.128;
+#    the rule's tie-break within 0.02 (lowest mean imagined/real ratio) chose this one (3.47
+#    against 5.04 and 3.65). The tie-break is fragile (docs/runs/horizon_dev/README.md, T1).
+model:
+  rollout_loss:
+    horizon: 10
+    decay: 0.9
+    warm_start_selection: one_step
+  selection_horizon: 25
+  grad_clip: 10
 dyna:
   ppo:
     total_steps: 300032

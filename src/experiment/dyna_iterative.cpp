@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,8 @@
 #include "selfmodel/env/bullet_vec_env.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/env/state_layout.hpp"
+#include "selfmodel/rl/ppo.hpp"
+#include "experiment/transition_recorder.hpp"
 
 namespace selfmodel {
 
@@ -22,6 +25,9 @@ void IterativeOptions::validate() const {
   if (!(random_fraction > 0.0 && random_fraction < 1.0))
     throw ConfigError("dyna.iterative.random_fraction: expected a number in (0, 1), found " +
                       std::to_string(random_fraction));
+  if (ppo_on_real && rounds < 1)
+    throw ConfigError("dyna.iterative.ppo_on_real: expected rounds >= 1 (the real episodes PPO trains on are the "
+                      "rounds'), found rounds = " + std::to_string(rounds));
 }
 
 std::int64_t RealBudget::total() const {
@@ -59,43 +65,53 @@ Dataset collect_policy_transitions(std::shared_ptr<const RobotModel> robot,
   BulletEnvOptions one = env;
   one.num_envs = 1;
   BulletVecEnv real(robot, one, std::move(task));
-  const StateLayout& layout = real.layout();
   GaussianPolicy p = policy;
   p.normalizer().set_frozen(true);
-  const int s = real.obs_dim(), a = real.action_dim();
-  Dataset d;
-  d.robot = robot->name();
-  d.layout_signature = layout.signature();
-  d.state_names = layout.value_names();
-  d.action_names = robot->motor_names();
-  d.control_dt = real.control_dt();
-  d.seed = seed;
-  d.states.resize(s, steps);
-  d.actions.resize(a, steps);
-  d.next_states.resize(s, steps);
-  d.terminated.assign(static_cast<std::size_t>(steps), 0);
-  d.episode_begin = {0};
+  iterative_detail::TransitionRecorder rec(real, robot->name(), robot->motor_names(), steps, seed);
   Rng noise = Rng(seed).derive("policy_data");
-  Eigen::MatrixXd obs(s, 1), act(a, 1);
+  Eigen::MatrixXd obs(real.obs_dim(), 1), act(real.action_dim(), 1);
   VecStep out;
   real.reset(seed, obs);
   for (std::int64_t t = 0; t < steps; ++t) {
     p.act(obs, !sample_actions, noise, act);
     act = act.cwiseMax(-1.0).cwiseMin(1.0);
     real.step(act, out);
-    d.states.col(t) = obs.col(0);
-    d.actions.col(t) = act.col(0);
-    const bool done = out.done(0);
-    d.next_states.col(t) = done ? out.final_obs.col(0) : out.obs.col(0);
-    if (out.terminated[0]) d.terminated[static_cast<std::size_t>(t)] = 1;
-    if (done && t + 1 < steps) d.episode_begin.push_back(t + 1);
-    if (done && episode_returns) episode_returns->push_back(out.episode_return[0]);
+    rec.add(obs.col(0), act.col(0), out);
     obs = out.obs;
   }
-  d.episode_begin.push_back(steps);
-  d.validate("policy data");
-  return d;
+  if (episode_returns)
+    episode_returns->insert(episode_returns->end(), rec.episode_returns().begin(), rec.episode_returns().end());
+  return rec.finish();
 }
+
+namespace {
+
+// The hybrid's real phase: PPO on the real robot (one world) for exactly `steps` steps from a
+// copy of `current`, with the imagined phases' PPO settings but rollouts of up to 256 steps in
+// 4 minibatches (the model-free arm's, ppo_options_for_budget); its transitions are the round's
+// data. The trained policy goes to *policy, its update count to *updates.
+Dataset real_ppo_phase(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
+                       std::shared_ptr<const Task> task, const GaussianPolicy& current, std::int64_t steps,
+                       const PpoOptions& imagined_ppo, std::uint64_t seed, std::optional<GaussianPolicy>* policy,
+                       int* updates, std::vector<double>* episode_returns) {
+  BulletEnvOptions one = env;
+  one.num_envs = 1;
+  BulletVecEnv real(robot, one, std::move(task));
+  iterative_detail::TransitionRecorder rec(real, robot->name(), robot->motor_names(), steps, seed);
+  iterative_detail::RecordingVecEnv recording(real, rec);
+  const PpoOptions budget = ppo_options_for_budget(steps, 1);
+  PpoOptions o = imagined_ppo;
+  o.total_steps = budget.total_steps;
+  o.num_steps = budget.num_steps;
+  o.num_minibatches = budget.num_minibatches;
+  PpoResult r = train_ppo(recording, o, seed, {}, &current);
+  *policy = std::move(r.policy);
+  *updates = r.summary.updates;
+  episode_returns->insert(episode_returns->end(), rec.episode_returns().begin(), rec.episode_returns().end());
+  return rec.finish();
+}
+
+}  // namespace
 
 IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
                                      const BulletEnvOptions& real_env,
@@ -134,13 +150,18 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
     // Each phase of each round is its own progress stage, so its rate is its own.
     const ProgressCallback progress =
         prefix_stage(callbacks.progress, "round " + std::to_string(r + 1) + "/" + std::to_string(phases) + ": ");
+    std::optional<GaussianPolicy> real_policy;  // the hybrid's policy after its real PPO phase
     if (r > 0) {
       const std::int64_t n = split.rounds[static_cast<std::size_t>(r - 1)];
       std::vector<double> returns;
       report_progress(progress, {"real episodes", 0, n, "steps", {}});
-      const Dataset fresh = collect_policy_transitions(robot, real_env, task, *current, n,
-                                                       options.iterative.sample_actions,
-                                                       rr.derive("collect").next_u64(), &returns);
+      const Dataset fresh =
+          options.iterative.ppo_on_real
+              ? real_ppo_phase(robot, real_env, task, *current, n, options.ppo, rr.derive("real_ppo").next_u64(),
+                               &real_policy, &round.real_ppo_updates, &returns)
+              : collect_policy_transitions(robot, real_env, task, *current, n, options.iterative.sample_actions,
+                                           rr.derive("collect").next_u64(), &returns);
+      if (options.iterative.ppo_on_real) current = &*real_policy;
       report_progress(progress, {"real episodes", fresh.num_transitions(), n, "steps",
                                  {{"episodes", static_cast<double>(returns.size())}}});
       round.added = fresh.num_transitions();
@@ -213,6 +234,7 @@ nlohmann::json iterative_rounds_json(const std::vector<IterativeRound>& rounds) 
                    {"imagined_return", r.dyna.imagined_eval.ci.estimate},
                    {"real_return", r.dyna.real_eval.ci.estimate},
                    {"halt_rate", g.halt_rate()}});
+    if (r.real_ppo_updates > 0) out.back()["real_ppo_updates"] = r.real_ppo_updates;
   }
   return out;
 }

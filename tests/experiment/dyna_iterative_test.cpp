@@ -181,6 +181,55 @@ TEST(IterativeDyna, ProgressNamesEachPhaseAndChangesNothing) {
   EXPECT_EQ(r.final.ppo.policy.actor().params(), quiet.final.ppo.policy.actor().params());
 }
 
+TEST(IterativeDyna, HybridTrainsPpoOnTheRealEpisodes) {
+  const auto& f = hopper();
+  auto run = [&](std::uint64_t seed, bool hybrid) {
+    DynaOptions o = tiny(2);
+    o.iterative.ppo_on_real = hybrid;
+    return train_dyna_iterative(f.robot, BulletEnvOptions{}, walk(20), f.data, 300, tiny_model(), o, seed);
+  };
+  const IterativeResult h = run(3, true);
+  EXPECT_EQ(h.real_transitions(), 300);
+  ASSERT_EQ(h.rounds.size(), 3u);
+  EXPECT_EQ(h.rounds[0].real_ppo_updates, 0);
+  for (int k = 1; k <= 2; ++k) {
+    EXPECT_EQ(h.rounds[k].added, 75);
+    EXPECT_EQ(h.rounds[k].real_ppo_updates, 1) << "75 real steps: one rollout of PPO on the real robot";
+    EXPECT_EQ(h.rounds[k].episodes, 3) << "75 steps of 20-step episodes";  // ended within the budget
+  }
+  // The round's data are the PPO phase's real transitions: consecutive within episodes, clipped actions.
+  const Dataset& d = h.real_data;
+  int real_episodes = 0;
+  for (int e = 0; e < d.num_episodes(); ++e) {
+    if (d.episode_begin[e] < 150) continue;
+    ++real_episodes;
+    for (std::int64_t t = d.episode_begin[e]; t + 1 < d.episode_begin[e + 1]; ++t)
+      EXPECT_EQ(d.next_states.col(t), d.states.col(t + 1));
+  }
+  EXPECT_EQ(real_episodes, 2 * 4) << "each round: 3 whole 20-step episodes and a cut one";
+  EXPECT_LE(d.actions.rightCols(150).cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_EQ(h.real_data.states.leftCols(150), f.data.states.leftCols(150));
+  // Deterministic; another seed or the plain iterative mode differ.
+  const IterativeResult again = run(3, true), other = run(4, true), plain = run(3, false);
+  EXPECT_EQ(h.final.ppo.policy.actor().params(), again.final.ppo.policy.actor().params());
+  EXPECT_TRUE(same(h.real_data.actions, again.real_data.actions));
+  EXPECT_FALSE(same(h.real_data.actions, other.real_data.actions));
+  EXPECT_FALSE(same(h.real_data.actions, plain.real_data.actions));
+  EXPECT_NE(h.final.ppo.policy.actor().params(), plain.final.ppo.policy.actor().params());
+  // The rounds' JSON names the real updates only for the hybrid.
+  EXPECT_EQ(iterative_rounds_json(h)[1]["real_ppo_updates"], 1);
+  EXPECT_FALSE(iterative_rounds_json(plain)[1].contains("real_ppo_updates"));
+  // The hybrid needs rounds to train on.
+  DynaOptions bad = tiny(0);
+  bad.iterative.ppo_on_real = true;
+  try {
+    bad.validate();
+    ADD_FAILURE() << "ppo_on_real with rounds 0 accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("dyna.iterative.ppo_on_real"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TransferDiagnostics, PairsRealAndImaginedEpisodes) {
   const auto& f = hopper();
   const GaussianPolicy p = fresh_policy(5);

@@ -62,9 +62,26 @@ TEST(SweepConfigTest, ShippedConfigsLoad) {
   EXPECT_EQ(paper.dyna.ppo.total_steps, 1000000);
 }
 
+TEST(SweepConfigTest, TransferYamlIsTheFirstChoiceWithTheMultiStepFit) {
+  // configs/transfer.yaml = transfer_v1.yaml's dyna section + the multi-step fit that the test
+  // benchmark (configs/horizon_test.yaml) runs as its `horizon` arm.
+  const fs::path dir = fs::path(SELFMODEL_SOURCE_DIR) / "configs";
+  const Config now = Config::from_file(dir / "transfer.yaml"), v1 = Config::from_file(dir / "transfer_v1.yaml");
+  for (const char* k : {"dyna.ppo.total_steps", "dyna.iterative.rounds"}) EXPECT_EQ(now.scalar(k), v1.scalar(k)) << k;
+  const SweepConfig bench = load_sweep_config(dir / "horizon_test.yaml");
+  const Config variant = Config::from_file(dir / "horizon_test.yaml");
+  for (const char* k : {"rollout_loss.horizon", "rollout_loss.decay", "rollout_loss.warm_start_selection",
+                        "selection_horizon", "grad_clip"})
+    EXPECT_EQ(now.scalar(std::string("model.") + k), variant.scalar(std::string("variants.horizon.set.model.") + k))
+        << k;
+  EXPECT_EQ(bench.arm_kind("horizon"), Arm::kSelfModelIterative);
+}
+
 TEST(SweepConfigTest, ProtocolV2ConfigsUseTheTransferChoice) {
-  // The iterative arm of protocol v2 is the configuration chosen in configs/transfer.yaml.
-  const Config transfer = Config::from_file(fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer.yaml");
+  // The iterative arm of protocol v2 is the configuration chosen in issue 12, kept as
+  // configs/transfer_v1.yaml (configs/transfer.yaml adds the multi-step fit to it).
+  const Config transfer = Config::from_file(fs::path(SELFMODEL_SOURCE_DIR) / "configs/transfer_v1.yaml");
+  EXPECT_FALSE(transfer.has("model.rollout_loss.horizon"));
   const int rounds = std::stoi(transfer.scalar("dyna.iterative.rounds"));
   for (const char* name : {"paper_v2.yaml", "ci_v2.yaml"}) {
     SCOPED_TRACE(name);

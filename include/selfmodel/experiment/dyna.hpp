@@ -29,6 +29,10 @@ struct IterativeOptions {
   int rounds = 0;                ///< R policy-data rounds after the random motion (0 = off)
   double random_fraction = 0.5;  ///< share of |D| spent as random motion before round 1
   bool sample_actions = true;    ///< real episodes use sampled (noisy) actions, else the mean
+  /// The hybrid: PPO also learns from each round's real episodes (a model-free PPO phase on the
+  /// real robot, from the current policy, whose transitions are the round's data) before the
+  /// imagined phase continues from the policy it leaves. Needs rounds ≥ 1.
+  bool ppo_on_real = false;
   /// Throws ConfigError naming the bad field (dyna.iterative.*).
   void validate() const;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
@@ -39,6 +43,9 @@ struct IterativeOptions {
     v("random_fraction", random_fraction, "share of |D| spent as random motion first",
       Range::open(0.0, 1.0));
     v("sample_actions", sample_actions, "real episodes use sampled actions (else the mean)");
+    v("ppo_on_real", ppo_on_real,
+      "hybrid: PPO also trains on each round's real episodes (model-free PPO on the real robot, "
+      "from the current policy) before the imagined phase");
   }
 };
 

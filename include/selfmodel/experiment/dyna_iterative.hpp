@@ -52,6 +52,7 @@ struct IterativeRound {
   std::int64_t real_transitions = 0;  ///< real transitions the model of this round is fitted on
   int episodes = 0;                   ///< real episodes of the round that ended within its budget
   double collected_return = 0.0;      ///< their mean task return (NaN: none ended)
+  int real_ppo_updates = 0;           ///< PPO updates on the real episodes (ppo_on_real; else 0)
   FitSummary fit;                     ///< the fit of this round's model
   DynaResult dyna;                    ///< PPO in this round's model (its curve and final evaluation)
 };
@@ -71,7 +72,11 @@ struct IterativeResult {
 /// them and trains PPO for a 1/(R+1) share of options.ppo.total_steps imagined steps (a multiple
 /// of the imagined envs; the last phase takes the remainder); each round r = 1..R collects its
 /// share of real transitions with the current policy (collect_policy_transitions), refits on all
-/// real data so far and continues PPO from the current policy (train_dyna's `initial`). Seeds:
+/// real data so far and continues PPO from the current policy (train_dyna's `initial`). With
+/// options.iterative.ppo_on_real the round's real transitions are those of a model-free PPO
+/// phase on the real robot from the current policy (options.ppo with ppo_options_for_budget's
+/// rollout size and minibatches, seed …derive("real_ppo")), and the imagined phase continues
+/// from the policy it leaves. Seeds:
 /// fit r with Rng(seed).derive("iterative").derive(r).derive("fit"), PPO phase r with
 /// …derive("ppo"), collection with …derive("collect"). Exactly budget real transitions are used.
 /// Throws ConfigError on bad options or too little random data, std::invalid_argument for a
