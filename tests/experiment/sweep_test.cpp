@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +77,21 @@ TEST(SweepConfigTest, TransferYamlIsTheFirstChoiceWithTheMultiStepFit) {
     EXPECT_EQ(now.scalar(std::string("model.") + k), variant.scalar(std::string("variants.horizon.set.model.") + k))
         << k;
   EXPECT_EQ(bench.arm_kind("horizon"), Arm::kSelfModelIterative);
+}
+
+TEST(SweepConfigTest, HorizonConfigsShareTheCellsOfProtocolV2) {
+  // paper_v2_horizon.yaml is paper_v2.yaml plus one arm: every protocol-v2 cell keeps its hash
+  // (its finished cells are reused), and the horizon test benchmark's cells are its cells.
+  const fs::path dir = fs::path(SELFMODEL_SOURCE_DIR) / "configs";
+  const SweepConfig v2 = load_sweep_config(dir / "paper_v2.yaml");
+  const SweepConfig plus = load_sweep_config(dir / "paper_v2_horizon.yaml");
+  const SweepConfig bench = load_sweep_config(dir / "horizon_test.yaml");
+  std::map<std::string, std::string> hash;
+  for (const SweepCell& c : enumerate_cells(plus)) hash[c.key()] = cell_config_hash(plus, c);
+  EXPECT_EQ(hash.size(), enumerate_cells(v2).size() / 4 * 5);
+  for (const SweepCell& c : enumerate_cells(v2)) EXPECT_EQ(hash.at(c.key()), cell_config_hash(v2, c)) << c.key();
+  for (const SweepCell& c : enumerate_cells(bench)) EXPECT_EQ(hash.at(c.key()), cell_config_hash(bench, c)) << c.key();
+  EXPECT_EQ(plus.repro.arm, Arm::kSelfModelIterative);  // the pre-registered claim's arm
 }
 
 TEST(SweepConfigTest, ProtocolV2ConfigsUseTheTransferChoice) {
