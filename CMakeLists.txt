@@ -83,6 +83,7 @@ add_custom_command(OUTPUT ${SELFMODEL_RESULTS_REVISION_CPP}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
   DEPENDS ${SELFMODEL_HASHED_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/dependencies.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_if_changed.cmake
   COMMENT "Hashing the library's sources (results revision)" VERBATIM)
 # The git revision (core/version.hpp), read at every build by an always-run target so that a
 # commit or checkout without a re-configure still names the right revision in run.json.

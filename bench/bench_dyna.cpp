@@ -34,19 +34,11 @@ void BM_DynaPpo(benchmark::State& state) {
   d.ppo.num_steps = 2048 / d.model_env.num_envs;  // batch 2048 either way
   guard(d.model_env, state.range(1) != 0);
   ModelVecEnv env(a.model, a.task, model_env_data(a.data, 0, *a.model), d.model_env);
-  PpoOptions o = d.ppo;
-  o.total_steps = static_cast<std::int64_t>(d.model_env.num_envs) * o.num_steps * 10;
-  double env_s = 0, inf_s = 0, upd_s = 0, wall = 0;
-  std::uint64_t seed = 0;
-  for (auto _ : state) {
-    const PpoResult r = train_ppo(env, o, seed++);
-    env_s += r.summary.env_s;
-    inf_s += r.summary.inference_s;
-    upd_s += r.summary.update_s;
-    wall += r.summary.wall_s;
-  }
-  const double steps = static_cast<double>(o.total_steps) * static_cast<double>(state.iterations());
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(o.total_steps),
+  const PpoOptions& o = d.ppo;
+  const selfmodel_bench::PpoTimes t = selfmodel_bench::timed_imagined_ppo(state, env, o);
+  const double env_s = t.env_s, inf_s = t.inf_s, upd_s = t.upd_s, wall = t.wall;
+  const double steps = static_cast<double>(t.steps_per_iteration) * static_cast<double>(state.iterations());
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(t.steps_per_iteration),
                                                  benchmark::Counter::kIsIterationInvariantRate);
   state.counters["s_per_1M"] = wall / steps * 1e6;
   state.counters["env"] = env_s / wall;

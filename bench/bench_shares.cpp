@@ -50,19 +50,11 @@ void BM_ImaginedPpoShares(benchmark::State& state) {
   selfmodel_bench::guard(d.model_env, guards);
   ModelVecEnv env(a.model, a.task, model_env_data(a.data, 0, *a.model), d.model_env);
   set_ppo_update_threads(static_cast<int>(state.range(2)));  // THREADS
-  PpoOptions o = d.ppo;
-  o.total_steps = static_cast<std::int64_t>(d.model_env.num_envs) * o.num_steps * 10;
-  double env_s = 0, inf_s = 0, upd_s = 0, wall = 0;
-  std::uint64_t seed = 0;
-  for (auto _ : state) {
-    const PpoResult r = train_ppo(env, o, seed++);
-    env_s += r.summary.env_s;
-    inf_s += r.summary.inference_s;
-    upd_s += r.summary.update_s;
-    wall += r.summary.wall_s;
-  }
+  const PpoOptions& o = d.ppo;
+  const selfmodel_bench::PpoTimes t = selfmodel_bench::timed_imagined_ppo(state, env, o);
+  const double env_s = t.env_s, inf_s = t.inf_s, upd_s = t.upd_s, wall = t.wall;
   set_ppo_update_threads(1);  // THREADS
-  const double steps = static_cast<double>(o.total_steps) * static_cast<double>(state.iterations());
+  const double steps = static_cast<double>(t.steps_per_iteration) * static_cast<double>(state.iterations());
   const int obs = env.obs_dim(), act = env.action_dim();
   const std::vector<int> actor{obs, 64, 64, act}, critic{obs, 64, 64, 1};
   const double members = guards ? a.model->ensemble_size() : 1;
