@@ -8,6 +8,7 @@
 
 #include "app_common.hpp"
 #include "selfmodel/core/run_dir.hpp"
+#include "selfmodel/experiment/update_threads.hpp"
 #include "selfmodel/experiment/train_model.hpp"
 
 namespace {
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
                app::kConfigFile | app::kSet | app::kSeed | app::kVerbosity);
   std::string data_path, out, eval_path;
   bool force = false, print_config = false;
+  int fit_threads = 1;
   auto* data_opt =
       app.cli().add_option("--data", data_path, "dataset file from selfmodel-collect");
   auto* out_opt =
@@ -69,8 +71,12 @@ int main(int argc, char** argv) {
   app.cli().add_option("--eval-data", eval_path,
                        "optional second dataset (same robot) to evaluate on as well");
   app.cli().add_flag("--force", force, "overwrite an existing model file");
+  app.cli().add_option("--fit-threads", fit_threads,
+                       "threads of the fit: up to one per ensemble member (the same model bytes for "
+                       "any value)");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
+    set_fit_threads_flag(fit_threads, "--fit-threads");
     const Config config = a.load_config();
     TrainModelConfig cfg;
     load_options(config, "", cfg);

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
                "task; writes the policy, per-update diagnostics and a learning curve to --out.");
   std::string env_kind, robot, task, model_path, data_path, sweep_path, cell_key;
   std::int64_t steps = 0, transitions = 0, budget = 0;
-  int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1, update_threads = 1;
+  int num_envs = 0, threads = 0, eval_every = -1, rollout_length = -1, update_threads = 1,
+      fit_threads = 1;
   app.cli().add_option("--env", env_kind, "real (Bullet) | model (the learned self-model)");
   app.cli().add_option("--model", model_path, "--env model: self-model file (env.model_file)");
   app.cli().add_option("--data", data_path,
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   app.cli().add_option("--update-threads", update_threads,
                        "threads of each PPO update: 1 or 2 (actor and critic in parallel; the same "
                        "result bytes for any value)");
+  app.cli().add_option("--fit-threads", fit_threads,
+                       "threads of each self-model fit: up to one per ensemble member (the same "
+                       "model bytes for any value)");
   app.cli().add_option("--eval-every", eval_every,
                        "--env model: evaluate in the real and imagined env every K updates "
                        "(dyna.eval_every; 0 = final only)");
@@ -49,6 +53,8 @@ int main(int argc, char** argv) {
                        "selfmodel-sweep runs it");
 
   return app::run_app(argc, argv, app, [&](app::App& a) {
+    set_update_threads_flag(update_threads, "--update-threads");
+    set_fit_threads_flag(fit_threads, "--fit-threads");
     if (a.given("--cell") || a.given("--sweep")) {
       if (!a.given("--cell") || !a.given("--sweep"))
         throw ConfigError("--cell and --sweep go together: --sweep FILE --cell robot/task/d<|D|>/s<seed>/<arm>");
@@ -80,7 +86,6 @@ int main(int argc, char** argv) {
     a.override_if_given(config, "--eval-every", "dyna.eval_every", std::to_string(eval_every));
     a.override_if_given(config, "--rollout-length", "dyna.rollout_length", std::to_string(rollout_length));
     a.override_if_given(config, "--threads", "env.threads", std::to_string(threads));
-    set_update_threads_flag(update_threads, "--update-threads");
     std::string transitions_flag = "--transitions";
     if (a.given("--budget")) {
       if (a.given("--transitions"))

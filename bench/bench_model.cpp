@@ -1,12 +1,15 @@
 // Self-model benchmarks: batched prediction throughput (imagined steps/s) for an Ant-size
-// model, and the fit wall time at |D| = 1000 on real Ant random-motion data. Single thread.
+// model, the fit wall time at |D| = 1000 on real Ant random-motion data (single thread), and
+// fits at |D| = 10k on 1 and 2 threads (set_fit_threads; wall time, the same bytes).
 //   ./build/bench/bench_model
+//   ./build/bench/bench_model --benchmark_filter=BM_FitThreads
 #include <benchmark/benchmark.h>
 
 #include <map>
 
 #include "selfmodel/core/rng.hpp"
 #include "selfmodel/experiment/collect.hpp"
+#include "selfmodel/model/fit_threads.hpp"
 #include "selfmodel/model/self_model.hpp"
 #include "selfmodel/sim/robot_model.hpp"
 
@@ -96,6 +99,33 @@ void BM_Fit1000Ant(benchmark::State& state) {
   }
 }
 
+// Three epochs of a K = 5 fit of 256-256 members on 10k real Ant random-motion transitions:
+// one-step (arg 0) or the transfer configuration's multi-step loss (arg 1: horizon 10, decay
+// 0.9, selection on the 25-step open-loop error), on `threads` threads (arg 2).
+void BM_FitThreads(benchmark::State& state) {
+  static const Dataset data = [] {
+    CollectOptions c;
+    c.steps = 10000;
+    return collect_random_motion(load_robot("ant"), c, 0);
+  }();
+  SelfModelOptions o;
+  o.max_epochs = 3;
+  o.patience = 100;
+  if (state.range(0) == 1) {
+    o.rollout_loss.horizon = 10;
+    o.rollout_loss.decay = 0.9;
+    o.rollout_loss.warm_start_selection = WarmStartSelection::kOneStep;
+    o.selection_horizon = 25;
+    o.grad_clip = 10.0;
+  }
+  set_fit_threads(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    SelfModel m = fit_self_model(data, o, 0);
+    benchmark::DoNotOptimize(&m);
+  }
+  set_fit_threads(1);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_Predict, member_K1, PredictMode::kMember, 1)->Arg(64)->Arg(256)->UseRealTime();
@@ -103,5 +133,12 @@ BENCHMARK_CAPTURE(BM_Predict, random_member_K5, PredictMode::kRandomMember, 5)->
 BENCHMARK_CAPTURE(BM_Predict, mean_K5, PredictMode::kMean, 5)->Arg(64)->UseRealTime();
 BENCHMARK(BM_MemberForwardOnly)->Arg(64)->UseRealTime();
 BENCHMARK(BM_Fit1000Ant)->Arg(1)->Arg(5)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+BENCHMARK(BM_FitThreads)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"multi_step", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

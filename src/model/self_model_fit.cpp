@@ -1,8 +1,10 @@
 // fit_self_model: training of deterministic (MSE) and gaussian (NLL) ensemble members, early
-// stopping on the hold-out episodes, elite selection.
+// stopping on the hold-out episodes, elite selection; the members' epochs on fit_threads()
+// threads.
 #include "selfmodel/model/self_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -13,8 +15,10 @@
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/core/rng.hpp"
+#include "selfmodel/model/fit_threads.hpp"
 #include "selfmodel/nn/adam.hpp"
 #include "selfmodel/nn/loss.hpp"
+#include "env/shard_pool.hpp"
 #include "model/rollout_loss.hpp"
 
 namespace selfmodel {
@@ -89,7 +93,26 @@ struct MemberState {
   std::string stop_reason = "max_epochs";
 };
 
+// The buffers of one member's epoch. With more than one thread every member has its own, so
+// that which thread runs a member never changes what it computes.
+struct MemberScratch {
+  MlpWorkspace<float> ws;
+  Eigen::MatrixXf xb, yb, dyb;
+  Eigen::VectorXf grad, bounds_grad;
+  std::optional<rollout::RolloutWorkspace<float>> train_ws, sel_ws;
+};
+
+std::atomic<int> g_fit_threads{1};
+
 }  // namespace
+
+void set_fit_threads(int threads) {
+  if (threads < 1)
+    throw ConfigError("self-model fit threads: expected an integer >= 1, found " + std::to_string(threads));
+  g_fit_threads.store(threads, std::memory_order_relaxed);
+}
+
+int fit_threads() { return g_fit_threads.load(std::memory_order_relaxed); }
 
 DatasetSplit split_for_fit(const Dataset& data, const SelfModelOptions& options,
                            std::uint64_t seed) {
@@ -195,41 +218,58 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     }
   }
 
-  MlpWorkspace<float> ws(spec, std::max<Index>(batch, 1024));
-  Eigen::MatrixXf xb(s + a, batch), yb(s, batch), dyb(spec.output_dim(), batch);
-  Eigen::VectorXf grad(spec.num_params()), bounds_grad(gaussian ? 2 * s : 0);
-
   // Multi-step training and selection (deterministic members; SelfModelOptions::validate).
   const int horizon = options.rollout_loss.horizon, h_sel = options.selection_horizon;
   const bool multi = horizon > 1;
   rollout::Normalisers<float> norms;
   rollout::RolloutData<float> rd_train, rd_hold;
-  std::optional<rollout::RolloutWorkspace<float>> train_ws, sel_ws;
   if (multi || h_sel > 1) norms = rollout::Normalisers<float>::from(model.input_norm_, model.target_norm_, s);
-  if (h_sel > 1) {
-    rd_hold = rollout::make_rollout_data<float>(ho, Xh);
-    sel_ws.emplace(spec, s, h_sel, 1024);
+  if (h_sel > 1) rd_hold = rollout::make_rollout_data<float>(ho, Xh);
+  if (multi) rd_train = rollout::make_rollout_data<float>(tr, X);
+
+  // Members train in parallel, one epoch of every active member per round (a fixed partition
+  // with stealing; each member's result depends only on its own state and stream).
+  const int threads = std::min(fit_threads(), k_count);
+  std::optional<ShardPool> pool;
+  if (threads > 1) pool.emplace(threads, k_count);
+  std::vector<MemberScratch> scratch;
+  scratch.reserve(static_cast<std::size_t>(threads > 1 ? k_count : 1));
+  for (int k = 0; k < (threads > 1 ? k_count : 1); ++k) {
+    MemberScratch& sc = scratch.emplace_back(MemberScratch{
+        MlpWorkspace<float>(spec, std::max<Index>(batch, 1024)), Eigen::MatrixXf(s + a, batch),
+        Eigen::MatrixXf(s, batch), Eigen::MatrixXf(spec.output_dim(), batch),
+        Eigen::VectorXf(spec.num_params()), Eigen::VectorXf(gaussian ? 2 * s : 0), {}, {}});
+    if (h_sel > 1) sc.sel_ws.emplace(spec, s, h_sel, 1024);
+    if (multi) sc.train_ws.emplace(spec, s, horizon, batch);
   }
-  if (multi) {
-    rd_train = rollout::make_rollout_data<float>(tr, X);
-    train_ws.emplace(spec, s, horizon, batch);
-  }
+  auto scratch_of = [&](int k) -> MemberScratch& {
+    return scratch[static_cast<std::size_t>(threads > 1 ? k : 0)];
+  };
+  auto for_each_member = [&](const auto& fn) {
+    if (pool)
+      pool->run(fn);
+    else
+      for (int k = 0; k < k_count; ++k) fn(k);
+  };
   // The hold-out loss that early stopping and the elites use.
   // Windows start at every hold-out transition up to 2000 windows, every k-th beyond (k fixed by
   // the hold-out size alone).
   const int sel_stride = static_cast<int>(std::max<Index>(1, ho.num_transitions() / 2000));
   // One-step warm start of a multi-step fit selected on the one-step MSE (warm_start_selection).
   bool one_step_selection = false;
-  auto selection_loss = [&](const MemberState& m) {
+  auto selection_loss = [&](const MemberState& m, MemberScratch& sc) {
     if (h_sel > 1 && !one_step_selection)
-      return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, sel_stride, *sel_ws);
-    const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, ws);
+      return rollout::open_loop_error(m.net, rd_hold, norms, h_sel, sel_stride, *sc.sel_ws);
+    const HoldoutLoss hl = eval_loss(m.net, gaussian ? &m.bounds : nullptr, Xh, Yh, sc.ws);
     return gaussian ? hl.nll : hl.mse;
   };
   const float noise = static_cast<float>(options.input_noise);
 
   // One epoch of the one-step loss for member m; returns the mean training loss.
-  auto one_step_epoch = [&](MemberState& m) {
+  auto one_step_epoch = [&](MemberState& m, MemberScratch& sc) {
+    MlpWorkspace<float>& ws = sc.ws;
+    Eigen::MatrixXf &xb = sc.xb, &yb = sc.yb, &dyb = sc.dyb;
+    Eigen::VectorXf &grad = sc.grad, &bounds_grad = sc.bounds_grad;
     double loss_sum = 0.0;
     for (Index at = 0; at < n; at += batch) {
       const Index c = std::min(batch, n - at);
@@ -271,14 +311,15 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   // epoch (N) and the multi-step phase's patience counts in the same units.
   static_assert(sizeof(Index) == sizeof(std::int64_t), "window starts are passed as int64");
   const Index windows = (n + horizon - 1) / horizon;
-  auto rollout_epoch = [&](MemberState& m) {
+  auto rollout_epoch = [&](MemberState& m, MemberScratch& sc) {
     double loss_sum = 0.0;
+    Eigen::VectorXf& grad = sc.grad;
     for (Index at = 0; at < windows; at += batch) {
       const Index c = std::min(batch, windows - at);
       grad.setZero();
       loss_sum += rollout::rollout_loss<float>(m.net, rd_train, norms,
                                         reinterpret_cast<const std::int64_t*>(m.idx.data() + at), c, horizon,
-                                        options.rollout_loss.decay, options.input_noise, &m.rng, *train_ws, grad) *
+                                        options.rollout_loss.decay, options.input_noise, &m.rng, *sc.train_ws, grad) *
                   static_cast<double>(c);
       if (options.grad_clip > 0.0) clip_grad_norm(options.grad_clip, grad);
       m.adam.step(m.net.params(), grad);
@@ -287,24 +328,32 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   };
   // Epochs of one phase: every active member trains an epoch, is scored on the hold-out
   // selection loss, keeps its best weights and stops after `patience` epochs without a gain.
-  auto run_phase = [&](const std::function<double(MemberState&)>& epoch_fn, bool rollout_phase, const char* stage) {
+  auto run_phase = [&](const std::function<double(MemberState&, MemberScratch&)>& epoch_fn, bool rollout_phase,
+                       const char* stage) {
+    struct EpochResult {
+      double train = 0.0, best = 0.0;
+      bool trained = false, finite = false;
+    };
+    std::vector<EpochResult> results(static_cast<std::size_t>(k_count));
     for (int epoch = 1; epoch <= max_epochs; ++epoch) {
-      double train_sum = 0.0, hold_sum = 0.0;
-      int active = 0;
-      for (MemberState& m : members) {
-        if (!m.active) continue;
-        ++active;
+      for_each_member([&](int k) {
+        MemberState& m = members[static_cast<std::size_t>(k)];
+        EpochResult& r = results[static_cast<std::size_t>(k)];
+        r = EpochResult{};
+        if (!m.active) return;
+        r.trained = true;
         // Fisher-Yates shuffle of this member's (bootstrap) indices with its own stream.
         for (Index i = n - 1; i > 0; --i)
           std::swap(m.idx[static_cast<std::size_t>(i)],
                     m.idx[static_cast<std::size_t>(m.rng.uniform_int(static_cast<std::uint64_t>(i + 1)))]);
-        train_sum += epoch_fn(m);
+        MemberScratch& sc = scratch_of(k);
+        r.train = epoch_fn(m, sc);
         (rollout_phase ? m.rollout_epochs : m.epochs) = epoch;
-        const double h = selection_loss(m);
+        const double h = selection_loss(m, sc);
         if (!std::isfinite(h)) {
           m.active = false;
           m.stop_reason = "non_finite";
-          continue;
+          return;
         }
         if (h < m.best_loss) {
           m.best_loss = h;
@@ -316,7 +365,17 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
           m.active = false;
           m.stop_reason = "patience";
         }
-        hold_sum += m.best_loss;
+        r.finite = true;
+        r.best = m.best_loss;
+      });
+      // The epoch's means, summed in member order whatever the threads.
+      double train_sum = 0.0, hold_sum = 0.0;
+      int active = 0;
+      for (const EpochResult& r : results) {
+        if (!r.trained) continue;
+        ++active;
+        train_sum += r.train;
+        if (r.finite) hold_sum += r.best;
       }
       if (active == 0) break;
       report_progress(progress, {stage, epoch, max_epochs, "epochs",
@@ -333,14 +392,15 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     // optimiser; the one-step weights stay the best until an H-step epoch beats them.
     const bool rescore = one_step_selection;
     one_step_selection = false;
-    for (MemberState& m : members) {
+    for_each_member([&](int k) {
+      MemberState& m = members[static_cast<std::size_t>(k)];
       if (m.best_epoch != 0) m.net.params() = m.best.params();
-      if (rescore && m.best_epoch != 0) m.best_loss = selection_loss(m);  // the warm start on H_sel
+      if (rescore && m.best_epoch != 0) m.best_loss = selection_loss(m, scratch_of(k));  // the warm start on H_sel
       m.adam = Adam<float>(m.net.num_params(), adam_opts);
       m.active = m.stop_reason != "non_finite";
       m.since_best = 0;
       m.stop_reason = "max_epochs";
-    }
+    });
     run_phase(rollout_epoch, true, "fit_rollout");
   }
   std::vector<double> best_losses;
@@ -362,6 +422,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
 
   // The ensemble's hold-out loss (mean of the kept members in normalised units).
   Eigen::MatrixXf acc = Eigen::MatrixXf::Zero(s, Xh.cols());
+  MlpWorkspace<float>& ws = scratch.front().ws;
   {
     const Index chunk = ws.max_batch();
     for (const Mlp<float>& net : model.members_)

@@ -58,6 +58,30 @@ TEST(TrainModelApp, FitsAModelWritesMetricsAndRefusesToOverwrite) {
   EXPECT_NE(selfmodel::read_file(model), before);
 }
 
+// --fit-threads: the members on 2 threads give the same model; fewer than 1 is refused before
+// anything is written.
+TEST(TrainModelApp, FitThreadsGiveTheSameModelAndZeroIsRefused) {
+  const fs::path d = scratch_dir("train_model_threads");
+  const fs::path data = d / "hopper.data", one = d / "one.model", two = d / "two.model", zero = d / "zero.model";
+  for (const fs::path& p : {data, one, two, zero}) fs::remove(p);
+  AppResult r = run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 0 -q --out " + q(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string fit = " --seed 0 -q --set model.hidden=[16] --set model.ensemble=3 --set model.max_epochs=3";
+  r = run_app_binary("selfmodel-train-model", "--data " + q(data) + " --out " + q(one) + fit);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_app_binary("selfmodel-train-model", "--data " + q(data) + " --out " + q(two) + fit + " --fit-threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const selfmodel::SelfModel a = selfmodel::load_self_model(one), b = selfmodel::load_self_model(two);
+  ASSERT_EQ(a.ensemble_size(), 3);
+  ASSERT_EQ(b.ensemble_size(), 3);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(a.member(k).params(), b.member(k).params()) << "member " << k;
+  r = run_app_binary("selfmodel-train-model", "--data " + q(data) + " --out " + q(zero) + fit + " --fit-threads 0");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--fit-threads"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("found 0"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(zero));
+}
+
 // README: "--config FILE and --set key.sub=value ... unknown keys and wrong types are errors
 // naming the key, file and line".
 TEST(TrainModelApp, TakesConfigAndSetAndNamesBadKeys) {
