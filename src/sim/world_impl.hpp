@@ -7,6 +7,7 @@
 //   world_hull_plane.cpp convex hulls against the ground: Bullet's algorithm with an exact early exit
 //   world_ground_pair.cpp a link's compound against the ground's: Bullet's, minus tests that cannot fail
 //   world_ground_nested.cpp a mesh's nested compound against the plane: the same
+//   world_broadphase.cpp Bullet's broadphase, new pairs after a box update found by a scan
 // All of them are compiled without FMA contraction (CMakeLists.txt), so that moving code between
 // them changes no rounding.
 #include <Eigen/Core>
@@ -20,6 +21,7 @@
 #include "sim/actuator.hpp"
 #include "sim/bullet.hpp"
 #include "sim/robot_model_impl.hpp"
+#include "sim/world_broadphase.hpp"
 
 namespace selfmodel {
 namespace world_detail {
@@ -423,8 +425,8 @@ struct World::Impl {
   world_detail::CompoundPlaneCreateFunc compound_plane_cf, plane_compound_cf;
   btCollisionDispatcher dispatcher{&collision_config};
   world_detail::OverlapFilter filter;
-  btHashedOverlappingPairCache pair_cache;
-  btDbvtBroadphase broadphase{&pair_cache};
+  world_detail::RobotPairCache pair_cache;
+  world_detail::RobotBroadphase broadphase{&pair_cache};
   btMultiBodyConstraintSolver solver;
   std::unique_ptr<world_detail::RobotWorld> world;
 
