@@ -243,6 +243,23 @@ std::vector<int> World::Impl::build_bodies() {
 // damps the body instead; the difference (body's damping minus the links' damping moved to the
 // body's COM) is applied here as an external force and torque on the body, so that the ABA
 // sees the links' damping. Called at the start of every substep (RobotWorld).
+namespace {
+
+// btMultiBody::localDirToWorld of two vectors in one walk up the tree: each gets the same
+// rotations in the same order as from two calls, so the same bits.
+void dirs_to_world(const btMultiBody& mb, int link, btVector3& a, btVector3& b) {
+  for (int i = link; i != -1; i = mb.getParent(i)) {
+    const btQuaternion r = mb.getParentToLocalRot(i).inverse();
+    a = quatRotate(r, a);
+    b = quatRotate(r, b);
+  }
+  const btQuaternion r = mb.getWorldToBaseRot().inverse();
+  a = quatRotate(r, a);
+  b = quatRotate(r, b);
+}
+
+}  // namespace
+
 void World::Impl::correct_damping() {
   const double kl = mb->getLinearDamping(), ka = mb->getAngularDamping();
   bool tree = false;
@@ -266,7 +283,8 @@ void World::Impl::correct_damping() {
       f -= fm;
       t -= m.rot * (m.inertia * wm * (ka + ka * wm.safeNorm())) + m.offset.cross(fm);
     }
-    const btVector3 fw = mb->localDirToWorld(d.body - 1, f), tw = mb->localDirToWorld(d.body - 1, t);
+    btVector3 fw = f, tw = t;
+    dirs_to_world(*mb, d.body - 1, fw, tw);
     if (d.body == 0) {
       mb->addBaseForce(fw - d.force);
       mb->addBaseTorque(tw - d.torque);

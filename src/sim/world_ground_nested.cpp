@@ -62,8 +62,10 @@ void CompoundPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* bo
   if (children_.empty()) return;
   // Contacts kept from the last substep are refreshed first, child by child in index order.
   for (Child& c : children_) {
-    if (!c.algo) continue;
-    refresh_child_contacts(*c.algo, scratch_, result);
+    if (c.hull)
+      c.hull->refresh_as_child(scratch_, result);
+    else if (c.algo)
+      refresh_child_contacts(*c.algo, scratch_, result);
   }
   const btScalar distance = result->m_closestPointDistanceThreshold;
   const bool fast = plane_box_unbounded_ && distance == 0 && compound->getDynamicAabbTree() &&

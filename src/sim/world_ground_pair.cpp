@@ -113,7 +113,11 @@ void GroundCompoundAlgorithm::processCollision(const btCollisionObjectWrapper* b
   btSimplePairArray& pairs = cache_.getOverlappingPairArray();
   for (int i = 0; i < pairs.size(); ++i) {
     if (!pairs[i].m_userPointer) continue;
-    refresh_child_contacts(*static_cast<btCollisionAlgorithm*>(pairs[i].m_userPointer), scratch_, result);
+    // A link child has at most one pair (the ground has one child); hulls_ names its algorithm.
+    if (HullPlaneAlgorithm* hull = hulls_[static_cast<std::size_t>(ground_is_0_ ? pairs[i].m_indexB : pairs[i].m_indexA)].algo)
+      hull->refresh_as_child(scratch_, result);
+    else
+      refresh_child_contacts(*static_cast<btCollisionAlgorithm*>(pairs[i].m_userPointer), scratch_, result);
   }
 
   const btScalar distance = result->m_closestPointDistanceThreshold;
@@ -186,10 +190,12 @@ void GroundCompoundAlgorithm::process_leaf(const btCollisionObjectWrapper* body0
   }
   btCollisionObjectWrapper w0(body0, s0, body0->getCollisionObject(), t0, -1, i0);
   btCollisionObjectWrapper w1(body1, s1, body1->getCollisionObject(), t1, -1, i1);
-  btCollisionAlgorithm* algo = nullptr;
-  if (btSimplePair* pair = cache_.findPair(i0, i1)) {
+  // A hull child's pair algorithm is kept in hulls_; any other is looked up in the pair cache.
+  btCollisionAlgorithm* algo = hulls_[static_cast<std::size_t>(ground_is_0_ ? i1 : i0)].algo;
+  btSimplePair* pair = algo ? nullptr : cache_.findPair(i0, i1);
+  if (pair) {
     algo = static_cast<btCollisionAlgorithm*>(pair->m_userPointer);
-  } else {
+  } else if (!algo) {
     algo = m_dispatcher->findAlgorithm(&w0, &w1, shared_manifold_, BT_CONTACT_POINT_ALGORITHMS);
     cache_.addOverlappingPair(i0, i1)->m_userPointer = algo;
     if (auto* hull = dynamic_cast<HullPlaneAlgorithm*>(algo)) {
@@ -244,7 +250,10 @@ void GroundConvexAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     remove_child_algorithm();
     revision_ = ground->getUpdateRevision();
   }
-  if (child_) refresh_child_contacts(*child_, scratch_, result);  // contacts kept from the last substep
+  if (hull_)  // contacts kept from the last substep
+    hull_->refresh_as_child(scratch_, result);
+  else if (child_)
+    refresh_child_contacts(*child_, scratch_, result);
   const btScalar distance = result->m_closestPointDistanceThreshold;
   const btVector3 d(distance, distance, distance);
   const bool fast = plane_box_unbounded_ && distance == 0 && finite_and_near(ground_wrap->getWorldTransform()) &&

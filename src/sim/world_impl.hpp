@@ -193,6 +193,11 @@ class HullPlaneAlgorithm : public btConvexPlaneCollisionAlgorithm {
  public:
   /// True while the manifold holds contact points from earlier substeps (then Bullet's code runs).
   bool keeps_contacts() const { return !manifold_ || manifold_->getNumContacts() > 0; }
+  /// refresh_child_contacts for this algorithm as a child: nothing to do while its one manifold
+  /// is empty (the usual case), which skips collecting the manifold list.
+  void refresh_as_child(btManifoldArray& scratch, btManifoldResult* result) {
+    if (keeps_contacts()) refresh_child_contacts(*this, scratch, result);
+  }
   /// The distance (m) below which Bullet adds a contact: the manifold's breaking threshold.
   btScalar contact_reach() const { return manifold_->getContactBreakingThreshold(); }
 
