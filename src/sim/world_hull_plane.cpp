@@ -116,8 +116,15 @@ bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollision
   plane_hull.perturbation_iterations = rev->m_numPerturbationIterations;
   plane_hull.perturbation_threshold = 0;
   plane_hull.m_swapped = true;
-  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &hull_plane);
-  dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, &plane_hull);
+  // Every convex shape the robots are built of, where Bullet uses the same convex-plane
+  // algorithm (the early exit needs only the shape's box, which bounds its support points).
+  for (const int type : kConvexPlaneShapes) {
+    if (config.getCollisionAlgorithmCreateFunc(type, STATIC_PLANE_PROXYTYPE) != fwd ||
+        config.getCollisionAlgorithmCreateFunc(STATIC_PLANE_PROXYTYPE, type) != rev)
+      continue;
+    dispatcher.registerCollisionCreateFunc(type, STATIC_PLANE_PROXYTYPE, &hull_plane);
+    dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, type, &plane_hull);
+  }
   return true;
 }
 

@@ -171,13 +171,15 @@ void process_on_compound_side(btCollisionAlgorithm& child, const btCollisionObje
                               const btCollisionObjectWrapper* child_wrap, int k, const btCollisionObjectWrapper* other,
                               const btDispatcherInfo& info, btManifoldResult* result);
 
-// Bullet's convex-hull-against-plane algorithm, with one exact shortcut: a hull that keeps no
+// Bullet's convex-against-plane algorithm, with one exact shortcut: a shape that keeps no
 // contact from earlier substeps and whose bounding box lies beyond the manifold's contact
-// breaking threshold above the plane is skipped, where Bullet would scan every vertex of the
-// hull (its support query) only to add no point. Every other case runs Bullet's own code, so
-// contacts, manifolds and their order are Bullet's, bit for bit. Mesh robots spend much of
-// their collision time there: every hull of every link is tested against the ground every
-// substep, since the plane's box is infinite and the broadphase culls nothing.
+// breaking threshold above the plane is skipped, where Bullet would run its support query (for
+// a hull, a scan of every vertex) only to add no point. Every other case runs Bullet's own code,
+// so contacts, manifolds and their order are Bullet's, bit for bit. Named for the mesh hulls it
+// was written for; it serves every shape type in kConvexPlaneShapes (the compound passes below
+// then also skip far capsules, spheres and boxes before forming their transforms). Mesh robots
+// spend much of their collision time there: every hull of every link is tested against the
+// ground every substep, since the plane's box is infinite and the broadphase culls nothing.
 class HullPlaneAlgorithm : public btConvexPlaneCollisionAlgorithm {
  public:
   HullPlaneAlgorithm(btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
@@ -216,9 +218,15 @@ struct HullPlaneCreateFunc : public btCollisionAlgorithmCreateFunc {
                                                  const btCollisionObjectWrapper* body1) override;
 };
 
-// Registers the two create functions (hull-plane, plane-hull) with `dispatcher` in place of
-// `config`'s, copying their perturbation settings; leaves Bullet's in place and returns false
-// when perturbation is on. The create functions must outlive the dispatcher's use of them.
+// The convex shape types HullPlaneAlgorithm stands in for against a static plane.
+inline constexpr int kConvexPlaneShapes[] = {BOX_SHAPE_PROXYTYPE,        CONVEX_HULL_SHAPE_PROXYTYPE,
+                                             SPHERE_SHAPE_PROXYTYPE,     MULTI_SPHERE_SHAPE_PROXYTYPE,
+                                             CAPSULE_SHAPE_PROXYTYPE,    CYLINDER_SHAPE_PROXYTYPE};
+
+// Registers the two create functions (shape-plane, plane-shape) with `dispatcher` in place of
+// `config`'s for every type in kConvexPlaneShapes that `config` gives Bullet's convex-plane
+// algorithm, copying its perturbation settings; leaves Bullet's in place and returns false when
+// perturbation is on. The create functions must outlive the dispatcher's use of them.
 bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
                                   HullPlaneCreateFunc& hull_plane, HullPlaneCreateFunc& plane_hull);
 

@@ -51,6 +51,23 @@ std::unique_ptr<btConvexHullShape> random_hull(std::mt19937_64& rng, bool box) {
   return hull;
 }
 
+// The other convex shapes HullPlaneAlgorithm serves (kConvexPlaneShapes), of random size, with
+// Bullet's default margins (a sphere's and a capsule's margin is their radius).
+std::unique_ptr<btConvexShape> random_primitive(std::mt19937_64& rng, int type) {
+  std::uniform_real_distribution<double> u(0.02, 0.08);
+  switch (type) {
+    case SPHERE_SHAPE_PROXYTYPE: return std::make_unique<btSphereShape>(u(rng));
+    case CAPSULE_SHAPE_PROXYTYPE: return std::make_unique<btCapsuleShapeZ>(u(rng), 3 * u(rng));
+    case BOX_SHAPE_PROXYTYPE: return std::make_unique<btBoxShape>(btVector3(u(rng), u(rng), u(rng)));
+    case CYLINDER_SHAPE_PROXYTYPE: return std::make_unique<btCylinderShapeZ>(btVector3(u(rng), u(rng), 2 * u(rng)));
+    default: {  // MULTI_SPHERE_SHAPE_PROXYTYPE: two spheres, as the MJCF ports' capsules
+      const btVector3 pos[2] = {btVector3(u(rng), -u(rng), 2 * u(rng)), btVector3(-u(rng), u(rng), -2 * u(rng))};
+      const btScalar radii[2] = {u(rng), u(rng)};
+      return std::make_unique<btMultiSphereShape>(pos, radii, 2);
+    }
+  }
+}
+
 btQuaternion random_rotation(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
   btQuaternion q(g(rng), g(rng), g(rng), g(rng));
@@ -77,9 +94,11 @@ std::vector<Point> points_of(btCollisionAlgorithm& algo) {
   return out;
 }
 
-// One hull and one plane moved along a random path, processed by Bullet's algorithm and by
-// ours side by side (each with its own manifold); returns how many substeps ours skipped.
-int compare_along_path(std::uint64_t seed, bool swapped, int* substeps_with_contacts) {
+// One hull (or, with `type` not a hull's, a primitive of that type) and one plane moved along a
+// random path, processed by Bullet's algorithm and by ours side by side (each with its own
+// manifold); returns how many substeps ours skipped.
+int compare_along_path(std::uint64_t seed, bool swapped, int* substeps_with_contacts,
+                       int type = CONVEX_HULL_SHAPE_PROXYTYPE) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   btDefaultCollisionConfiguration config;
@@ -87,7 +106,11 @@ int compare_along_path(std::uint64_t seed, bool swapped, int* substeps_with_cont
   // Even seeds: box hulls turning only about a horizontal plane's normal (tight bound);
   // odd seeds: random hulls tumbling over tilted, moved planes.
   const bool tight = seed % 2 == 0;
-  auto hull = random_hull(rng, tight);
+  std::unique_ptr<btConvexShape> hull;
+  if (type == CONVEX_HULL_SHAPE_PROXYTYPE)
+    hull = random_hull(rng, tight);
+  else
+    hull = random_primitive(rng, type);
   const btVector3 normal = tight ? btVector3(0, 0, 1) : btVector3(0.2 * u(rng), 0.2 * u(rng), 1).normalized();
   const double constant = tight ? 0.0 : 0.1 * u(rng);
   btStaticPlaneShape plane(normal, constant);
@@ -163,6 +186,52 @@ TEST(HullPlaneAlgorithm, SameContactsAsBulletOnRandomPaths) {
   // The paths must exercise both regimes, or the comparison proves little.
   EXPECT_GT(with_contacts, 2000);
   EXPECT_GT(empty, 2000);
+}
+
+TEST(HullPlaneAlgorithm, SameContactsAsBulletForEveryConvexPrimitive) {
+  for (const int type : kConvexPlaneShapes) {
+    if (type == CONVEX_HULL_SHAPE_PROXYTYPE) continue;  // the test above
+    int with_contacts = 0, empty = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      for (bool swapped : {false, true}) {
+        int c = 0;
+        empty += compare_along_path(seed, swapped, &c, type);
+        with_contacts += c;
+      }
+    }
+    EXPECT_GT(with_contacts, 500) << "shape type " << type;
+    EXPECT_GT(empty, 500) << "shape type " << type;
+  }
+}
+
+TEST(HullPlaneAlgorithm, InstalledForEveryConvexPrimitive) {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  HullPlaneCreateFunc fwd, rev;
+  ASSERT_TRUE(install_hull_plane_algorithm(dispatcher, config, fwd, rev));
+  std::mt19937_64 rng(1);
+  for (const int type : kConvexPlaneShapes) {
+    // The dispatcher's table is protected; a fresh algorithm of each pair shows which it uses.
+    std::unique_ptr<btConvexShape> shape;
+    if (type == CONVEX_HULL_SHAPE_PROXYTYPE)
+      shape = random_hull(rng, false);
+    else
+      shape = random_primitive(rng, type);
+    btConvexShape* s = shape.get();
+    btStaticPlaneShape plane(btVector3(0, 0, 1), 0);
+    btCollisionObject a, b;
+    a.setCollisionShape(s);
+    b.setCollisionShape(&plane);
+    btCollisionObjectWrapper wa(nullptr, s, &a, a.getWorldTransform(), -1, -1);
+    btCollisionObjectWrapper wb(nullptr, &plane, &b, b.getWorldTransform(), -1, -1);
+    for (bool swapped : {false, true}) {
+      btCollisionAlgorithm* algo = swapped ? dispatcher.findAlgorithm(&wb, &wa, nullptr, BT_CONTACT_POINT_ALGORITHMS)
+                                           : dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+      EXPECT_NE(dynamic_cast<HullPlaneAlgorithm*>(algo), nullptr) << "shape type " << type << " swapped " << swapped;
+      algo->~btCollisionAlgorithm();
+      dispatcher.freeCollisionAlgorithm(algo);
+    }
+  }
 }
 
 TEST(HullPlaneAlgorithm, InstalledForTheDefaultConfigurationOnly) {
