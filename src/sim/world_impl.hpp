@@ -7,6 +7,7 @@
 //   world_hull_plane.cpp convex hulls against the ground: Bullet's algorithm with an exact early exit
 //   world_ground_pair.cpp a link's compound against the ground's: Bullet's, minus tests that cannot fail
 //   world_ground_nested.cpp a mesh's nested compound against the plane: the same
+//   world_broadphase.cpp Bullet's broadphase, new pairs after a box update found by a scan
 // All of them are compiled without FMA contraction (CMakeLists.txt), so that moving code between
 // them changes no rounding.
 #include <Eigen/Core>
@@ -20,6 +21,7 @@
 #include "sim/actuator.hpp"
 #include "sim/bullet.hpp"
 #include "sim/robot_model_impl.hpp"
+#include "sim/world_broadphase.hpp"
 
 namespace selfmodel {
 namespace world_detail {
@@ -169,13 +171,15 @@ void process_on_compound_side(btCollisionAlgorithm& child, const btCollisionObje
                               const btCollisionObjectWrapper* child_wrap, int k, const btCollisionObjectWrapper* other,
                               const btDispatcherInfo& info, btManifoldResult* result);
 
-// Bullet's convex-hull-against-plane algorithm, with one exact shortcut: a hull that keeps no
+// Bullet's convex-against-plane algorithm, with one exact shortcut: a shape that keeps no
 // contact from earlier substeps and whose bounding box lies beyond the manifold's contact
-// breaking threshold above the plane is skipped, where Bullet would scan every vertex of the
-// hull (its support query) only to add no point. Every other case runs Bullet's own code, so
-// contacts, manifolds and their order are Bullet's, bit for bit. Mesh robots spend much of
-// their collision time there: every hull of every link is tested against the ground every
-// substep, since the plane's box is infinite and the broadphase culls nothing.
+// breaking threshold above the plane is skipped, where Bullet would run its support query (for
+// a hull, a scan of every vertex) only to add no point. Every other case runs Bullet's own code,
+// so contacts, manifolds and their order are Bullet's, bit for bit. Named for the mesh hulls it
+// was written for; it serves every shape type in kConvexPlaneShapes (the compound passes below
+// then also skip far capsules, spheres and boxes before forming their transforms). Mesh robots
+// spend much of their collision time there: every hull of every link is tested against the
+// ground every substep, since the plane's box is infinite and the broadphase culls nothing.
 class HullPlaneAlgorithm : public btConvexPlaneCollisionAlgorithm {
  public:
   HullPlaneAlgorithm(btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
@@ -191,6 +195,11 @@ class HullPlaneAlgorithm : public btConvexPlaneCollisionAlgorithm {
  public:
   /// True while the manifold holds contact points from earlier substeps (then Bullet's code runs).
   bool keeps_contacts() const { return !manifold_ || manifold_->getNumContacts() > 0; }
+  /// refresh_child_contacts for this algorithm as a child: nothing to do while its one manifold
+  /// is empty (the usual case), which skips collecting the manifold list.
+  void refresh_as_child(btManifoldArray& scratch, btManifoldResult* result) {
+    if (keeps_contacts()) refresh_child_contacts(*this, scratch, result);
+  }
   /// The distance (m) below which Bullet adds a contact: the manifold's breaking threshold.
   btScalar contact_reach() const { return manifold_->getContactBreakingThreshold(); }
 
@@ -209,9 +218,15 @@ struct HullPlaneCreateFunc : public btCollisionAlgorithmCreateFunc {
                                                  const btCollisionObjectWrapper* body1) override;
 };
 
-// Registers the two create functions (hull-plane, plane-hull) with `dispatcher` in place of
-// `config`'s, copying their perturbation settings; leaves Bullet's in place and returns false
-// when perturbation is on. The create functions must outlive the dispatcher's use of them.
+// The convex shape types HullPlaneAlgorithm stands in for against a static plane.
+inline constexpr int kConvexPlaneShapes[] = {BOX_SHAPE_PROXYTYPE,        CONVEX_HULL_SHAPE_PROXYTYPE,
+                                             SPHERE_SHAPE_PROXYTYPE,     MULTI_SPHERE_SHAPE_PROXYTYPE,
+                                             CAPSULE_SHAPE_PROXYTYPE,    CYLINDER_SHAPE_PROXYTYPE};
+
+// Registers the two create functions (shape-plane, plane-shape) with `dispatcher` in place of
+// `config`'s for every type in kConvexPlaneShapes that `config` gives Bullet's convex-plane
+// algorithm, copying its perturbation settings; leaves Bullet's in place and returns false when
+// perturbation is on. The create functions must outlive the dispatcher's use of them.
 bool install_hull_plane_algorithm(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config,
                                   HullPlaneCreateFunc& hull_plane, HullPlaneCreateFunc& plane_hull);
 
@@ -423,8 +438,8 @@ struct World::Impl {
   world_detail::CompoundPlaneCreateFunc compound_plane_cf, plane_compound_cf;
   btCollisionDispatcher dispatcher{&collision_config};
   world_detail::OverlapFilter filter;
-  btHashedOverlappingPairCache pair_cache;
-  btDbvtBroadphase broadphase{&pair_cache};
+  world_detail::RobotPairCache pair_cache;
+  world_detail::RobotBroadphase broadphase{&pair_cache};
   btMultiBodyConstraintSolver solver;
   std::unique_ptr<world_detail::RobotWorld> world;
 
