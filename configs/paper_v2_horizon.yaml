@@ -38,6 +38,10 @@ repro:
   # robots' means. Per robot (DoF: gain): hopper 3: 0.095, half_cheetah 6: -0.033,
   # walker2d 6: 0.081, ant 8: 0.032, quadruped12 12: 0.207, humanoid 17: 0.135. Plain Dyna:
   # 0.0035 [-0.0059, 0.0110]. docs/results.md has the tables; docs/runs/paper_v2 the record.
+  # This file's run (2026-12-24, git 2238f0e, 800 cells, quadrupeds on MG996R servos, 7408 s
+  # CPU): the claim is NOT met: slope 0.0047 per DoF, bootstrap 95 % CI [-0.0020, 0.0122],
+  # R^2 0.170, p = 0.42; the five other robots' gains are unchanged, quadruped12's is 0.049.
+  # docs/results.md, "Protocol v2 at paper scale on the servo quadrupeds"; docs/runs/paper_v2_horizon.
   enforce: false
   metric: normalised_gain
   arm: self_model_iterative
