@@ -49,6 +49,10 @@ struct Vec {
 };
 template <typename S>
 constexpr int kLanes = kVecBytes / static_cast<int>(sizeof(S));
+// The integer lane type of S's size (shuffle masks).
+template <typename S> struct IntOf;
+template <> struct IntOf<float> { typedef int type; };
+template <> struct IntOf<double> { typedef long long type; };
 template <typename S>
 constexpr int kMr = kMaxVec * kLanes<S>;
 
@@ -117,6 +121,71 @@ void gemm_narrow(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, 
   }
 }
 
+// Rows of the next register panel when `left` rows of the block remain: kMr, except that 4
+// whole vectors are split 2 + 2 rather than 3 + 1 (a 64-row layer of floats with AVX-512: a
+// one-vector panel has only NR accumulators, too few to hide the FMA latency). The panel
+// heights change which elements share a register, not any element's order.
+template <typename S>
+inline int panel_rows(int left) {
+  constexpr int L = kLanes<S>;
+  if (left == 4 * L && kMaxVec == 3) return 2 * L;
+  return min_of<int>(kMr<S>, left);
+}
+
+// In-register transpose of an L x L block (row t = r[t]): log2(L) rounds of interleaving row q
+// with row q + L/2 (a perfect shuffle of the element indices; exact copies).
+template <typename S>
+inline void transpose_block(typename Vec<S>::type (&r)[kLanes<S>]) {
+  using V = typename Vec<S>::type;
+  constexpr int L = kLanes<S>;
+  typedef typename IntOf<S>::type I __attribute__((vector_size(kVecBytes)));
+  I lo, hi;
+  for (int m = 0; m < L / 2; ++m) {
+    lo[2 * m] = m;
+    lo[2 * m + 1] = L + m;
+    hi[2 * m] = L / 2 + m;
+    hi[2 * m + 1] = L + L / 2 + m;
+  }
+  for (int s = 1; s < L; s *= 2) {
+    V t[L];
+    for (int q = 0; q < L / 2; ++q) {
+      t[2 * q] = __builtin_shuffle(r[q], r[q + L / 2], lo);
+      t[2 * q + 1] = __builtin_shuffle(r[q], r[q + L / 2], hi);
+    }
+    for (int q = 0; q < L; ++q) r[q] = t[q];
+  }
+}
+
+// The packed panel of op(A) = A^T: dst[k * padded + i] = src[k + i * lda] for i < rows, zero
+// for rows <= i < padded, k < kc. Whole L x L blocks go through transpose_block, the rest element
+// by element (the same values either way).
+template <typename S>
+void pack_transposed(const S* src, Idx lda, int rows, int padded, int kc, S* dst) {
+  using V = typename Vec<S>::type;
+  constexpr int L = kLanes<S>;
+  const int ps = padded;  // the panel's column stride
+  int i0 = 0;
+  for (; i0 + L <= rows; i0 += L) {
+    int k0 = 0;
+    for (; k0 + L <= kc; k0 += L) {
+      V r[L];
+      for (int t = 0; t < L; ++t) r[t] = vload<S>(src + k0 + (i0 + t) * lda);
+      transpose_block<S>(r);
+      for (int t = 0; t < L; ++t) vstore<S>(dst + (k0 + t) * ps + i0, r[t]);
+    }
+    for (; k0 < kc; ++k0)
+      for (int i = i0; i < i0 + L; ++i) dst[k0 * ps + i] = src[k0 + i * lda];
+  }
+  for (int i = i0; i < padded; ++i) {
+    if (i < rows) {
+      const S* s = src + i * lda;  // contiguous along k
+      for (int k = 0; k < kc; ++k) dst[k * ps + i] = s[k];
+    } else {
+      for (int k = 0; k < kc; ++k) dst[k * ps + i] = S(0);
+    }
+  }
+}
+
 template <typename Scalar>
 std::size_t scratch_size() {
   // Packed A block (kMc rows rounded to the tile, kKc deep), one packed B panel, one C tile.
@@ -141,9 +210,8 @@ void gemm_tiles(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, I
       const int mc = static_cast<int>(min_of<Idx>(kMc, M - ic));
       // A panels whose rows are a whole number of vectors are read in place when A is not
       // transposed; W^T (the input-gradient product) and ragged row edges are packed.
-      const int direct_rows = ta ? 0 : mc / L * L;
-      for (int ip = direct_rows / MR * MR; ip < mc; ip += MR) {
-        const int rows = min_of<int>(MR, mc - ip);
+      for (int ip = 0; ip < mc; ip += panel_rows<S>(mc - ip)) {
+        const int rows = panel_rows<S>(mc - ip);
         if (!ta && rows % L == 0) continue;  // read in place
         // The kernel reads only the first ceil(rows / L) vectors of each packed column, so
         // only those are zero-padded (a 1-row panel, e.g. a value head, pads to L, not MR).
@@ -152,19 +220,12 @@ void gemm_tiles(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, I
         if (!ta) {
           for (int k = 0; k < kc; ++k) {
             const S* src = A + (ic + ip) + (pc + k) * lda;
-            S* d = dst + k * MR;
+            S* d = dst + k * padded;
             for (int i = 0; i < rows; ++i) d[i] = src[i];
             for (int i = rows; i < padded; ++i) d[i] = S(0);
           }
         } else {
-          for (int i = 0; i < padded; ++i) {
-            if (i < rows) {
-              const S* src = A + pc + (ic + ip + i) * lda;  // contiguous along k
-              for (int k = 0; k < kc; ++k) dst[k * MR + i] = src[k];
-            } else {
-              for (int k = 0; k < kc; ++k) dst[k * MR + i] = S(0);
-            }
-          }
+          pack_transposed<S>(A + pc + (ic + ip) * lda, lda, rows, padded, kc, dst);
         }
       }
       for (Idx jp = 0; jp < N; jp += NR) {
@@ -186,12 +247,12 @@ void gemm_tiles(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, I
           bld = NR;
           bt = true;
         }
-        for (int ip = 0; ip < mc; ip += MR) {
-          const int mr = min_of<int>(MR, mc - ip);
+        for (int ip = 0; ip < mc; ip += panel_rows<S>(mc - ip)) {
+          const int mr = panel_rows<S>(mc - ip);
           const int nv = (mr + L - 1) / L;
           const bool in_place_a = !ta && mr % L == 0;
           const S* apan = in_place_a ? A + (ic + ip) + pc * lda : packA + static_cast<Idx>(ip) * kc;
-          const Idx aks = in_place_a ? lda : MR;
+          const Idx aks = in_place_a ? lda : nv * L;  // packed panels: stride = padded rows
           S* c = C + (ic + ip) + jp * ldc;
           // Full tiles write C directly; ragged ones go through a small tile buffer.
           const bool full = mr % L == 0 && nr == NR;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
@@ -125,6 +126,66 @@ TEST(GemmDispatch, BadVariantIsRejected) {
     EXPECT_NO_THROW(selfmodel::nn_detail::set_kernel_isa(KernelIsa::kAvx512));
   }
   EXPECT_STREQ(selfmodel::nn_detail::kernel_isa_name(KernelIsa::kAvx512), "avx512");
+}
+
+}  // namespace
+
+namespace {
+
+// The documented per-element order (nn/gemm.hpp, gemm_kernels.hpp): C's start value (0 without
+// accumulate), then one fused multiply-add per k in increasing k. Every tile shape, packing
+// path and instruction set must give exactly these bits.
+template <typename S>
+void expect_fma_order(int M, int N, int K, bool ta, bool tb, bool acc) {
+  using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  const Mat A = Mat::Random((ta ? K : M) + 1, ta ? M : K);
+  const Mat B = Mat::Random((tb ? N : K) + 2, tb ? K : N);
+  const Mat C0 = Mat::Random(M + 3, N);
+  Mat expect = C0;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < M; ++i) {
+      S c = acc ? C0(i, j) : S(0);
+      for (int k = 0; k < K; ++k) c = std::fma(ta ? A(k, i) : A(i, k), tb ? B(j, k) : B(k, j), c);
+      expect(i, j) = c;
+    }
+  std::vector<S> scratch(selfmodel::nn_detail::gemm_scratch_size<S>());
+  Mat out = C0;
+  selfmodel::nn_detail::gemm<S>(M, N, K, A.data(), A.rows(), ta, B.data(), B.rows(), tb, out.data(),
+                                out.rows(), acc, scratch.data());
+  ASSERT_EQ(0, std::memcmp(out.data(), expect.data(), sizeof(S) * static_cast<std::size_t>(out.size())))
+      << selfmodel::nn_detail::kernel_isa_name(selfmodel::nn_detail::active_kernel_isa()) << " M=" << M
+      << " N=" << N << " K=" << K << " ta=" << ta << " tb=" << tb << " acc=" << acc;
+}
+
+TEST(GemmOrder, EveryVariantMatchesTheScalarFmaOrderBitForBit) {
+  KernelIsaGuard guard;
+  // The PPO nets' shapes (28-64-64-8 / -1, 64-column minibatches), the self-model's (29-256-
+  // 256-21) and the edges of every panel height (4 vectors split 2 + 2), the transposed pack's
+  // blocks (8 / 16 lanes) and kKc = 256.
+  const int sizes[] = {1, 2, 3, 5, 8, 9, 16, 17, 21, 28, 29, 31, 32, 33, 48, 63, 64, 65, 80, 97, 128, 256, 257};
+  for (KernelIsa isa : {KernelIsa::kBaseline, KernelIsa::kAvx512}) {
+    if (!selfmodel::nn_detail::kernel_isa_available(isa)) continue;
+    selfmodel::nn_detail::set_kernel_isa(isa);
+    selfmodel::Rng rng(11);
+    for (int t = 0; t < 300; ++t) {
+      const int M = sizes[rng.uniform_int(std::size(sizes))], N = sizes[rng.uniform_int(std::size(sizes))];
+      const int K = sizes[rng.uniform_int(std::size(sizes))];
+      const bool ta = rng.uniform_int(2) != 0, tb = rng.uniform_int(2) != 0, acc = rng.uniform_int(2) != 0;
+      expect_fma_order<float>(M, N, K, ta, tb, acc);
+      expect_fma_order<double>(M, N, K, ta, tb, acc);
+      if (HasFatalFailure()) return;
+    }
+    for (bool ta : {false, true})
+      for (bool tb : {false, true}) {
+        for (int M : {1, 8, 64}) {
+          expect_fma_order<float>(M, 64, 64, ta, tb, false);
+          expect_fma_order<float>(M, 64, 64, ta, tb, true);
+          expect_fma_order<float>(64, M, 64, ta, tb, true);
+          expect_fma_order<float>(64, 64, M, ta, tb, false);
+        }
+        expect_fma_order<float>(64, 28, 64, ta, tb, true);
+      }
+  }
 }
 
 }  // namespace
