@@ -296,6 +296,52 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
     gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
 }
 
+// W-lane vectors (W a power of two up to kLanes), for the row blocks narrower than a vector.
+template <typename S, int W>
+struct VecN {
+  typedef S type __attribute__((vector_size(W * sizeof(S)), aligned(sizeof(S)), may_alias));
+};
+
+// gb[i0 .. i0 + NB·W) += Σ_j d[i + j·ld] in increasing j, held in NB registers of W lanes.
+template <typename S, int W, int NB>
+void row_sums_block(Idx n, const S* d, Idx ld, S* gb) {
+  using V = typename VecN<S, W>::type;
+  V acc[NB];
+  for (int v = 0; v < NB; ++v) acc[v] = *reinterpret_cast<const V*>(gb + v * W);
+  for (Idx j = 0; j < n; ++j)
+    for (int v = 0; v < NB; ++v) acc[v] += *reinterpret_cast<const V*>(d + j * ld + v * W);
+  for (int v = 0; v < NB; ++v) *reinterpret_cast<V*>(gb + v * W) = acc[v];
+}
+
+// The last r < 2·W rows: one block of W lanes if r >= W, then the rest at W / 2, ..., 1.
+template <typename S, int W>
+void row_sums_rest(Idx r, Idx n, const S* d, Idx ld, S* gb) {
+  if constexpr (W >= 2) {
+    if (r >= W) {
+      row_sums_block<S, W, 1>(n, d, ld, gb);
+      d += W;
+      gb += W;
+      r -= W;
+    }
+    row_sums_rest<S, W / 2>(r, n, d, ld, gb);
+  } else if (r == 1) {
+    S a = gb[0];
+    for (Idx j = 0; j < n; ++j) a += d[j * ld];
+    gb[0] = a;
+  }
+}
+
+// gb[i] += Σ_j d[i + j·rows], j = 0, 1, ..., n − 1 in that order (the bias gradient Σ_j δ_j
+// in the order of Mlp's former column loop, without its store-to-load chain through gb).
+template <typename S>
+void row_sums(Idx rows, Idx n, const S* d, S* gb) {
+  constexpr int L = kLanes<S>;
+  Idx i = 0;
+  for (; i + 4 * L <= rows; i += 4 * L) row_sums_block<S, L, 4>(n, d + i, rows, gb + i);
+  for (; i + L <= rows; i += L) row_sums_block<S, L, 1>(n, d + i, rows, gb + i);
+  row_sums_rest<S, L / 2>(rows - i, n, d + i, rows, gb + i);
+}
+
 }  // namespace
 
 std::size_t gemm_scratch_f() { return scratch_size<float>(); }
@@ -308,5 +354,7 @@ void gemm_d(Idx M, Idx N, Idx K, const double* A, Idx lda, bool ta, const double
             double* C, Idx ldc, bool acc, double* scratch) {
   gemm_impl<double>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, acc, scratch);
 }
+void row_sums_f(Idx rows, Idx n, const float* d, float* gb) { row_sums<float>(rows, n, d, gb); }
+void row_sums_d(Idx rows, Idx n, const double* d, double* gb) { row_sums<double>(rows, n, d, gb); }
 
 }  // namespace selfmodel::nn_detail::SELFMODEL_KERNEL_ISA

@@ -11,7 +11,8 @@ const KernelTable* kernels_baseline() {
   static const KernelTable table{"baseline", isa_baseline::gemm_scratch_f, isa_baseline::gemm_scratch_d,
                                  isa_baseline::gemm_f, isa_baseline::gemm_d,
                                  isa_baseline::act_forward_f, isa_baseline::act_forward_d,
-                                 isa_baseline::act_backward_f, isa_baseline::act_backward_d};
+                                 isa_baseline::act_backward_f, isa_baseline::act_backward_d,
+                                 isa_baseline::row_sums_f, isa_baseline::row_sums_d};
   return &table;
 }
 

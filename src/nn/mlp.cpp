@@ -251,6 +251,14 @@ void activation_backward(Activation act, const double* z, const double* a, const
   nn_detail::active_kernels().act_backward_d(static_cast<int>(act), z, a, g, delta, n);
 }
 
+// gb[i] += Σ_j d[i + j·rows] in increasing j (the bias gradient).
+void add_row_sums(Index rows, Index n, const float* d, float* gb) {
+  nn_detail::active_kernels().row_sums_f(rows, n, d, gb);
+}
+void add_row_sums(Index rows, Index n, const double* d, double* gb) {
+  nn_detail::active_kernels().row_sums_d(rows, n, d, gb);
+}
+
 }  // namespace
 
 template <typename Scalar>
@@ -311,11 +319,7 @@ void Mlp<Scalar>::backward_impl(MlpWorkspace<Scalar>& ws, const ConstMatrixRef& 
       // dW_l += δ_l A_{l-1}ᵀ ; db_l += Σ_columns δ_l
       nn_detail::gemm<Scalar>(out, fan_in, n, delta, out, false, prev, fan_in, true,
                               grad + spec_.weight_offset(l), out, true, scratch);
-      Scalar* gb = grad + spec_.bias_offset(l);
-      for (Index j = 0; j < n; ++j) {
-        const Scalar* d = delta + j * out;
-        for (Index i = 0; i < out; ++i) gb[i] += d[i];
-      }
+      add_row_sums(out, n, delta, grad + spec_.bias_offset(l));
     }
     if (l > 0) {
       // dA_{l-1} = W_lᵀ δ_l, then δ_{l-1} = dA_{l-1} ⊙ act'(Z_{l-1})

@@ -189,3 +189,42 @@ TEST(GemmOrder, EveryVariantMatchesTheScalarFmaOrderBitForBit) {
 }
 
 }  // namespace
+
+namespace {
+
+// The bias-gradient kernel against the column loop it replaced (gb += each column of d, in
+// column order), bit for bit, on every variant and on row counts around every block width.
+template <typename S>
+void expect_row_sums(int rows, int n) {
+  using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  const Mat d = Mat::Random(rows, n);
+  const Mat g0 = Mat::Random(rows, 1);
+  Mat expect = g0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < rows; ++i) expect(i, 0) += d(i, j);
+  Mat got = g0;
+  if constexpr (sizeof(S) == 4)
+    selfmodel::nn_detail::active_kernels().row_sums_f(rows, n, d.data(), got.data());
+  else
+    selfmodel::nn_detail::active_kernels().row_sums_d(rows, n, d.data(), got.data());
+  ASSERT_EQ(0, std::memcmp(got.data(), expect.data(), sizeof(S) * static_cast<std::size_t>(rows)))
+      << selfmodel::nn_detail::kernel_isa_name(selfmodel::nn_detail::active_kernel_isa())
+      << " rows=" << rows << " n=" << n;
+}
+
+TEST(RowSums, EveryVariantMatchesTheColumnLoopBitForBit) {
+  KernelIsaGuard guard;
+  for (KernelIsa isa : {KernelIsa::kBaseline, KernelIsa::kAvx512}) {
+    if (!selfmodel::nn_detail::kernel_isa_available(isa)) continue;
+    selfmodel::nn_detail::set_kernel_isa(isa);
+    for (int rows = 1; rows <= 70; ++rows)
+      for (int n : {1, 3, 64}) {
+        expect_row_sums<float>(rows, n);
+        expect_row_sums<double>(rows, n);
+        if (HasFatalFailure()) return;
+      }
+    expect_row_sums<float>(256, 2048);
+  }
+}
+
+}  // namespace
