@@ -68,14 +68,21 @@ inline void vstore(S* p, typename Vec<S>::type v) {
 // C tile (NV*lanes × NR, leading dimension ldc) (+)= A(NV*lanes × kc) · B(kc × NR).
 // A(i,k) is at a[i + k*aks]. B(k,j) is at b[k*ldb + j] when BT, else b[k + j*ldb]; both
 // layouts are read in place, so neither activations nor their transposes need packing.
-template <typename S, int NV, int NR, bool BT>
+// ACC (start from C) is a template parameter: with a run-time flag GCC 12 zeroed the
+// accumulators through a 1 KB stack buffer on every call.
+template <typename S, int NV, int NR, bool BT, bool ACC>
 void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx ldb,
-            S* __restrict c, Idx ldc, bool acc_in) {
+            S* __restrict c, Idx ldc) {
   using V = typename Vec<S>::type;
   constexpr int L = kLanes<S>;
   V acc[NV][NR];
   for (int j = 0; j < NR; ++j)
-    for (int v = 0; v < NV; ++v) acc[v][j] = acc_in ? vload<S>(c + j * ldc + v * L) : V{};
+    for (int v = 0; v < NV; ++v) {
+      if constexpr (ACC)
+        acc[v][j] = vload<S>(c + j * ldc + v * L);
+      else
+        acc[v][j] = V{};
+    }
   const S* bj[NR];
   for (int j = 0; j < NR; ++j) bj[j] = b + (BT ? j : j * ldb);
   for (int k = 0; k < kc; ++k) {
@@ -95,10 +102,17 @@ void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx l
 template <typename S, int NV, int NR>
 void run_kernel(bool bt, int kc, const S* a, Idx aks, const S* b, Idx ldb, S* c, Idx ldc,
                 bool acc) {
-  if (bt)
-    kernel<S, NV, NR, true>(kc, a, aks, b, ldb, c, ldc, acc);
-  else
-    kernel<S, NV, NR, false>(kc, a, aks, b, ldb, c, ldc, acc);
+  if (bt) {
+    if (acc)
+      kernel<S, NV, NR, true, true>(kc, a, aks, b, ldb, c, ldc);
+    else
+      kernel<S, NV, NR, true, false>(kc, a, aks, b, ldb, c, ldc);
+  } else {
+    if (acc)
+      kernel<S, NV, NR, false, true>(kc, a, aks, b, ldb, c, ldc);
+    else
+      kernel<S, NV, NR, false, false>(kc, a, aks, b, ldb, c, ldc);
+  }
 }
 
 // Narrow products (N = 1, e.g. batch-1 inference; N < kNr / 2): plain column loops the compiler
