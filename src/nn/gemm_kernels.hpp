@@ -13,7 +13,7 @@
 //
 // Bit-identical across instruction sets: every C element is accumulated in the same order
 // (its start value, then k = 0, 1, ... as fused multiply-adds, in blocks of kKc that go through
-// C), whatever the vector width, tile shape or narrow path; only which elements share a register
+// C), whatever the vector width or tile shape; only which elements share a register
 // differs.
 #include <cstddef>
 
@@ -112,26 +112,6 @@ void run_kernel(bool bt, int kc, const S* a, Idx aks, const S* b, Idx ldb, S* c,
       kernel<S, NV, NR, false, true>(kc, a, aks, b, ldb, c, ldc);
     else
       kernel<S, NV, NR, false, false>(kc, a, aks, b, ldb, c, ldc);
-  }
-}
-
-// Narrow products (N = 1, e.g. batch-1 inference; N < kNr / 2): plain column loops the compiler
-// vectorises; a register tile would waste most of its columns.
-template <typename S>
-void gemm_narrow(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
-                 S* C, Idx ldc, bool accumulate) {
-  for (Idx j = 0; j < N; ++j) {
-    S* c = C + j * ldc;
-    if (!accumulate) for (Idx i = 0; i < M; ++i) c[i] = S(0);
-    for (Idx k = 0; k < K; ++k) {
-      const S bkj = tb ? B[j + k * ldb] : B[k + j * ldb];
-      if (!ta) {
-        const S* a = A + k * lda;
-        for (Idx i = 0; i < M; ++i) c[i] += a[i] * bkj;
-      } else {
-        for (Idx i = 0; i < M; ++i) c[i] += A[k + i * lda] * bkj;
-      }
-    }
   }
 }
 
@@ -291,7 +271,10 @@ void gemm_tiles(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, I
 
 // Full-width tiles for N >= kNr; half-width ones for kNr / 2 <= N < kNr (one pass over A
 // instead of one per column, e.g. the few columns each member gets in random-member mode);
-// column loops below that. The per-element order is the same on every path.
+// tiles exactly N wide below that (N = 1 for batch-1 inference): the accumulators stay in
+// registers for the whole depth and A is read once for all N columns (column loops that
+// added each k into C in memory were store-bound). The per-element order is the same on every
+// path.
 template <typename S>
 void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Idx ldb, bool tb,
                S* C, Idx ldc, bool accumulate, S* scratch) {
@@ -306,8 +289,12 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
     gemm_tiles<S, kNr>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
   else if (N >= kHalf && kHalf >= 2)
     gemm_tiles<S, kHalf>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
+  else if (N == 3 && kHalf > 3)
+    gemm_tiles<S, 3>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
+  else if (N == 2 && kHalf > 2)
+    gemm_tiles<S, 2>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
   else
-    gemm_narrow(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate);
+    gemm_tiles<S, 1>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
 }
 
 // W-lane vectors (W a power of two up to kLanes), for the row blocks narrower than a vector.
