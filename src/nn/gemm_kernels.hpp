@@ -284,6 +284,13 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
       for (Idx j = 0; j < N; ++j) for (Idx i = 0; i < M; ++i) C[j * ldc + i] = S(0);
     return;
   }
+  if (M == 1 && N > 1 && ldc == 1) {
+    // A row vector (a value head): its transpose C^T = op(B)^T op(A)^T is a column whose
+    // rows fill the vector lanes, instead of 1 of kLanes. Each element is the same dot
+    // product in the same k order (fma(a, b, c) = fma(b, a, c) exactly).
+    gemm_impl<S>(N, 1, K, B, ldb, !tb, A, lda, !ta, C, N, accumulate, scratch);
+    return;
+  }
   constexpr int kHalf = kNr / 2;
   if (N >= kNr)
     gemm_tiles<S, kNr>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);

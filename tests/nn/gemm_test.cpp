@@ -136,11 +136,11 @@ namespace {
 // accumulate), then one fused multiply-add per k in increasing k. Every tile shape, packing
 // path and instruction set must give exactly these bits.
 template <typename S>
-void expect_fma_order(int M, int N, int K, bool ta, bool tb, bool acc) {
+void expect_fma_order(int M, int N, int K, bool ta, bool tb, bool acc, int ldc_pad = 3) {
   using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   const Mat A = Mat::Random((ta ? K : M) + 1, ta ? M : K);
   const Mat B = Mat::Random((tb ? N : K) + 2, tb ? K : N);
-  const Mat C0 = Mat::Random(M + 3, N);
+  const Mat C0 = Mat::Random(M + ldc_pad, N);  // ldc_pad = 0: C contiguous (ldc = M)
   Mat expect = C0;
   for (int j = 0; j < N; ++j)
     for (int i = 0; i < M; ++i) {
@@ -154,7 +154,8 @@ void expect_fma_order(int M, int N, int K, bool ta, bool tb, bool acc) {
                                 out.rows(), acc, scratch.data());
   ASSERT_EQ(0, std::memcmp(out.data(), expect.data(), sizeof(S) * static_cast<std::size_t>(out.size())))
       << selfmodel::nn_detail::kernel_isa_name(selfmodel::nn_detail::active_kernel_isa()) << " M=" << M
-      << " N=" << N << " K=" << K << " ta=" << ta << " tb=" << tb << " acc=" << acc;
+      << " N=" << N << " K=" << K << " ta=" << ta << " tb=" << tb << " acc=" << acc
+      << " ldc=" << M + ldc_pad;
 }
 
 TEST(GemmOrder, EveryVariantMatchesTheScalarFmaOrderBitForBit) {
@@ -184,6 +185,13 @@ TEST(GemmOrder, EveryVariantMatchesTheScalarFmaOrderBitForBit) {
           expect_fma_order<float>(64, 64, M, ta, tb, false);
         }
         expect_fma_order<float>(64, 28, 64, ta, tb, true);
+        // A value head (M = 1, ldc = 1) runs as its transpose.
+        for (int N : {1, 2, 5, 17, 64})
+          for (int K : {1, 28, 64, 300})
+            for (bool acc : {false, true}) {
+              expect_fma_order<float>(1, N, K, ta, tb, acc, 0);
+              expect_fma_order<double>(1, N, K, ta, tb, acc, 0);
+            }
       }
   }
 }
