@@ -1,5 +1,7 @@
 #include "selfmodel/nn/adam.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -48,13 +50,30 @@ void Adam<Scalar>::step(Eigen::Ref<Vector> params, const Eigen::Ref<const Vector
   const Scalar eps = static_cast<Scalar>(options_.eps);
   const Scalar decay = static_cast<Scalar>(1.0 - options_.lr * options_.weight_decay);
   // Eigen array expressions, not a scalar loop: std::sqrt in a loop is not vectorised
-  // without -fno-math-errno (it was 6x slower here), Eigen's packet sqrt is.
-  auto g = grads.array();
-  auto m = m_.array();
-  auto v = v_.array();
-  m = b1 * m + omb1 * g;
-  v = b2 * v + omb2 * g.square();
-  params.array() = params.array() * decay - step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+  // without -fno-math-errno (it was 6x slower here), Eigen's packet sqrt is. In chunks of
+  // kChunk so that the three passes find g, m, v and the parameters in L1. Eigen's packet
+  // sqrt is not the scalar one (with AVX it is rsqrt and a Newton step), so which elements
+  // take the packet path must not change: chunks start at multiples of kChunk (itself a
+  // multiple of every packet size) from the same (aligned) bases, so the packet and scalar
+  // elements are those of one pass over the whole vector.
+  constexpr Eigen::Index kChunk = 512;
+  const Eigen::Index n = m_.size();
+  auto aligned = [](const void* p) {
+    return reinterpret_cast<std::uintptr_t>(p) % EIGEN_MAX_ALIGN_BYTES == 0;
+  };
+  // Another base alignment would move the packet boundaries: one pass then.
+  const Eigen::Index chunk =
+      aligned(params.data()) && aligned(m_.data()) && aligned(v_.data()) ? kChunk : n;
+  for (Eigen::Index i = 0; i < n; i += chunk) {
+    const Eigen::Index c = std::min(chunk, n - i);
+    auto g = grads.segment(i, c).array();
+    auto m = m_.segment(i, c).array();
+    auto v = v_.segment(i, c).array();
+    m = b1 * m + omb1 * g;
+    v = b2 * v + omb2 * g.square();
+    auto p = params.segment(i, c).array();
+    p = p * decay - step_size * m / (v.sqrt() * inv_sqrt_bc2 + eps);
+  }
 }
 
 template <typename Scalar>
