@@ -292,6 +292,17 @@ void gemm_impl(Idx M, Idx N, Idx K, const S* A, Idx lda, bool ta, const S* B, Id
     return;
   }
   constexpr int kHalf = kNr / 2;
+  const int width = N >= kNr ? kNr : (N >= kHalf && kHalf >= 2 ? kHalf : 0);
+  if (width > 0 && !ta && N % width != 0) {
+    // The ragged last columns as narrower tiles read in place, rather than a packed,
+    // zero-padded panel through the tile buffer (e.g. dW of a 28-input layer). Not for
+    // op(A) = A^T, which each call would pack again.
+    const Idx main = N / width * width;
+    gemm_impl<S>(M, main, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
+    gemm_impl<S>(M, N - main, K, A, lda, ta, tb ? B + main : B + main * ldb, ldb, tb, C + main * ldc,
+                 ldc, accumulate, scratch);
+    return;
+  }
   if (N >= kNr)
     gemm_tiles<S, kNr>(M, N, K, A, lda, ta, B, ldb, tb, C, ldc, accumulate, scratch);
   else if (N >= kHalf && kHalf >= 2)
