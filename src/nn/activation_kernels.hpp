@@ -253,8 +253,54 @@ void backward(int act, const S* z, const S* a, const S* g, S* delta, Idx n) {
   }
 }
 
+// A layer's epilogue: z[i + j·rows] += b[i], then a := act(z), over rows × n (a may be z).
+// The same values as the bias add followed by forward(): one rounding for z + b, and each
+// activation value depends only on its own z. With rows a whole number of vectors both happen
+// in one pass over z, per vector; otherwise the bias add is a column loop and forward() runs
+// on the whole block.
+template <typename S>
+void bias_forward(int act, Idx rows, Idx n, const S* b, S* z, S* a) {
+  using V = typename VecOf<S>::type;
+  constexpr int L = VecOf<S>::lanes;
+  if (rows % L != 0) {
+    for (Idx j = 0; j < n; ++j) {
+      S* zc = z + j * rows;
+      for (Idx i = 0; i < rows; ++i) zc[i] += b[i];
+    }
+    forward<S>(act, z, a, rows * n);
+    return;
+  }
+  auto each = [&](auto f) {
+    for (Idx j = 0; j < n; ++j)
+      for (Idx i = 0; i < rows; i += L) {
+        const Idx o = j * rows + i;
+        const V v = *reinterpret_cast<const V*>(z + o) + *reinterpret_cast<const V*>(b + i);
+        *reinterpret_cast<V*>(z + o) = v;
+        f(o, v);
+      }
+  };
+  switch (act) {
+    case 0:
+      each([&](Idx o, V v) {
+        if (a != z) *reinterpret_cast<V*>(a + o) = v;
+      });
+      break;
+    case 1: each([&](Idx o, V v) { *reinterpret_cast<V*>(a + o) = tanh_any(v); }); break;
+    case 2: each([&](Idx o, V v) { *reinterpret_cast<V*>(a + o) = vmax(v, V{}); }); break;
+    default:
+      each([&](Idx o, V v) { *reinterpret_cast<V*>(a + o) = v / (splat(S(1)) + exp_any(-v)); });
+      break;
+  }
+}
+
 }  // namespace act
 
+void bias_forward_f(int a, std::ptrdiff_t rows, std::ptrdiff_t n, const float* b, float* z, float* out) {
+  act::bias_forward<float>(a, rows, n, b, z, out);
+}
+void bias_forward_d(int a, std::ptrdiff_t rows, std::ptrdiff_t n, const double* b, double* z, double* out) {
+  act::bias_forward<double>(a, rows, n, b, z, out);
+}
 void act_forward_f(int a, const float* z, float* out, std::ptrdiff_t n) { act::forward<float>(a, z, out, n); }
 void act_forward_d(int a, const double* z, double* out, std::ptrdiff_t n) { act::forward<double>(a, z, out, n); }
 void act_backward_f(int a, const float* z, const float* y, const float* g, float* d, std::ptrdiff_t n) {

@@ -27,6 +27,10 @@ struct KernelTable {
   void (*act_backward_f)(int act, const float* z, const float* a, const float* g, float* delta, std::ptrdiff_t n);
   void (*act_backward_d)(int act, const double* z, const double* a, const double* g, double* delta,
                          std::ptrdiff_t n);
+  /// z[i + j·rows] += b[i], then a := act(z) over rows × n contiguous values (a may equal z):
+  /// the bias add and act_forward in one pass where rows is a whole number of vectors.
+  void (*bias_forward_f)(int act, std::ptrdiff_t rows, std::ptrdiff_t n, const float* b, float* z, float* a);
+  void (*bias_forward_d)(int act, std::ptrdiff_t rows, std::ptrdiff_t n, const double* b, double* z, double* a);
   /// gb[i] += Σ_j d[i + j·rows] over j = 0, ..., n − 1 in increasing j (a bias gradient).
   void (*row_sums_f)(std::ptrdiff_t rows, std::ptrdiff_t n, const float* d, float* gb);
   void (*row_sums_d)(std::ptrdiff_t rows, std::ptrdiff_t n, const double* d, double* gb);

@@ -18,6 +18,7 @@ const KernelTable* kernels_avx512() {
                                  isa_avx512::gemm_f, isa_avx512::gemm_d,
                                  isa_avx512::act_forward_f, isa_avx512::act_forward_d,
                                  isa_avx512::act_backward_f, isa_avx512::act_backward_d,
+                                 isa_avx512::bias_forward_f, isa_avx512::bias_forward_d,
                                  isa_avx512::row_sums_f, isa_avx512::row_sums_d};
   return &table;
 #else

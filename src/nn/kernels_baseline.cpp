@@ -12,6 +12,7 @@ const KernelTable* kernels_baseline() {
                                  isa_baseline::gemm_f, isa_baseline::gemm_d,
                                  isa_baseline::act_forward_f, isa_baseline::act_forward_d,
                                  isa_baseline::act_backward_f, isa_baseline::act_backward_d,
+                                 isa_baseline::bias_forward_f, isa_baseline::bias_forward_d,
                                  isa_baseline::row_sums_f, isa_baseline::row_sums_d};
   return &table;
 }

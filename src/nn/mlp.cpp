@@ -232,13 +232,12 @@ void Mlp<Scalar>::init(MlpInit scheme, Rng& rng, const std::vector<double>& gain
 
 namespace {
 
-// Element-wise activation over a contiguous block of n values (the active kernel set's; the
-// values are Eigen's, see nn/activation_kernels.hpp).
-void apply_activation(Activation act, const float* z, float* a, Index n) {
-  nn_detail::active_kernels().act_forward_f(static_cast<int>(act), z, a, n);
+// z += b (per row) then a := act(z), over out × n contiguous values.
+void bias_activation(Activation act, Index out, Index n, const float* b, float* z, float* a) {
+  nn_detail::active_kernels().bias_forward_f(static_cast<int>(act), out, n, b, z, a);
 }
-void apply_activation(Activation act, const double* z, double* a, Index n) {
-  nn_detail::active_kernels().act_forward_d(static_cast<int>(act), z, a, n);
+void bias_activation(Activation act, Index out, Index n, const double* b, double* z, double* a) {
+  nn_detail::active_kernels().bias_forward_d(static_cast<int>(act), out, n, b, z, a);
 }
 
 // delta := g ⊙ act'(z) given z and a = act(z); g and delta may alias.
@@ -283,8 +282,7 @@ typename Mlp<Scalar>::ConstMatrixMap Mlp<Scalar>::forward(const ConstMatrixRef& 
     const Scalar* W = params_.data() + spec_.weight_offset(l);
     nn_detail::gemm<Scalar>(out, n, fan_in, W, out, false, prev, fan_in, false, z, out, false,
                             scratch);
-    MatrixMap(z, out, n).colwise() += ConstVectorMap(params_.data() + spec_.bias_offset(l), out);
-    apply_activation(spec_.activation(l), z, a, out * n);
+    bias_activation(spec_.activation(l), out, n, params_.data() + spec_.bias_offset(l), z, a);
     prev = a;
   }
   ws.batch_ = n;

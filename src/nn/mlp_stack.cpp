@@ -12,11 +12,12 @@ namespace selfmodel {
 using Eigen::Index;
 
 namespace {
-void activate(Activation act, float* z, float* a, Index n) {
-  nn_detail::active_kernels().act_forward_f(static_cast<int>(act), z, a, n);
+// z += b (per row) then a := act(z), over rows × n contiguous values.
+void bias_activate(Activation act, Index rows, Index n, const float* b, float* z, float* a) {
+  nn_detail::active_kernels().bias_forward_f(static_cast<int>(act), rows, n, b, z, a);
 }
-void activate(Activation act, double* z, double* a, Index n) {
-  nn_detail::active_kernels().act_forward_d(static_cast<int>(act), z, a, n);
+void bias_activate(Activation act, Index rows, Index n, const double* b, double* z, double* a) {
+  nn_detail::active_kernels().bias_forward_d(static_cast<int>(act), rows, n, b, z, a);
 }
 }  // namespace
 
@@ -32,10 +33,15 @@ MlpStack<Scalar>::MlpStack(const std::vector<Mlp<Scalar>>& members) {
   members_ = members;
   const Index h = spec_.sizes[1], in = spec_.sizes[0];
   w0_.resize(k_ * h, in);
-  b0_.resize(k_ * h);
-  for (int k = 0; k < k_; ++k) {
-    w0_.middleRows(k * h, h) = members[static_cast<std::size_t>(k)].weight(0);
-    b0_.segment(k * h, h) = members[static_cast<std::size_t>(k)].bias(0);
+  for (int k = 0; k < k_; ++k) w0_.middleRows(k * h, h) = members[static_cast<std::size_t>(k)].weight(0);
+  // Layer l's rows are member-major (member k in rows k·out … (k+1)·out − 1), so the stacked
+  // biases let one pass add them and apply the activation.
+  b_.resize(static_cast<std::size_t>(spec_.num_layers()));
+  for (int l = 0; l < spec_.num_layers(); ++l) {
+    const Index out = spec_.sizes[static_cast<std::size_t>(l) + 1];
+    auto& b = b_[static_cast<std::size_t>(l)];
+    b.resize(k_ * out);
+    for (int k = 0; k < k_; ++k) b.segment(k * out, out) = members[static_cast<std::size_t>(k)].bias(l);
   }
 }
 
@@ -89,8 +95,7 @@ typename MlpStack<Scalar>::ConstMatrixMap MlpStack<Scalar>::forward(const ConstM
     Scalar* z = buf + ws.z_off_[0];
     nn_detail::gemm<Scalar>(rows, n, X.rows(), w0_.data(), rows, false, X.data(), X.outerStride(), false, z, rows,
                             false, scratch);
-    Eigen::Map<Matrix>(z, rows, n).colwise() += b0_;
-    activate(spec_.activation(0), z, buf + ws.a_off_[0], rows * n);
+    bias_activate(spec_.activation(0), rows, n, b_[0].data(), z, buf + ws.a_off_[0]);
   }
   // Later layers: member k's rows of the previous layer (leading dimension K·width) times its
   // own weights, into its rows of this layer.
@@ -103,10 +108,9 @@ typename MlpStack<Scalar>::ConstMatrixMap MlpStack<Scalar>::forward(const ConstM
       const Mlp<Scalar>& m = members_[static_cast<std::size_t>(k)];
       nn_detail::gemm<Scalar>(out, n, in, m.weight(l).data(), out, false, prev + k * in, ld_in, false, z + k * out,
                               ld_out, false, scratch);
-      Eigen::Map<Matrix, 0, Eigen::OuterStride<>>(z + k * out, out, n, Eigen::OuterStride<>(ld_out)).colwise() +=
-          m.bias(l);
     }
-    activate(spec_.activation(l), z, buf + ws.a_off_[static_cast<std::size_t>(l)], ld_out * n);
+    bias_activate(spec_.activation(l), ld_out, n, b_[static_cast<std::size_t>(l)].data(), z,
+                  buf + ws.a_off_[static_cast<std::size_t>(l)]);
   }
   return ConstMatrixMap(buf + ws.a_off_[static_cast<std::size_t>(L) - 1], static_cast<Index>(k_) * spec_.output_dim(), n);
 }

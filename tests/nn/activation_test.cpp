@@ -185,3 +185,47 @@ TEST(ActivationKernels, VariantsAgreeOnRaggedLengths) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fused layer epilogue (bias add, then the activation) against the two steps it replaced:
+// Eigen's column-wise bias add and the variant's own act_forward, bit for bit, on row counts
+// that are whole vectors of both variants (fused path) and that are not (two-pass path).
+template <typename S>
+void check_bias_forward(const KernelTable& t) {
+  selfmodel::Rng rng(9);
+  for (Index rows : {1, 5, 8, 16, 21, 32, 64, 256})
+    for (Index n : {1, 3, 64}) {
+      Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> z0(rows, n);
+      Eigen::Matrix<S, Eigen::Dynamic, 1> b(rows);
+      for (Index j = 0; j < z0.size(); ++j) z0.data()[j] = static_cast<S>(rng.normal() * 3);
+      for (Index i = 0; i < rows; ++i) b[i] = static_cast<S>(rng.normal());
+      for (Activation act : kActs) {
+        auto z_want = z0;
+        z_want.colwise() += b;
+        std::vector<S> zw(z_want.data(), z_want.data() + z_want.size()), a_want(zw.size());
+        run(t, act, zw.data(), a_want.data(), static_cast<Index>(zw.size()));
+        for (bool in_place : {false, true}) {
+          std::vector<S> z(z0.data(), z0.data() + z0.size()), a(z.size());
+          S* out = in_place ? z.data() : a.data();
+          if constexpr (std::is_same_v<S, float>)
+            t.bias_forward_f(static_cast<int>(act), rows, n, b.data(), z.data(), out);
+          else
+            t.bias_forward_d(static_cast<int>(act), rows, n, b.data(), z.data(), out);
+          if (!in_place) expect_same(zw, z, zw, "bias add", act);
+          expect_same(a_want, in_place ? z : a, zw, "bias + activation", act);
+          if (::testing::Test::HasFatalFailure()) return;
+        }
+      }
+    }
+}
+
+TEST(ActivationKernels, BiasForwardEqualsBiasAddThenActivation) {
+  check_bias_forward<float>(*selfmodel::nn_detail::kernels_baseline());
+  check_bias_forward<double>(*selfmodel::nn_detail::kernels_baseline());
+  if (!selfmodel::nn_detail::kernel_isa_available(KernelIsa::kAvx512)) return;
+  check_bias_forward<float>(*selfmodel::nn_detail::kernels_avx512());
+  check_bias_forward<double>(*selfmodel::nn_detail::kernels_avx512());
+}
+
+}  // namespace

@@ -62,7 +62,7 @@ class MlpStack {
   int k_ = 0;
   MlpSpec spec_;
   Matrix w0_;                                   // (K·h1) × in: the members' first layers stacked
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> b0_;  // K·h1
+  std::vector<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> b_;  // per layer l: the members' b_l stacked (K·out_l)
   std::vector<Mlp<Scalar>> members_;            // layers 1… read from here
 };
 
