@@ -83,17 +83,21 @@ void kernel(int kc, const S* __restrict a, Idx aks, const S* __restrict b, Idx l
       else
         acc[v][j] = V{};
     }
-  const S* bj[NR];
-  for (int j = 0; j < NR; ++j) bj[j] = b + (BT ? j : j * ldb);
+  // One moving pointer into B and fixed column offsets (rather than one pointer per column,
+  // each advanced every k).
+  Idx off[NR];
+  for (int j = 0; j < NR; ++j) off[j] = BT ? j : j * ldb;
+  const Idx bstep = BT ? ldb : 1;
   for (int k = 0; k < kc; ++k) {
     V av[NV];
     for (int v = 0; v < NV; ++v) av[v] = vload<S>(a + v * L);
     for (int j = 0; j < NR; ++j) {
       // x - 0 is exactly x (also for -0), so this is a pure broadcast; x + 0 would not be.
-      const V bb = (BT ? b[k * ldb + j] : bj[j][k]) - V{};
+      const V bb = b[off[j]] - V{};
       for (int v = 0; v < NV; ++v) acc[v][j] += av[v] * bb;
     }
     a += aks;
+    b += bstep;
   }
   for (int j = 0; j < NR; ++j)
     for (int v = 0; v < NV; ++v) vstore<S>(c + j * ldc + v * L, acc[v][j]);
