@@ -232,13 +232,12 @@ void Mlp<Scalar>::init(MlpInit scheme, Rng& rng, const std::vector<double>& gain
 
 namespace {
 
-// Element-wise activation over a contiguous block of n values (the active kernel set's; the
-// values are Eigen's, see nn/activation_kernels.hpp).
-void apply_activation(Activation act, const float* z, float* a, Index n) {
-  nn_detail::active_kernels().act_forward_f(static_cast<int>(act), z, a, n);
+// z += b (per row) then a := act(z), over out × n contiguous values.
+void bias_activation(Activation act, Index out, Index n, const float* b, float* z, float* a) {
+  nn_detail::active_kernels().bias_forward_f(static_cast<int>(act), out, n, b, z, a);
 }
-void apply_activation(Activation act, const double* z, double* a, Index n) {
-  nn_detail::active_kernels().act_forward_d(static_cast<int>(act), z, a, n);
+void bias_activation(Activation act, Index out, Index n, const double* b, double* z, double* a) {
+  nn_detail::active_kernels().bias_forward_d(static_cast<int>(act), out, n, b, z, a);
 }
 
 // delta := g ⊙ act'(z) given z and a = act(z); g and delta may alias.
@@ -249,6 +248,14 @@ void activation_backward(Activation act, const float* z, const float* a, const f
 void activation_backward(Activation act, const double* z, const double* a, const double* g,
                          double* delta, Index n) {
   nn_detail::active_kernels().act_backward_d(static_cast<int>(act), z, a, g, delta, n);
+}
+
+// gb[i] += Σ_j d[i + j·rows] in increasing j (the bias gradient).
+void add_row_sums(Index rows, Index n, const float* d, float* gb) {
+  nn_detail::active_kernels().row_sums_f(rows, n, d, gb);
+}
+void add_row_sums(Index rows, Index n, const double* d, double* gb) {
+  nn_detail::active_kernels().row_sums_d(rows, n, d, gb);
 }
 
 }  // namespace
@@ -275,8 +282,7 @@ typename Mlp<Scalar>::ConstMatrixMap Mlp<Scalar>::forward(const ConstMatrixRef& 
     const Scalar* W = params_.data() + spec_.weight_offset(l);
     nn_detail::gemm<Scalar>(out, n, fan_in, W, out, false, prev, fan_in, false, z, out, false,
                             scratch);
-    MatrixMap(z, out, n).colwise() += ConstVectorMap(params_.data() + spec_.bias_offset(l), out);
-    apply_activation(spec_.activation(l), z, a, out * n);
+    bias_activation(spec_.activation(l), out, n, params_.data() + spec_.bias_offset(l), z, a);
     prev = a;
   }
   ws.batch_ = n;
@@ -311,11 +317,7 @@ void Mlp<Scalar>::backward_impl(MlpWorkspace<Scalar>& ws, const ConstMatrixRef& 
       // dW_l += δ_l A_{l-1}ᵀ ; db_l += Σ_columns δ_l
       nn_detail::gemm<Scalar>(out, fan_in, n, delta, out, false, prev, fan_in, true,
                               grad + spec_.weight_offset(l), out, true, scratch);
-      Scalar* gb = grad + spec_.bias_offset(l);
-      for (Index j = 0; j < n; ++j) {
-        const Scalar* d = delta + j * out;
-        for (Index i = 0; i < out; ++i) gb[i] += d[i];
-      }
+      add_row_sums(out, n, delta, grad + spec_.bias_offset(l));
     }
     if (l > 0) {
       // dA_{l-1} = W_lᵀ δ_l, then δ_{l-1} = dA_{l-1} ⊙ act'(Z_{l-1})
