@@ -18,6 +18,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace selfmodel {
@@ -45,14 +46,19 @@ class ShardPool {
     return static_cast<int>(static_cast<std::int64_t>(k) * n_ / threads_);
   }
 
-  /// Calls fn(i) once for every item i in [0, n), in parallel; returns when all are done.
+  /// Calls fn(i) once for every item i in [0, n), in parallel; returns when all are done. `fn`
+  /// may also take (i, k), k in [0, threads) the thread that runs item i (for per-thread scratch:
+  /// which k runs an item depends on timing, so an item's result must not depend on k).
   /// `steal = false` runs every item on its owner thread (used when an item's memory should be
   /// allocated by its owner). Rethrows the first exception an item threw (the others still run).
   /// `fn` is called through a plain function pointer: no allocation per round.
   template <class F>
   void run(const F& fn, bool steal = true) {
     ctx_ = &fn;
-    call_ = [](const void* f, int i) { (*static_cast<const F*>(f))(i); };
+    if constexpr (std::is_invocable_v<const F&, int, int>)
+      call_ = [](const void* f, int i, int k) { (*static_cast<const F*>(f))(i, k); };
+    else
+      call_ = [](const void* f, int i, int) { (*static_cast<const F*>(f))(i); };
     steal_ = steal;
     for (int k = 0; k < threads_; ++k) shards_[static_cast<std::size_t>(k)].range.store(pack(begin(k), begin(k + 1)), std::memory_order_relaxed);
     pending_.store(threads_ - 1, std::memory_order_relaxed);
@@ -100,7 +106,7 @@ class ShardPool {
   void work(int k) {
     auto run_item = [&](int i) {
       try {
-        call_(ctx_, i);
+        call_(ctx_, i, k);
       } catch (...) {
         if (!errors_[static_cast<std::size_t>(k)]) errors_[static_cast<std::size_t>(k)] = std::current_exception();
       }
@@ -166,7 +172,7 @@ class ShardPool {
   std::vector<Shard> shards_;
   std::vector<std::exception_ptr> errors_;  // per thread; read by the caller after the round
   const void* ctx_ = nullptr;                     // the current round's callable
-  void (*call_)(const void*, int) = nullptr;      // calls it
+  void (*call_)(const void*, int, int) = nullptr;  // calls it (item, thread)
   bool steal_ = true;
   std::atomic<bool> stop_{false};
   alignas(64) std::atomic<std::uint64_t> generation_{0};

@@ -93,8 +93,8 @@ struct MemberState {
   std::string stop_reason = "max_epochs";
 };
 
-// The buffers of one member's epoch. With more than one thread every member has its own, so
-// that which thread runs a member never changes what it computes.
+// The buffers of one member's epoch, one set per thread. Every use writes them before reading,
+// so which thread (and which earlier member) used them never changes what a member computes.
 struct MemberScratch {
   MlpWorkspace<float> ws;
   Eigen::MatrixXf xb, yb, dyb;
@@ -228,13 +228,14 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
   if (multi) rd_train = rollout::make_rollout_data<float>(tr, X);
 
   // Members train in parallel, one epoch of every active member per round (a fixed partition
-  // with stealing; each member's result depends only on its own state and stream).
+  // with stealing; each member's result depends only on its own state and stream, never on the
+  // scratch's earlier contents, so the scratch is per thread: at H_sel = 25 one is ~100 MB).
   const int threads = std::min(fit_threads(), k_count);
   std::optional<ShardPool> pool;
   if (threads > 1) pool.emplace(threads, k_count);
   std::vector<MemberScratch> scratch;
-  scratch.reserve(static_cast<std::size_t>(threads > 1 ? k_count : 1));
-  for (int k = 0; k < (threads > 1 ? k_count : 1); ++k) {
+  scratch.reserve(static_cast<std::size_t>(threads));
+  for (int k = 0; k < threads; ++k) {
     MemberScratch& sc = scratch.emplace_back(MemberScratch{
         MlpWorkspace<float>(spec, std::max<Index>(batch, 1024)), Eigen::MatrixXf(s + a, batch),
         Eigen::MatrixXf(s, batch), Eigen::MatrixXf(spec.output_dim(), batch),
@@ -242,14 +243,12 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     if (h_sel > 1) sc.sel_ws.emplace(spec, s, h_sel, 1024);
     if (multi) sc.train_ws.emplace(spec, s, horizon, batch);
   }
-  auto scratch_of = [&](int k) -> MemberScratch& {
-    return scratch[static_cast<std::size_t>(threads > 1 ? k : 0)];
-  };
+  // fn(member k, scratch of the thread that runs it).
   auto for_each_member = [&](const auto& fn) {
     if (pool)
-      pool->run(fn);
+      pool->run([&](int k, int thread) { fn(k, scratch[static_cast<std::size_t>(thread)]); });
     else
-      for (int k = 0; k < k_count; ++k) fn(k);
+      for (int k = 0; k < k_count; ++k) fn(k, scratch.front());
   };
   // The hold-out loss that early stopping and the elites use.
   // Windows start at every hold-out transition up to 2000 windows, every k-th beyond (k fixed by
@@ -336,7 +335,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     };
     std::vector<EpochResult> results(static_cast<std::size_t>(k_count));
     for (int epoch = 1; epoch <= max_epochs; ++epoch) {
-      for_each_member([&](int k) {
+      for_each_member([&](int k, MemberScratch& sc) {
         MemberState& m = members[static_cast<std::size_t>(k)];
         EpochResult& r = results[static_cast<std::size_t>(k)];
         r = EpochResult{};
@@ -346,7 +345,6 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
         for (Index i = n - 1; i > 0; --i)
           std::swap(m.idx[static_cast<std::size_t>(i)],
                     m.idx[static_cast<std::size_t>(m.rng.uniform_int(static_cast<std::uint64_t>(i + 1)))]);
-        MemberScratch& sc = scratch_of(k);
         r.train = epoch_fn(m, sc);
         (rollout_phase ? m.rollout_epochs : m.epochs) = epoch;
         const double h = selection_loss(m, sc);
@@ -392,10 +390,10 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
     // optimiser; the one-step weights stay the best until an H-step epoch beats them.
     const bool rescore = one_step_selection;
     one_step_selection = false;
-    for_each_member([&](int k) {
+    for_each_member([&](int k, MemberScratch& sc) {
       MemberState& m = members[static_cast<std::size_t>(k)];
       if (m.best_epoch != 0) m.net.params() = m.best.params();
-      if (rescore && m.best_epoch != 0) m.best_loss = selection_loss(m, scratch_of(k));  // the warm start on H_sel
+      if (rescore && m.best_epoch != 0) m.best_loss = selection_loss(m, sc);  // the warm start on H_sel
       m.adam = Adam<float>(m.net.num_params(), adam_opts);
       m.active = m.stop_reason != "non_finite";
       m.since_best = 0;
