@@ -85,12 +85,20 @@ void BM_MemberForwardOnly(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * b);
 }
 
-void BM_Fit1000Ant(benchmark::State& state) {
-  static const Dataset data = [] {
+// Real Ant random-motion transitions (seed 0), collected once per size.
+const Dataset& ant_random_motion(std::int64_t steps) {
+  static std::map<std::int64_t, Dataset> cache;
+  auto it = cache.find(steps);
+  if (it == cache.end()) {
     CollectOptions c;
-    c.steps = 1000;
-    return collect_random_motion(load_robot("ant"), c, 0);
-  }();
+    c.steps = steps;
+    it = cache.emplace(steps, collect_random_motion(load_robot("ant"), c, 0)).first;
+  }
+  return it->second;
+}
+
+void BM_Fit1000Ant(benchmark::State& state) {
+  const Dataset& data = ant_random_motion(1000);
   SelfModelOptions o;
   o.ensemble = static_cast<int>(state.range(0));
   for (auto _ : state) {
@@ -103,11 +111,7 @@ void BM_Fit1000Ant(benchmark::State& state) {
 // one-step (arg 0) or the transfer configuration's multi-step loss (arg 1: horizon 10, decay
 // 0.9, selection on the 25-step open-loop error), on `threads` threads (arg 2).
 void BM_FitThreads(benchmark::State& state) {
-  static const Dataset data = [] {
-    CollectOptions c;
-    c.steps = 10000;
-    return collect_random_motion(load_robot("ant"), c, 0);
-  }();
+  const Dataset& data = ant_random_motion(10000);
   SelfModelOptions o;
   o.max_epochs = 3;
   o.patience = 100;
