@@ -92,18 +92,21 @@ def make_imagined(model, data, task="walk", num_envs=1, seed=0, robot=None, mode
     return VectorEnv(core, seed)
 
 
-def fit(data, seed=0, model=None, metrics=None):
+def fit(data, seed=0, model=None, metrics=None, threads=1):
     """Fits a self-model on `data` as selfmodel-train-model does (same config: seed, the `model`
-    section's keys such as hidden, ensemble, max_epochs, and the `metrics` section's). Returns
-    (SelfModel, report) where report holds the fit summary and the hold-out metrics."""
+    section's keys such as hidden, ensemble, max_epochs, and the `metrics` section's). The
+    ensemble members train on up to `threads` threads (one member per thread; the same model
+    for any value, as --fit-threads). Returns (SelfModel, report) where report holds the fit
+    summary and the hold-out metrics."""
     if not isinstance(data, Dataset):
         raise TypeError(f"data: expected a selfmodel.Dataset, found {type(data).__name__}")
     seed = _int("seed", seed, 0)
+    threads = _int("threads", threads, 1)
     for name, value in (("model", model), ("metrics", metrics)):
         if value is not None and not isinstance(value, dict):
             raise TypeError(f"{name}: expected a dict of options, found {type(value).__name__}")
     config = {"seed": seed, "model": model or {}, "metrics": metrics or {}}
-    fitted, report = _core.fit_json(data, json.dumps(config))
+    fitted, report = _core.fit_json(data, json.dumps(config), threads)
     return fitted, json.loads(report)
 
 

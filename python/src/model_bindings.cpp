@@ -12,6 +12,7 @@
 #include "selfmodel/experiment/collect.hpp"
 #include "selfmodel/experiment/train_model.hpp"
 #include "selfmodel/model/dataset.hpp"
+#include "selfmodel/model/fit_threads.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/self_model.hpp"
 #include "selfmodel/sim/robot_model.hpp"
@@ -111,14 +112,21 @@ void refuse_overwrite(const std::string& path, bool overwrite) {
 }
 
 // selfmodel-train-model's fit in memory: the same config (seed, model, metrics), split, fit
-// and hold-out metrics; the model's info holds the fit summary as the app's file does.
+// and hold-out metrics; the model's info holds the fit summary as the app's file does. The
+// members train on `threads` threads (set_fit_threads: the same model for any value); the
+// process setting is restored afterwards.
 std::pair<std::unique_ptr<PyModel>, std::string> fit(const DatasetPtr& data,
-                                                     const std::string& config_json) {
+                                                     const std::string& config_json, int threads) {
   const auto cfg = options_from_json<TrainModelConfig>(config_json, "fit options");
   std::unique_ptr<PyModel> result;
   nlohmann::json report;
   {
     py::gil_scoped_release release;
+    struct RestoreThreads {
+      int before = fit_threads();
+      ~RestoreThreads() { set_fit_threads(before); }
+    } restore;
+    set_fit_threads(threads);
     const DatasetSplit split = split_for_fit(*data, cfg.model, cfg.seed);
     FitSummary summary;
     SelfModel model = fit_self_model(split, cfg.model, cfg.seed, {}, &summary);
@@ -206,7 +214,7 @@ void bind_model(py::module_& m) {
       .def_property_readonly("num_transitions", &Dataset::num_transitions)
       .def_property_readonly("num_episodes", &Dataset::num_episodes);
 
-  m.def("fit_json", &fit, py::arg("data"), py::arg("config_json"));
+  m.def("fit_json", &fit, py::arg("data"), py::arg("config_json"), py::arg("threads") = 1);
   m.def("collect_json", [](const std::string& robot, const std::string& options_json, std::uint64_t seed) {
     const auto opts = options_from_json<CollectOptions>(options_json, "collect options");
     auto model = load_robot(robot);

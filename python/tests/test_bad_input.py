@@ -115,3 +115,5 @@ def test_bad_files_and_datasets(tmp_path, hopper_data):
         selfmodel.fit(d, model={"hiden": [8]})
     with pytest.raises(TypeError, match="expected a selfmodel.Dataset"):
         selfmodel.fit("data.npz")
+    with pytest.raises(ValueError, match="threads: expected an int >= 1, found 0"):
+        selfmodel.fit(d, threads=0)

@@ -67,9 +67,11 @@ def test_dataset_from_env_arrays_fits_deterministically(tmp_path):
     m1, report = selfmodel.fit(data, seed=5, model=opts)
     m2, _ = selfmodel.fit(data, seed=5, model=opts)
     m3, _ = selfmodel.fit(data, seed=6, model=opts)
-    # Same seed, same weights (the bytes differ only in the fit's timing in info).
-    p1, p2, p3 = (m.predict(S, A) for m in (m1, m2, m3))
+    m4, _ = selfmodel.fit(data, seed=5, model=opts, threads=2)
+    # Same seed, same weights on 1 or 2 threads (the bytes differ only in the fit's timing in info).
+    p1, p2, p3, p4 = (m.predict(S, A) for m in (m1, m2, m3, m4))
     assert p1.tobytes() == p2.tobytes() and p1.tobytes() != p3.tobytes()
+    assert p4.tobytes() == p1.tobytes()
     assert report["fit"]["transitions"] == 400 and "holdout" in report
     assert m1.info["fit"]["transitions"] == 400
     m1.save(str(tmp_path / "m.smself"))
