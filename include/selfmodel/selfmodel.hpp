@@ -35,6 +35,7 @@
 #include "selfmodel/nn/running_mean_std.hpp"
 #include "selfmodel/nn/serialize.hpp"
 #include "selfmodel/model/dataset.hpp"
+#include "selfmodel/model/fit_threads.hpp"
 #include "selfmodel/model/model_metrics.hpp"
 #include "selfmodel/model/self_model.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
