@@ -39,8 +39,12 @@ void print_table(std::ostream& out, const std::string& title, const selfmodel::M
   row("model", m.model);
   row("linear", m.linear);
   row("no_change", m.no_change);
+  if (m.model_clipped) row("model_clip", *m.model_clipped);
+  if (m.linear_clipped) row("linear_clip", *m.linear_clipped);
   out << "  (one-step: MSE in units of Var(s'-s); H: MSE of the state after H open-loop steps in "
-         "units of Var(s))\n";
+         "units of Var(s)";
+  if (m.model_clipped) out << "; _clip: every predicted state clipped to the training range, as the imagined env does";
+  out << ")\n";
   const selfmodel::UncertaintyMetrics& u = m.uncertainty;
   out << "  uncertainty (one step, normalised s'-s): coverage 1 sigma " << fmtnum(u.coverage_1sigma)
       << ", 2 sigma " << fmtnum(u.coverage_2sigma) << " (calibrated: 0.683, 0.954)";

@@ -312,7 +312,7 @@ int measure_trusted_horizon(const SelfModel& model, const DatasetSplit& split, c
 }
 
 nlohmann::json ModelMetrics::to_json() const {
-  return {{"units",
+  nlohmann::json j = {{"units",
            {{"one_step_mse", "mean over values of ((predicted - real) / std of s'-s)^2"},
             {"open_loop_mse", "mean over values of ((predicted - real) / std of s)^2 after H steps"},
             {"disagreement", "mean over values of the across-member variance / var of s"}}},
@@ -332,6 +332,10 @@ nlohmann::json ModelMetrics::to_json() const {
                      "every step 1..H"},
             {"model_curve", model_curve},
             {"linear_curve", linear_curve}}}};
+  // Written only when computed, so that default metrics files keep their keys.
+  if (model_clipped) j["model_clipped"] = errors_json(*model_clipped, state_names);
+  if (linear_clipped) j["linear_clipped"] = errors_json(*linear_clipped, state_names);
+  return j;
 }
 
 ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, const Dataset& eval,
@@ -391,6 +395,30 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd*) { nx = lin.predict(cs, ca); },
           m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr, &m.linear_curve);
+  if (options.clipped_rollouts) {
+    // The imagined env's box (ModelVecEnv): the training data's range ± margin · range.
+    const Eigen::VectorXd lo = train.states.rowwise().minCoeff(), hi = train.states.rowwise().maxCoeff();
+    const Eigen::VectorXd pad = options.clip_margin * (hi - lo);
+    const Eigen::VectorXd box_lo = lo - pad, box_hi = hi + pad;
+    auto clip = [&](Eigen::MatrixXd& nx) { nx = nx.cwiseMax(box_lo.replicate(1, nx.cols())).cwiseMin(box_hi.replicate(1, nx.cols())); };
+    m.model_clipped = m.model;
+    m.linear_clipped = m.linear;
+    Eigen::MatrixXd spread;
+    rollout(eval, starts, options.horizons, s_inv_std,
+            [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx, Eigen::MatrixXd*) {
+              // The same ensemble-mean path as the unclipped rollout (its spread unused).
+              spread.resize(nx.rows(), nx.cols());
+              model.predict_with_spread(cs, ca, nx, spread, ws);
+              clip(nx);
+            },
+            m.model_clipped->open_loop_mse, m.model_clipped->open_loop_mse_per_channel, nullptr, nullptr);
+    rollout(eval, starts, options.horizons, s_inv_std,
+            [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx, Eigen::MatrixXd*) {
+              nx = lin.predict(cs, ca);
+              clip(nx);
+            },
+            m.linear_clipped->open_loop_mse, m.linear_clipped->open_loop_mse_per_channel, nullptr, nullptr);
+  }
   m.trusted_fraction = options.trusted_fraction;
   m.trusted_horizon = trusted_horizon(m.model_curve, m.linear_curve, options.trusted_fraction);
   return m;

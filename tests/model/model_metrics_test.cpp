@@ -182,3 +182,48 @@ TEST(ModelMetrics, ModelErrorsMatchAnIndependentLoopOverItsPredictions) {
   EXPECT_DOUBLE_EQ(u.disagreement_error_auc, static_cast<double>(below) / 2.0);
   EXPECT_NEAR(u.disagreement_error_spearman, spearman_correlation(dis, err), 1e-12);
 }
+
+TEST(ModelMetrics, ClippedRolloutsAgainstHandComputedValues) {
+  // The linear baseline s' = s + a + 0.5 rolled out with every predicted state clipped to the
+  // training range [−1, 1] ± margin · 2 (starts are real states and stay unclipped).
+  const DatasetSplit split = hand_split();
+  const SelfModel m = hand_model(split);
+  MetricsOptions mo = hand_metrics_options();
+  mo.clipped_rollouts = true;
+  mo.clip_margin = 0.0;
+  const double var_s = 0.5 + 1e-6;
+  auto near = [](double got, double want) { EXPECT_NEAR(got, want, 1e-5 * std::max(1.0, std::abs(want))); };
+  {
+    const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+    ASSERT_TRUE(mm.linear_clipped && mm.model_clipped);
+    // From 0: 1.5→1 (real 1), 2.5→1 (real 3), 0.5 (real 2); from 1: 2.5→1 (real 3), 0.5 (real 2);
+    // from 3: 2.5→1 (real 2). H = 1: (0 + 4 + 1) / 3; H = 2: (4 + 2.25) / 2; H = 3: 2.25.
+    near(mm.linear_clipped->open_loop_mse[0], (5.0 / 3.0) / var_s);
+    near(mm.linear_clipped->open_loop_mse[1], 3.125 / var_s);
+    near(mm.linear_clipped->open_loop_mse[2], 2.25 / var_s);
+    EXPECT_EQ(mm.linear_clipped->one_step_mse, mm.linear.one_step_mse);  // one-step stays unclipped
+    const nlohmann::json j = mm.to_json();
+    EXPECT_TRUE(j.contains("model_clipped") && j.contains("linear_clipped"));
+  }
+  mo.clip_margin = 0.5;  // box [−2, 2]
+  {
+    const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+    // From 0: 1.5 (real 1), 3→2 (real 3), 1.5 (real 2); from 1: 2.5→2 (real 3), 1.5 (real 2);
+    // from 3: 2.5→2 (real 2). H = 1: (0.25 + 1 + 0) / 3; H = 2: (1 + 0.25) / 2; H = 3: 0.25.
+    near(mm.linear_clipped->open_loop_mse[0], (1.25 / 3.0) / var_s);
+    near(mm.linear_clipped->open_loop_mse[1], 0.625 / var_s);
+    near(mm.linear_clipped->open_loop_mse[2], 0.25 / var_s);
+  }
+  mo.clip_margin = 1e9;  // a box nothing reaches: the clipped rollouts are the plain ones
+  {
+    const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+    EXPECT_EQ(mm.model_clipped->open_loop_mse, mm.model.open_loop_mse);
+    EXPECT_EQ(mm.linear_clipped->open_loop_mse, mm.linear.open_loop_mse);
+  }
+  // Off by default: no clipped figures and no keys in the JSON.
+  const ModelMetrics plain = evaluate_self_model(m, split.train, split.holdout, hand_metrics_options());
+  EXPECT_FALSE(plain.model_clipped || plain.linear_clipped);
+  EXPECT_FALSE(plain.to_json().contains("model_clipped"));
+  mo.clip_margin = -0.1;
+  EXPECT_THROW(evaluate_self_model(m, split.train, split.holdout, mo), ConfigError);
+}

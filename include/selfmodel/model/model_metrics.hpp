@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -45,6 +46,11 @@ struct MetricsOptions {
   /// state's variance) stays below this fraction and below the linear model's at every step
   /// 1..H. 0.5: the prediction still explains at least half of each value's variance.
   double trusted_fraction = 0.5;
+  /// Also roll the model and the linear baseline out with every predicted state clipped to the
+  /// training data's range ± clip_margin · range per value, as the imagined env does
+  /// (ModelEnvOptions::clip_states): the error of the model as PPO meets it. Off by default.
+  bool clipped_rollouts = false;
+  double clip_margin = 0.1;  ///< fraction of each value's training range added on both sides
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -54,6 +60,11 @@ struct MetricsOptions {
       "h* = largest H with the open-loop error below this fraction of the state variance and below the linear "
       "model's at every step",
       Range::positive());
+    v("clipped_rollouts", clipped_rollouts,
+      "also report open-loop errors with predicted states clipped to the training range, as the imagined env "
+      "clips them");
+    v("clip_margin", clip_margin, "clipped_rollouts: margin as a fraction of each value's training range",
+      Range::at_least(0.0));
   }
 };
 
@@ -133,6 +144,9 @@ struct ModelMetrics {
   PredictorErrors model;         ///< the self-model (ensemble mean)
   PredictorErrors no_change;     ///< baseline s' = s
   PredictorErrors linear;        ///< baseline LinearDynamics fitted on the training data
+  /// With MetricsOptions::clipped_rollouts: the model's and the linear baseline's open-loop
+  /// errors with every predicted state clipped to the training range (one-step errors unclipped).
+  std::optional<PredictorErrors> model_clipped, linear_clipped;
   /// Per horizon: mean over values and starts of the across-member variance of the predicted
   /// state along the model's open-loop rollouts, in (σ_s)² units like open_loop_mse (0 if K = 1).
   std::vector<double> disagreement;
