@@ -89,11 +89,17 @@ namespace {
 // The hybrid's real phase: PPO on the real robot (one world) for exactly `steps` steps from a
 // copy of `current`, with the imagined phases' PPO settings but rollouts of up to 256 steps in
 // 4 minibatches (the model-free arm's, ppo_options_for_budget); its transitions are the round's
-// data. The trained policy goes to *policy, its update count to *updates.
-Dataset real_ppo_phase(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
-                       std::shared_ptr<const Task> task, const GaussianPolicy& current, std::int64_t steps,
-                       const PpoOptions& imagined_ppo, std::uint64_t seed, std::optional<GaussianPolicy>* policy,
-                       int* updates, std::vector<double>* episode_returns) {
+// data.
+struct RealPpoPhase {
+  Dataset data;                  ///< the phase's transitions, as recorded
+  GaussianPolicy policy;         ///< the policy after the phase
+  int updates = 0;               ///< PPO updates run
+  std::vector<double> returns;   ///< returns of the episodes it finished
+};
+
+RealPpoPhase real_ppo_phase(std::shared_ptr<const RobotModel> robot, const BulletEnvOptions& env,
+                            std::shared_ptr<const Task> task, const GaussianPolicy& current, std::int64_t steps,
+                            const PpoOptions& imagined_ppo, std::uint64_t seed) {
   BulletEnvOptions one = env;
   one.num_envs = 1;
   BulletVecEnv real(robot, one, std::move(task));
@@ -105,10 +111,9 @@ Dataset real_ppo_phase(std::shared_ptr<const RobotModel> robot, const BulletEnvO
   o.num_steps = budget.num_steps;
   o.num_minibatches = budget.num_minibatches;
   PpoResult r = train_ppo(recording, o, seed, {}, &current);
-  *policy = std::move(r.policy);
-  *updates = r.summary.updates;
-  episode_returns->insert(episode_returns->end(), rec.episode_returns().begin(), rec.episode_returns().end());
-  return rec.finish();
+  RealPpoPhase out{Dataset{}, std::move(r.policy), r.summary.updates, rec.episode_returns()};
+  out.data = rec.finish();
+  return out;
 }
 
 }  // namespace
@@ -150,18 +155,22 @@ IterativeResult train_dyna_iterative(std::shared_ptr<const RobotModel> robot,
     // Each phase of each round is its own progress stage, so its rate is its own.
     const ProgressCallback progress =
         prefix_stage(callbacks.progress, "round " + std::to_string(r + 1) + "/" + std::to_string(phases) + ": ");
-    std::optional<GaussianPolicy> real_policy;  // the hybrid's policy after its real PPO phase
+    std::optional<RealPpoPhase> real_phase;  // the hybrid's real PPO phase (its policy is `current` after it)
     if (r > 0) {
       const std::int64_t n = split.rounds[static_cast<std::size_t>(r - 1)];
       std::vector<double> returns;
       report_progress(progress, {"real episodes", 0, n, "steps", {}});
-      const Dataset fresh =
-          options.iterative.ppo_on_real
-              ? real_ppo_phase(robot, real_env, task, *current, n, options.ppo, rr.derive("real_ppo").next_u64(),
-                               &real_policy, &round.real_ppo_updates, &returns)
-              : collect_policy_transitions(robot, real_env, task, *current, n, options.iterative.sample_actions,
+      Dataset fresh;
+      if (options.iterative.ppo_on_real) {
+        real_phase = real_ppo_phase(robot, real_env, task, *current, n, options.ppo, rr.derive("real_ppo").next_u64());
+        fresh = std::move(real_phase->data);
+        returns = real_phase->returns;
+        round.real_ppo_updates = real_phase->updates;
+        current = &real_phase->policy;
+      } else {
+        fresh = collect_policy_transitions(robot, real_env, task, *current, n, options.iterative.sample_actions,
                                            rr.derive("collect").next_u64(), &returns);
-      if (options.iterative.ppo_on_real) current = &*real_policy;
+      }
       report_progress(progress, {"real episodes", fresh.num_transitions(), n, "steps",
                                  {{"episodes", static_cast<double>(returns.size())}}});
       round.added = fresh.num_transitions();
