@@ -396,10 +396,10 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
               Eigen::MatrixXd*) { nx = lin.predict(cs, ca); },
           m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr, &m.linear_curve);
   if (options.clipped_rollouts) {
-    // The imagined env's box (ModelVecEnv): the training data's range ± margin · range.
-    const Eigen::VectorXd lo = train.states.rowwise().minCoeff(), hi = train.states.rowwise().maxCoeff();
-    const Eigen::VectorXd pad = options.clip_margin * (hi - lo);
-    const Eigen::VectorXd box_lo = lo - pad, box_hi = hi + pad;
+    // The imagined env's box: model_env_data's range of the training data ± margin · range.
+    const ModelEnvData env_data = model_env_data(train);
+    const Eigen::VectorXd pad = options.clip_margin * (env_data.state_max - env_data.state_min);
+    const Eigen::VectorXd box_lo = env_data.state_min - pad, box_hi = env_data.state_max + pad;
     auto clip = [&](Eigen::MatrixXd& nx) { nx = nx.cwiseMax(box_lo.replicate(1, nx.cols())).cwiseMin(box_hi.replicate(1, nx.cols())); };
     m.model_clipped = m.model;
     m.linear_clipped = m.linear;

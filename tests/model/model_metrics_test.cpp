@@ -185,7 +185,8 @@ TEST(ModelMetrics, ModelErrorsMatchAnIndependentLoopOverItsPredictions) {
 
 TEST(ModelMetrics, ClippedRolloutsAgainstHandComputedValues) {
   // The linear baseline s' = s + a + 0.5 rolled out with every predicted state clipped to the
-  // training range [−1, 1] ± margin · 2 (starts are real states and stay unclipped).
+  // training range of states and next states, [−1, 2], ± margin · 3 (starts are real states and
+  // stay unclipped).
   const DatasetSplit split = hand_split();
   const SelfModel m = hand_model(split);
   MetricsOptions mo = hand_metrics_options();
@@ -196,22 +197,21 @@ TEST(ModelMetrics, ClippedRolloutsAgainstHandComputedValues) {
   {
     const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
     ASSERT_TRUE(mm.linear_clipped && mm.model_clipped);
-    // From 0: 1.5→1 (real 1), 2.5→1 (real 3), 0.5 (real 2); from 1: 2.5→1 (real 3), 0.5 (real 2);
-    // from 3: 2.5→1 (real 2). H = 1: (0 + 4 + 1) / 3; H = 2: (4 + 2.25) / 2; H = 3: 2.25.
-    near(mm.linear_clipped->open_loop_mse[0], (5.0 / 3.0) / var_s);
-    near(mm.linear_clipped->open_loop_mse[1], 3.125 / var_s);
-    near(mm.linear_clipped->open_loop_mse[2], 2.25 / var_s);
-    EXPECT_EQ(mm.linear_clipped->one_step_mse, mm.linear.one_step_mse);  // one-step stays unclipped
-    const nlohmann::json j = mm.to_json();
-    EXPECT_TRUE(j.contains("model_clipped") && j.contains("linear_clipped"));
-  }
-  mo.clip_margin = 0.5;  // box [−2, 2]
-  {
-    const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
     // From 0: 1.5 (real 1), 3→2 (real 3), 1.5 (real 2); from 1: 2.5→2 (real 3), 1.5 (real 2);
     // from 3: 2.5→2 (real 2). H = 1: (0.25 + 1 + 0) / 3; H = 2: (1 + 0.25) / 2; H = 3: 0.25.
     near(mm.linear_clipped->open_loop_mse[0], (1.25 / 3.0) / var_s);
     near(mm.linear_clipped->open_loop_mse[1], 0.625 / var_s);
+    near(mm.linear_clipped->open_loop_mse[2], 0.25 / var_s);
+    EXPECT_EQ(mm.linear_clipped->one_step_mse, mm.linear.one_step_mse);  // one-step stays unclipped
+    const nlohmann::json j = mm.to_json();
+    EXPECT_TRUE(j.contains("model_clipped") && j.contains("linear_clipped"));
+  }
+  mo.clip_margin = 0.5;  // box [−2.5, 3.5]: no prediction reaches it
+  {
+    const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+    // The unclipped rollouts: H = 1: 0.25; H = 2: 0; H = 3: 0.25.
+    near(mm.linear_clipped->open_loop_mse[0], 0.25 / var_s);
+    near(mm.linear_clipped->open_loop_mse[1], 0.0);
     near(mm.linear_clipped->open_loop_mse[2], 0.25 / var_s);
   }
   mo.clip_margin = 1e9;  // a box nothing reaches: the clipped rollouts are the plain ones

@@ -47,8 +47,9 @@ struct MetricsOptions {
   /// 1..H. 0.5: the prediction still explains at least half of each value's variance.
   double trusted_fraction = 0.5;
   /// Also roll the model and the linear baseline out with every predicted state clipped to the
-  /// training data's range ± clip_margin · range per value, as the imagined env does
-  /// (ModelEnvOptions::clip_states): the error of the model as PPO meets it. Off by default.
+  /// training data's range (states and next states, model_env_data) ± clip_margin · range per
+  /// value, as the imagined env does (ModelEnvOptions::clip_states): the error of the model as
+  /// PPO meets it. Off by default.
   bool clipped_rollouts = false;
   double clip_margin = 0.1;  ///< fraction of each value's training range added on both sides
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
