@@ -296,9 +296,9 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
       m.net.backward(ws, dyb.leftCols(c), grad);
       if (options.grad_clip > 0.0) {
         if (gaussian)
-          clip_grad_norm(options.grad_clip, grad, bounds_grad);
+          clip_grad_norm_if_over(options.grad_clip, grad, bounds_grad);
         else
-          clip_grad_norm(options.grad_clip, grad);
+          clip_grad_norm_if_over(options.grad_clip, grad);
       }
       m.adam.step(m.net.params(), grad);
       if (gaussian) m.bounds_adam.step(m.bounds, bounds_grad);
@@ -320,7 +320,7 @@ SelfModel fit_self_model(const DatasetSplit& split, const SelfModelOptions& opti
                                         reinterpret_cast<const std::int64_t*>(m.idx.data() + at), c, horizon,
                                         options.rollout_loss.decay, options.input_noise, &m.rng, *sc.train_ws, grad) *
                   static_cast<double>(c);
-      if (options.grad_clip > 0.0) clip_grad_norm(options.grad_clip, grad);
+      if (options.grad_clip > 0.0) clip_grad_norm_if_over(options.grad_clip, grad);
       m.adam.step(m.net.params(), grad);
     }
     return loss_sum / static_cast<double>(windows);

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "selfmodel/core/error.hpp"
 #include "selfmodel/nn/adam.hpp"
@@ -93,6 +95,39 @@ TEST(ClipGradNorm, GlobalOverSeveralVectors) {
   clip_grad_norm(1.0, d.head(2));
   EXPECT_NEAR(d.head(2).norm(), 1.0, 1e-6);
   EXPECT_EQ(d[3], 2.0);
+}
+
+// clip_grad_norm_if_over must leave exactly the gradients clip_grad_norm leaves, on both sides
+// of the threshold and at it (the unordered bound decides only far below max_norm).
+TEST(ClipGradNorm, IfOverGivesClipGradNormsBitsBelowAtAndAbove) {
+  std::mt19937 gen(7);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  int scaled = 0, untouched = 0;
+  for (const int n : {1, 7, 8, 9, 1000, 72459}) {
+    VectorXf base(n);
+    for (int i = 0; i < n; ++i) base[i] = normal(gen) * 1e-2f;
+    VectorXd tail(3);
+    tail << 0.01, -0.02, 0.03;
+    const double norm = global_grad_norm(base, tail);
+    // Far below, just below, exactly at, just above, far above; the exact norm of (base, tail).
+    for (const double max_norm : {10.0 * norm, norm * (1 + 1e-9), norm, norm * (1 - 1e-9), 0.1 * norm}) {
+      VectorXf a = base, b = base;
+      VectorXd ta = tail, tb = tail;
+      clip_grad_norm(max_norm, a, ta);
+      const bool did = clip_grad_norm_if_over(max_norm, b, tb);
+      ASSERT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * n), 0) << "n " << n << " max_norm/norm " << max_norm / norm;
+      ASSERT_EQ(std::memcmp(ta.data(), tb.data(), sizeof(double) * 3), 0);
+      EXPECT_EQ(did, norm > max_norm);
+      (did ? scaled : untouched) += 1;
+    }
+  }
+  EXPECT_GT(scaled, 0);
+  EXPECT_GT(untouched, 0);
+  // Non-finite gradients are left alone, as clip_grad_norm leaves them.
+  VectorXf c = VectorXf::Constant(16, 1.0f);
+  c[3] = NAN;
+  EXPECT_FALSE(clip_grad_norm_if_over(1.0, c));
+  EXPECT_EQ(c[0], 1.0f);
 }
 
 TEST(MseLoss, ValueAndGradient) {

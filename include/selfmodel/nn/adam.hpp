@@ -73,6 +73,33 @@ template <typename First, typename... Rest>
 double sum_squares(const First& g, const Rest&... rest) {
   return g.template cast<double>().squaredNorm() + sum_squares(rest...);
 }
+// Σ g_i² in double with eight independent accumulators: a bound for the clip decision, not
+// clip_grad_norm's value (that one adds in index order, one long dependency chain).
+template <typename G>
+double sum_squares_unordered(const G& g) {
+  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  const Eigen::Index n = g.size(), n8 = n - n % 8;
+  for (Eigen::Index i = 0; i < n8; i += 8)
+    for (int k = 0; k < 8; ++k) {
+      const double x = static_cast<double>(g.coeff(i + k));
+      acc[k] += x * x;
+    }
+  for (Eigen::Index i = n8; i < n; ++i) {
+    const double x = static_cast<double>(g.coeff(i));
+    acc[0] += x * x;
+  }
+  return ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+}
+inline double sum_squares_unordered() { return 0.0; }
+template <typename First, typename... Rest>
+double sum_squares_unordered(const First& g, const Rest&... rest) {
+  return sum_squares_unordered(g) + sum_squares_unordered(rest...);
+}
+inline Eigen::Index total_size() { return 0; }
+template <typename First, typename... Rest>
+Eigen::Index total_size(const First& g, const Rest&... rest) {
+  return g.size() + total_size(rest...);
+}
 inline void scale_all(double) {}
 template <typename First, typename... Rest>
 void scale_all(double s, First&& g, Rest&&... rest) {
@@ -100,6 +127,23 @@ double clip_grad_norm(double max_norm, Grads&&... grads) {
   if (std::isfinite(norm) && norm > max_norm)
     nn_detail::scale_all(max_norm / (norm + 1e-6), std::forward<Grads>(grads)...);
   return norm;
+}
+
+/// The same gradients as clip_grad_norm(max_norm, grads...), bit for bit, without its norm:
+/// a sum of squares in any order is within n·2⁻⁵³ (relative) of the index-ordered one, so when
+/// an unordered sum (eight accumulators, several times faster) is below max_norm² by far more
+/// than that, clip_grad_norm would not scale and nothing is done; otherwise clip_grad_norm
+/// runs. For callers that do not use the norm (the self-model fit: one call a minibatch).
+/// Returns whether the gradients were scaled.
+template <typename... Grads>
+bool clip_grad_norm_if_over(double max_norm, Grads&&... grads) {
+  // 1e-6 ≫ n·2⁻⁵³ for n < 1e8 values (2⁻⁵³ ≈ 1.1e-16); larger vectors take the exact path.
+  const double sum = nn_detail::sum_squares_unordered(grads...);
+  if (nn_detail::total_size(grads...) < 100000000 && std::isfinite(sum) &&
+      sum <= max_norm * max_norm * (1.0 - 1e-6))
+    return false;
+  const double norm = clip_grad_norm(max_norm, std::forward<Grads>(grads)...);
+  return std::isfinite(norm) && norm > max_norm;
 }
 
 }  // namespace selfmodel
