@@ -95,6 +95,19 @@ inline VD ldexp_d(VD a, VD exponent) {
   return out * c;
 }
 
+// Whether any lane of a comparison result (0 or -1 per lane) is set.
+inline bool any_lane(VI mask) {
+#if defined(__AVX512F__)
+  return _mm512_test_epi32_mask((__m512i)mask, (__m512i)mask) != 0;
+#elif defined(__AVX__)
+  return !_mm256_testz_si256((__m256i)mask, (__m256i)mask);
+#else
+  for (int i = 0; i < kLf; ++i)
+    if (mask[i]) return true;
+  return false;
+#endif
+}
+
 // Eigen 3.4's pexp_float.
 inline VF exp_f(VF x_in) {
   VF x = vmax(vmin(x_in, splat(88.723f)), splat(-88.723f));
@@ -110,6 +123,11 @@ inline VF exp_f(VF x_in) {
   y1 = y1 * r + splat(5.0000001201E-1f);
   y = y * r3 + y1;
   y = y * r2 + y2;
+  // When every lane's 2^m is a normal float (m in [-126, 127], all finite inputs but the
+  // clamped tails), y · 2^m is one multiply: it rounds the exact product once, as the last of
+  // ldexp_f's four factors does (the first three are exact), so the bits are the same.
+  const VI mi = __builtin_convertvector(m, VI);
+  if (!any_lane((mi < -126) | (mi > 127))) return vmax(y * (VF)((mi + 127) << 23), x_in);
   return vmax(ldexp_f(y, m), x_in);
 }
 
