@@ -102,6 +102,10 @@ add_dependencies(selfmodel selfmodel_git_revision)
 file(GLOB SELFMODEL_WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world*.cpp)
 set_source_files_properties(${SELFMODEL_WORLD_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/shapes.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The contact rows' lane code (src/sim/world_contact_rows.cpp) must round as Bullet's scalar code:
+# GCC 12's SLP vectorizer fuses alternating a*b-c / a*b+c into vfmsubadd even with
+# -ffp-contract=off, so it is off there.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/world_contact_rows.cpp APPEND PROPERTY COMPILE_OPTIONS -fno-tree-slp-vectorize)
 # The CPU check runs before anything else and must itself run on any x86-64 CPU.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/cpu_check.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64)

@@ -22,6 +22,7 @@
 #include "sim/bullet.hpp"
 #include "sim/robot_model_impl.hpp"
 #include "sim/world_broadphase.hpp"
+#include "sim/world_contact_rows.hpp"
 
 namespace selfmodel {
 namespace world_detail {
@@ -440,7 +441,7 @@ struct World::Impl {
   world_detail::OverlapFilter filter;
   world_detail::RobotPairCache pair_cache;
   world_detail::RobotBroadphase broadphase{&pair_cache};
-  btMultiBodyConstraintSolver solver;
+  world_detail::ContactSolver solver;  // Bullet's multibody solver, contact rows built in lanes
   std::unique_ptr<world_detail::RobotWorld> world;
 
   btStaticPlaneShape ground_plane{btVector3(0, 0, 1), 0};
