@@ -13,6 +13,7 @@ namespace world_detail {
 
 thread_local bool ContactSolver::use_bullet_rows = false;
 thread_local std::vector<double>* ContactSolver::row_log = nullptr;
+thread_local long ContactSolver::lane_points = 0;
 
 namespace {
 
@@ -43,8 +44,7 @@ inline LaneVec3 add(const LaneVec3& a, const LaneVec3& b) { return {a.x + b.x, a
 inline LaneVec3 neg(const LaneVec3& a) { return {-a.x, -a.y, -a.z}; }
 inline LaneVec3 scaled(const btVector3& v, Lanes s) { return {all(v.x()) * s, all(v.y()) * s, all(v.z()) * s}; }
 inline LaneVec3 scaled(const LaneVec3& v, Lanes s) { return {v.x * s, v.y * s, v.z * s}; }
-// btVector3::dot: (x + y) + z.
-inline Lanes dot(const LaneVec3& a, const LaneVec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+// btVector3::dot, (x + y) + z, with a shared right operand.
 inline Lanes dot(const LaneVec3& a, const btVector3& b) { return a.x * all(b.x()) + a.y * all(b.y()) + a.z * all(b.z()); }
 // btVector3::cross with a shared left operand.
 inline LaneVec3 cross(const btVector3& a, const LaneVec3& b) {
@@ -101,8 +101,9 @@ const ContactSolver::Body& ContactSolver::body(const btMultiBody* mb) {
 }
 
 // btMultiBody::fillConstraintJacobianMultiDof for a contact (no angular part) in up to four
-// directions at once: jac_[0..6+dofs). The point's local frames are shared by the lanes.
-void ContactSolver::fill_jacobians(const btMultiBody& mb, int link, const btVector3& point, const LaneVec3& dir) {
+// directions at once: jac[0..6+dofs). The point's local frames are shared by the lanes.
+void ContactSolver::fill_jacobians(const btMultiBody& mb, int link, const btVector3& point, const LaneVec3& dir,
+                                   Lanes* jac) {
   const int num_links = mb.getNumLinks();
   const int dofs = mb.getNumDofs();
   const btVector3 p_world = point - mb.getBasePos();
@@ -112,16 +113,16 @@ void ContactSolver::fill_jacobians(const btMultiBody& mb, int link, const btVect
   const btMatrix3x3& rot0 = rot_from_parent[0];
   const btVector3 zero(0, 0, 0);
   const LaneVec3 pxn = cross(p_world, dir);
-  jac_[0] = pxn.x + all(zero.x());
-  jac_[1] = pxn.y + all(zero.y());
-  jac_[2] = pxn.z + all(zero.z());
-  jac_[3] = dir.x;
-  jac_[4] = dir.y;
-  jac_[5] = dir.z;
+  jac[0] = pxn.x + all(zero.x());
+  jac[1] = pxn.y + all(zero.y());
+  jac[2] = pxn.z + all(zero.z());
+  jac[3] = dir.x;
+  jac[4] = dir.y;
+  jac[5] = dir.z;
   p_local_[0] = rot0 * p_world;
   n_local_[0] = mul(rot0, dir);
   n_ang_local_[0] = rot0 * zero;
-  for (int i = 6; i < 6 + dofs; ++i) jac_[static_cast<std::size_t>(i)] = all(0);
+  for (int i = 6; i < 6 + dofs; ++i) jac[i] = all(0);
   if (num_links == 0 || link < 0) return;
 
   path_.clear();
@@ -161,16 +162,16 @@ void ContactSolver::fill_jacobians(const btMultiBody& mb, int link, const btVect
   for (int l : path_) {
     const btMultibodyLink& L = mb.getLink(l);
     for (int d = 0; d < L.m_dofCount; ++d)
-      jac_[static_cast<std::size_t>(6 + L.m_dofOffset + d)] = results_[static_cast<std::size_t>(L.m_dofOffset + d)];
+      jac[6 + L.m_dofOffset + d] = results_[static_cast<std::size_t>(L.m_dofOffset + d)];
   }
 }
 
-// btMultiBody::calcAccelerationDeltasMultiDof of the lanes of jac_ into delta_, for a body
+// btMultiBody::calcAccelerationDeltasMultiDof of the lanes of f (6 + dofs) into out, for a body
 // without kinematic links. A link off the contact's path whose parent is a link is skipped in
 // the downward pass: its force, Y and D^-1 Y are +0, so its contribution to the parent is a
 // signed zero, and the parent's sum (begun at +0, so never -0) is unchanged by it; children of
 // the base are not skipped (the base's sum starts from the rotated force, which may be -0).
-void ContactSolver::unit_responses(const Body& b, int link) {
+void ContactSolver::unit_responses(const Body& b, int link, const Lanes* f, Lanes* out) {
   const btMultiBody& mb = *b.mb;
   const int num_links = mb.getNumLinks();
   const int dofs = mb.getNumDofs();
@@ -180,7 +181,6 @@ void ContactSolver::unit_responses(const Body& b, int link) {
   std::fill(on_path_.begin(), on_path_.end(), 0);
   for (int l = link; l != -1; l = mb.getLink(l).m_parent) on_path_[static_cast<std::size_t>(l)] = 1;
 
-  const Lanes* f = jac_.data();
   if (b.base_static) {
     force_[0] = {zero3(), zero3()};
   } else {
@@ -217,7 +217,6 @@ void ContactSolver::unit_responses(const Body& b, int link) {
     parent.bottom = add(parent.bottom, mul_transposed(rot, add(t.bottom, cross(L.m_cachedRVector, t.top))));
   }
 
-  Lanes* out = delta_.data();
   if (b.base_static) {
     accel_[0] = {zero3(), zero3()};
   } else if (!b.inertia_valid) {
@@ -257,20 +256,23 @@ void ContactSolver::unit_responses(const Body& b, int link) {
   out[3] = vdot.x, out[4] = vdot.y, out[5] = vdot.z;
 }
 
-// The manifolds the lane path covers: the robot against a body without a rigid body (the
-// ground), no rolling or spinning friction, no kinematic link, and none of the solver modes
-// whose extra steps (articulated warm starting, cached friction directions) it leaves out.
+// The manifolds the lane path covers: the robot on side A, against a body without a rigid body
+// (the ground) or a multibody (itself); no rolling or spinning friction, no kinematic link, and
+// none of the solver modes whose extra steps (articulated warm starting, cached friction
+// directions) it leaves out.
 bool ContactSolver::lane_path_applies(btPersistentManifold* manifold, const btContactSolverInfo& info) {
   if (use_bullet_rows) return false;
   if (info.m_solverMode & (SOLVER_USE_ARTICULATED_WARMSTARTING | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING)) return false;
   const auto* fa = btMultiBodyLinkCollider::upcast(manifold->getBody0());
   const auto* fb = btMultiBodyLinkCollider::upcast(manifold->getBody1());
-  if ((fa != nullptr) == (fb != nullptr)) return false;
-  const btMultiBodyLinkCollider* fc = fa ? fa : fb;
-  btCollisionObject* other = const_cast<btCollisionObject*>(fa ? manifold->getBody1() : manifold->getBody0());
-  const int id = getOrInitSolverBody(*other, info.m_timeStep);  // as Bullet's conversion does first
-  if (m_tmpSolverBodyPool[id].m_originalBody) return false;
-  if (!body(fc->m_multiBody).usable) return false;
+  if (!fa || !body(fa->m_multiBody).usable) return false;
+  if (fb) {
+    if (!body(fb->m_multiBody).usable) return false;
+  } else {
+    btCollisionObject* other = const_cast<btCollisionObject*>(manifold->getBody1());
+    const int id = getOrInitSolverBody(*other, info.m_timeStep);  // as Bullet's conversion does first
+    if (m_tmpSolverBodyPool[id].m_originalBody) return false;
+  }
   for (int j = 0; j < manifold->getNumContacts(); ++j) {
     const btManifoldPoint& cp = manifold->getContactPoint(j);
     if (cp.m_combinedSpinningFriction > 0 || cp.m_combinedRollingFriction > 0) return false;
@@ -278,36 +280,53 @@ bool ContactSolver::lane_path_applies(btPersistentManifold* manifold, const btCo
   return true;
 }
 
+void ContactSolver::size_scratch(const btMultiBody& mb) {
+  const std::size_t dofs = static_cast<std::size_t>(mb.getNumDofs() + 6);
+  const std::size_t links1 = static_cast<std::size_t>(mb.getNumLinks() + 1);
+  if (y_.size() < dofs) y_.resize(dofs), results_.resize(dofs);
+  if (n_local_.size() < links1) {
+    n_local_.resize(links1), p_local_.resize(links1), n_ang_local_.resize(links1);
+    force_.resize(links1), accel_.resize(links1), on_path_.resize(links1);
+  }
+}
+
+namespace {
+// One side of a contact row that is a multibody: its Jacobian lanes are along +n (side A) or
+// -n (side B) at that side's point.
+struct Side {
+  btMultiBody* mb = nullptr;
+  int link = -1, ndof = 0, vel_index = -1;
+  const btScalar* velocity = nullptr;
+  btVector3 origin;  // the link's (or base's) world position, for the row's torque arm
+};
+}  // namespace
+
 // btMultiBodyConstraintSolver::convertMultiBodyContact and the setupMultiBodyContactConstraint
 // of its rows, for the manifolds lane_path_applies to: the normal row (lane 0) and the friction
-// rows (lanes 1, 2) of a point share one Jacobian walk and one unit-response pass.
+// rows (lanes 1, 2) of a point share one Jacobian walk and one unit-response pass per side.
 void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btContactSolverInfo& info) {
   auto* obj0 = const_cast<btCollisionObject*>(manifold->getBody0());
   auto* obj1 = const_cast<btCollisionObject*>(manifold->getBody1());
   const auto* fc_a = btMultiBodyLinkCollider::upcast(obj0);
-  const bool on_a = fc_a != nullptr;  // the robot is body A (else B; the other side is static)
-  const btMultiBodyLinkCollider* fc = on_a ? fc_a : btMultiBodyLinkCollider::upcast(obj1);
-  btMultiBody* mb = fc->m_multiBody;
-  const int link = fc->m_link;
-  const Body& b = body(mb);
-  const int id_static = getOrInitSolverBody(on_a ? *obj1 : *obj0, info.m_timeStep);
-  const btVector3& static_origin = m_tmpSolverBodyPool[id_static].getWorldTransform().getOrigin();
-  const btVector3& mb_origin = link < 0 ? mb->getBasePos() : mb->getLink(link).m_cachedWorldTransform.getOrigin();
-  const int ndof = mb->getNumDofs() + 6;
-  const std::size_t links1 = static_cast<std::size_t>(mb->getNumLinks() + 1);
-  jac_.resize(static_cast<std::size_t>(ndof));
-  delta_.resize(static_cast<std::size_t>(ndof));
-  y_.resize(static_cast<std::size_t>(ndof));
-  results_.resize(static_cast<std::size_t>(ndof));
-  n_local_.resize(links1);
-  p_local_.resize(links1);
-  n_ang_local_.resize(links1);
-  force_.resize(links1);
-  accel_.resize(links1);
-  on_path_.resize(links1);
+  const auto* fc_b = btMultiBodyLinkCollider::upcast(obj1);
+  Side side[2];
+  const int sides = fc_b ? 2 : 1;
+  for (int k = 0; k < sides; ++k) {
+    const btMultiBodyLinkCollider* fc = k ? fc_b : fc_a;
+    Side& sd = side[k];
+    sd.mb = fc->m_multiBody;
+    sd.link = fc->m_link;
+    sd.ndof = sd.mb->getNumDofs() + 6;
+    sd.velocity = sd.mb->getVelocityVector();
+    sd.origin = sd.link < 0 ? sd.mb->getBasePos() : sd.mb->getLink(sd.link).m_cachedWorldTransform.getOrigin();
+    size_scratch(*sd.mb);
+  }
+  const int id_b = fc_b ? -1 : getOrInitSolverBody(*obj1, info.m_timeStep);
+  const btVector3 static_origin = fc_b ? btVector3(0, 0, 0) : m_tmpSolverBodyPool[id_b].getWorldTransform().getOrigin();
+  const int ndof_ab = side[0].ndof + (sides == 2 ? side[1].ndof : 0);
+  if (jac_.size() < static_cast<std::size_t>(ndof_ab)) jac_.resize(ndof_ab), delta_.resize(ndof_ab);
   const bool two_dirs = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0;
   const int rows = two_dirs ? 3 : 2;
-  const btScalar* velocity = mb->getVelocityVector();
   const btScalar inv_dt = btScalar(1) / info.m_timeStep;
 
   for (int j = 0; j < manifold->getNumContacts(); ++j) {
@@ -333,32 +352,37 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
       applyAnisotropicFriction(obj1, cp.m_lateralFrictionDir2, btCollisionObject::CF_ANISOTROPIC_FRICTION);
       dir[2] = cp.m_lateralFrictionDir2;
     }
-    // The robot's Jacobian is along n on side A, along -n on side B.
-    LaneVec3 lanes = {Lanes{dir[0].x(), dir[1].x(), dir[2].x(), 0}, Lanes{dir[0].y(), dir[1].y(), dir[2].y(), 0},
-                      Lanes{dir[0].z(), dir[1].z(), dir[2].z(), 0}};
-    if (!on_a) lanes = neg(lanes);
-    const btVector3& point = on_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
-    fill_jacobians(*mb, link, point, lanes);
-    unit_responses(b, link);
-    int vel_index = mb->getCompanionId();
-    if (vel_index < 0) {
-      vel_index = m_data.m_deltaVelocities.size();
-      mb->setCompanionId(vel_index);
-      m_data.m_deltaVelocities.resize(vel_index + ndof);
-    }
-    const int jac_index = m_data.m_jacobians.size();
-    m_data.m_jacobians.resize(jac_index + rows * ndof);
-    m_data.m_deltaVelocitiesUnitImpulse.resize(jac_index + rows * ndof);
-    Lanes denom = all(0), rel_vel = all(0);
-    for (int i = 0; i < ndof; ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      denom += jac_[k] * delta_[k];
-      rel_vel += all(velocity[i]) * jac_[k];
-      for (int r = 0; r < rows; ++r) {
-        m_data.m_jacobians[jac_index + r * ndof + i] = jac_[k][r];
-        m_data.m_deltaVelocitiesUnitImpulse[jac_index + r * ndof + i] = delta_[k][r];
+    const LaneVec3 lanes = {Lanes{dir[0].x(), dir[1].x(), dir[2].x(), 0}, Lanes{dir[0].y(), dir[1].y(), dir[2].y(), 0},
+                            Lanes{dir[0].z(), dir[1].z(), dir[2].z(), 0}};
+    // Per side: Jacobians, unit responses, the velocity slot (as the normal row claims it), and
+    // the sums jac . delta (the denominators) and velocity . jac (side A's sum continued by B's).
+    Lanes denom[2] = {all(0), all(0)}, rel_vel = all(0);
+    for (int k = 0, at = 0; k < sides; at += side[k].ndof, ++k) {
+      Side& sd = side[k];
+      fill_jacobians(*sd.mb, sd.link, k ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA(), k ? neg(lanes) : lanes,
+                     &jac_[at]);
+      unit_responses(body(sd.mb), sd.link, &jac_[at], &delta_[at]);
+      sd.vel_index = sd.mb->getCompanionId();
+      if (sd.vel_index < 0) {
+        sd.vel_index = m_data.m_deltaVelocities.size();
+        sd.mb->setCompanionId(sd.vel_index);
+        m_data.m_deltaVelocities.resize(sd.vel_index + sd.ndof);
+      }
+      for (int i = 0; i < sd.ndof; ++i) {
+        denom[k] += jac_[at + i] * delta_[at + i];
+        rel_vel += all(sd.velocity[i]) * jac_[at + i];
       }
     }
+    ++lane_points;
+    // Rows r = 0.. of Bullet's m_data: side A's Jacobian, then side B's, row after row.
+    const int jac_index = m_data.m_jacobians.size();
+    m_data.m_jacobians.resize(jac_index + rows * ndof_ab);
+    m_data.m_deltaVelocitiesUnitImpulse.resize(jac_index + rows * ndof_ab);
+    for (int r = 0; r < rows; ++r)
+      for (int i = 0; i < ndof_ab; ++i) {
+        m_data.m_jacobians[jac_index + r * ndof_ab + i] = jac_[i][r];
+        m_data.m_deltaVelocitiesUnitImpulse[jac_index + r * ndof_ab + i] = delta_[i][r];
+      }
 
     for (int r = 0; r < rows; ++r) {
       if (r > 0) row[r] = &m_multiBodyFrictionContactConstraints.expandNonInitializing();
@@ -368,14 +392,15 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
       c.m_orgConstraint = nullptr;
       c.m_orgDofIndex = -1;
       if (friction) c.m_frictionIndex = friction_index;
-      c.m_solverBodyIdA = on_a ? -1 : id_static;
-      c.m_solverBodyIdB = on_a ? id_static : -1;
-      c.m_multiBodyA = on_a ? mb : nullptr;
-      c.m_multiBodyB = on_a ? nullptr : mb;
-      if (on_a) c.m_linkA = link; else c.m_linkB = link;
+      c.m_solverBodyIdA = -1;
+      c.m_solverBodyIdB = id_b;
+      c.m_multiBodyA = side[0].mb;
+      c.m_linkA = side[0].link;
+      c.m_multiBodyB = fc_b ? side[1].mb : nullptr;
+      if (fc_b) c.m_linkB = side[1].link;
       c.m_originalContactPoint = &cp;
 
-      // setupMultiBodyContactConstraint from here on, one side a multibody, the other static.
+      // setupMultiBodyContactConstraint from here on.
       const btScalar relaxation = info.m_sor;
       btScalar cfm, erp;
       if (friction) {
@@ -395,23 +420,20 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
         }
       }
       cfm *= inv_dt;
-      const btVector3 rel_pos1 = cp.getPositionWorldOnA() - (on_a ? mb_origin : static_origin);
-      const btVector3 rel_pos2 = cp.getPositionWorldOnB() - (on_a ? static_origin : mb_origin);
-      if (on_a) {
-        c.m_deltaVelAindex = vel_index;
-        c.m_jacAindex = jac_index + r * ndof;
-      } else {
-        c.m_deltaVelBindex = vel_index;
-        c.m_jacBindex = jac_index + r * ndof;
-      }
+      const btVector3 rel_pos1 = cp.getPositionWorldOnA() - side[0].origin;
+      const btVector3 rel_pos2 = cp.getPositionWorldOnB() - (fc_b ? side[1].origin : static_origin);
+      c.m_deltaVelAindex = side[0].vel_index;
+      c.m_jacAindex = jac_index + r * ndof_ab;
       c.m_relpos1CrossNormal = rel_pos1.cross(n);
       c.m_contactNormal1 = n;
-      if (!on_a) c.m_angularComponentA = btVector3(0, 0, 0);
+      if (fc_b) {
+        c.m_deltaVelBindex = side[1].vel_index;
+        c.m_jacBindex = jac_index + r * ndof_ab + side[0].ndof;
+      }
       c.m_relpos2CrossNormal = -rel_pos2.cross(n);
       c.m_contactNormal2 = -n;
-      if (on_a) c.m_angularComponentB = btVector3(0, 0, 0);
-      const btScalar zero_side = 0.f;
-      const btScalar d = (on_a ? denom[r] + zero_side : zero_side + denom[r]) + cfm;
+      if (!fc_b) c.m_angularComponentB = btVector3(0, 0, 0);
+      const btScalar d = denom[0][r] + (fc_b ? denom[1][r] : btScalar(0.f)) + cfm;
       c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : btScalar(0.f);
 
       btScalar restitution = 0.f, distance = 0;
@@ -470,15 +492,17 @@ void ContactSolver::log_rows() const {
     out.push_back(rows->size());
     for (int i = 0; i < rows->size(); ++i) {
       const btMultiBodySolverConstraint& c = (*rows)[i];
-      const bool a = c.m_multiBodyA != nullptr;
-      out.insert(out.end(), {double(a), double(a ? c.m_jacAindex : c.m_jacBindex),
-                             double(a ? c.m_deltaVelAindex : c.m_deltaVelBindex), double(a ? c.m_linkA : c.m_linkB),
-                             double(c.m_solverBodyIdA), double(c.m_solverBodyIdB), double(c.m_frictionIndex)});
+      const bool a = c.m_multiBodyA != nullptr, b = c.m_multiBodyB != nullptr;
+      out.insert(out.end(), {double(a), double(b), double(c.m_solverBodyIdA), double(c.m_solverBodyIdB),
+                             double(c.m_frictionIndex)});
+      if (a) out.insert(out.end(), {double(c.m_jacAindex), double(c.m_deltaVelAindex), double(c.m_linkA)});
+      if (b) out.insert(out.end(), {double(c.m_jacBindex), double(c.m_deltaVelBindex), double(c.m_linkB)});
+      if (!a) put3(c.m_angularComponentA);
+      if (!b) put3(c.m_angularComponentB);
       put3(c.m_relpos1CrossNormal);
       put3(c.m_contactNormal1);
       put3(c.m_relpos2CrossNormal);
       put3(c.m_contactNormal2);
-      put3(a ? c.m_angularComponentB : c.m_angularComponentA);
       out.insert(out.end(), {c.m_jacDiagABInv, c.m_rhs, c.m_rhsPenetration, c.m_cfm, c.m_lowerLimit, c.m_upperLimit,
                              c.m_friction, c.m_appliedImpulse, c.m_appliedPushImpulse});
     }

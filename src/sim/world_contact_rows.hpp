@@ -38,6 +38,8 @@ class ContactSolver : public btMultiBodyConstraintSolver {
   /// (and the solver's Jacobian and unit-response arrays) after every row construction.
   static thread_local bool use_bullet_rows;
   static thread_local std::vector<double>* row_log;
+  /// Contact points whose rows were built in lanes, this thread.
+  static thread_local long lane_points;
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
@@ -54,12 +56,13 @@ class ContactSolver : public btMultiBodyConstraintSolver {
   const Body& body(const btMultiBody* mb);
   bool lane_path_applies(btPersistentManifold* manifold, const btContactSolverInfo& info);
   void convert_manifold(btPersistentManifold* manifold, const btContactSolverInfo& info);
-  void fill_jacobians(const btMultiBody& mb, int link, const btVector3& point, const LaneVec3& dir);
-  void unit_responses(const Body& b, int link);
+  void fill_jacobians(const btMultiBody& mb, int link, const btVector3& point, const LaneVec3& dir, Lanes* jac);
+  void unit_responses(const Body& b, int link, const Lanes* jac, Lanes* delta);
+  void size_scratch(const btMultiBody& mb);
   void log_rows() const;
 
   std::vector<Body> bodies_;
-  // Scratch, sized per multibody: Jacobians and responses (6 + dofs lanes), the walk's frames.
+  // Scratch: Jacobians and responses (6 + dofs lanes per side), the walk's frames.
   std::vector<Lanes> jac_, delta_, y_, results_;
   std::vector<LaneVec3> n_local_;
   std::vector<btVector3> p_local_, n_ang_local_;
