@@ -5,6 +5,8 @@
 #pragma GCC diagnostic ignored "-Wpsabi"  // vector arguments only between inline helpers here
 #include "sim/world_contact_rows.hpp"
 
+#include "sim/world_impl.hpp"  // LimitConstraint
+
 #include <algorithm>
 #include <cstddef>
 
@@ -14,6 +16,7 @@ namespace world_detail {
 thread_local bool ContactSolver::use_bullet_rows = false;
 thread_local std::vector<double>* ContactSolver::row_log = nullptr;
 thread_local long ContactSolver::lane_points = 0;
+thread_local long ContactSolver::lane_responses = 0;
 
 namespace {
 
@@ -167,11 +170,12 @@ void ContactSolver::fill_jacobians(const btMultiBody& mb, int link, const btVect
 }
 
 // btMultiBody::calcAccelerationDeltasMultiDof of the lanes of f (6 + dofs) into out, for a body
-// without kinematic links. A link off the contact's path whose parent is a link is skipped in
+// without kinematic links; lane k's force acts on links[k] and its ancestors only (count lanes, or
+// one link for all). A link off every lane's path to the root whose parent is a link is skipped in
 // the downward pass: its force, Y and D^-1 Y are +0, so its contribution to the parent is a
 // signed zero, and the parent's sum (begun at +0, so never -0) is unchanged by it; children of
 // the base are not skipped (the base's sum starts from the rotated force, which may be -0).
-void ContactSolver::unit_responses(const Body& b, int link, const Lanes* f, Lanes* out) {
+void ContactSolver::unit_responses(const Body& b, const int* links, int count, const Lanes* f, Lanes* out) {
   const btMultiBody& mb = *b.mb;
   const int num_links = mb.getNumLinks();
   const int dofs = mb.getNumDofs();
@@ -179,7 +183,9 @@ void ContactSolver::unit_responses(const Body& b, int link, const Lanes* f, Lane
   const btVector3* h = dofs > 0 ? &(mb.*member(VectorBuf()))[0] : nullptr;  // h[2k] top, h[2k+1] bottom
   const btScalar* inv_d = dofs > 0 ? &(mb.*member(RealBuf()))[6 + dofs] : nullptr;
   std::fill(on_path_.begin(), on_path_.end(), 0);
-  for (int l = link; l != -1; l = mb.getLink(l).m_parent) on_path_[static_cast<std::size_t>(l)] = 1;
+  for (int k = 0; k < count; ++k)
+    for (int l = links[k]; l != -1 && !on_path_[static_cast<std::size_t>(l)]; l = mb.getLink(l).m_parent)
+      on_path_[static_cast<std::size_t>(l)] = 1;
 
   if (b.base_static) {
     force_[0] = {zero3(), zero3()};
@@ -361,7 +367,7 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
       Side& sd = side[k];
       fill_jacobians(*sd.mb, sd.link, k ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA(), k ? neg(lanes) : lanes,
                      &jac_[at]);
-      unit_responses(body(sd.mb), sd.link, &jac_[at], &delta_[at]);
+      unit_responses(body(sd.mb), &sd.link, 1, &jac_[at], &delta_[at]);
       sd.vel_index = sd.mb->getCompanionId();
       if (sd.vel_index < 0) {
         sd.vel_index = m_data.m_deltaVelocities.size();
@@ -474,21 +480,69 @@ void ContactSolver::convertContacts(btPersistentManifold** manifolds, int count,
   bodies_.clear();  // the articulated-body caches change every substep
   for (int i = 0; i < count; ++i) {
     btPersistentManifold* m = manifolds[i];
-    if (lane_path_applies(m, info))
-      convert_manifold(m, info);
-    else if (!btMultiBodyLinkCollider::upcast(m->getBody0()) && !btMultiBodyLinkCollider::upcast(m->getBody1()))
+    const bool mb0 = btMultiBodyLinkCollider::upcast(m->getBody0()) != nullptr;
+    const bool mb1 = btMultiBodyLinkCollider::upcast(m->getBody1()) != nullptr;
+    if (!mb0 && !mb1) {
       convertContact(m, info);
-    else
+    } else if (m->getNumContacts() == 0 && !use_bullet_rows) {
+      // All that convertMultiBodyContact does for an empty manifold (most of Laikago's ~100):
+      // the solver body of a non-multibody side, which may create the fixed body.
+      if (!mb0) getOrInitSolverBody(*const_cast<btCollisionObject*>(m->getBody0()), info.m_timeStep);
+      if (!mb1) getOrInitSolverBody(*const_cast<btCollisionObject*>(m->getBody1()), info.m_timeStep);
+    } else if (lane_path_applies(m, info)) {
+      convert_manifold(m, info);
+    } else {
       convertMultiBodyContact(m, info);
+    }
   }
-  btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);  // the joint rows, no contacts
+  // The joint limits' unit responses in lanes, then Bullet's joint-row pass (no contacts), which
+  // calls LimitConstraint::createConstraintRows with them ready.
+  requests_.clear();
+  if (!use_bullet_rows)
+    for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i)
+      if (auto* limit = dynamic_cast<LimitConstraint*>(m_tmpMultiBodyConstraints[i])) limit->request_responses(*this);
+  answer_requests();
+  btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
   if (row_log) log_rows();
+}
+
+bool ContactSolver::request_response(const btMultiBody* mb, int link, const btScalar* jac, btScalar* delta) {
+  if (!body(mb).usable) return false;
+  requests_.push_back({mb, link, jac, delta});
+  return true;
+}
+
+// The requests four at a time (consecutive ones of one multibody share a pass).
+void ContactSolver::answer_requests() {
+  for (std::size_t first = 0; first < requests_.size();) {
+    const btMultiBody* mb = requests_[first].mb;
+    std::size_t end = first + 1;
+    while (end < requests_.size() && end - first < 4 && requests_[end].mb == mb) ++end;
+    const int lanes = static_cast<int>(end - first);
+    const int ndof = mb->getNumDofs() + 6;
+    size_scratch(*mb);
+    if (jac_.size() < static_cast<std::size_t>(ndof)) jac_.resize(ndof), delta_.resize(ndof);
+    int links[4];
+    for (int k = 0; k < lanes; ++k) links[k] = requests_[first + k].link;
+    for (int i = 0; i < ndof; ++i) {
+      Lanes v = all(0);
+      for (int k = 0; k < lanes; ++k) v[k] = requests_[first + k].jac[i];
+      jac_[i] = v;
+    }
+    unit_responses(body(mb), links, lanes, jac_.data(), delta_.data());
+    lane_responses += lanes;
+    for (int k = 0; k < lanes; ++k)
+      for (int i = 0; i < ndof; ++i) requests_[first + k].delta[i] = delta_[i][k];
+    first = end;
+  }
+  requests_.clear();
 }
 
 void ContactSolver::log_rows() const {
   std::vector<double>& out = *row_log;
   auto put3 = [&out](const btVector3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); };
-  for (const btMultiBodyConstraintArray* rows : {&m_multiBodyNormalContactConstraints, &m_multiBodyFrictionContactConstraints}) {
+  for (const btMultiBodyConstraintArray* rows :
+       {&m_multiBodyNormalContactConstraints, &m_multiBodyFrictionContactConstraints, &m_multiBodyNonContactConstraints}) {
     out.push_back(rows->size());
     for (int i = 0; i < rows->size(); ++i) {
       const btMultiBodySolverConstraint& c = (*rows)[i];

@@ -20,6 +20,8 @@
 namespace selfmodel {
 namespace world_detail {
 
+class LimitConstraint;
+
 /// Four doubles operated on lane by lane (GCC vector extension).
 using Lanes = double __attribute__((vector_size(32)));
 /// A 3-vector per lane.
@@ -38,8 +40,15 @@ class ContactSolver : public btMultiBodyConstraintSolver {
   /// (and the solver's Jacobian and unit-response arrays) after every row construction.
   static thread_local bool use_bullet_rows;
   static thread_local std::vector<double>* row_log;
-  /// Contact points whose rows were built in lanes, this thread.
-  static thread_local long lane_points;
+  /// Contact points whose rows were built in lanes, and joint-row unit responses computed in
+  /// lanes (request_response), this thread.
+  static thread_local long lane_points, lane_responses;
+
+  /// During a row construction, before the joint rows (LimitConstraint): asks for the unit
+  /// response `delta` (6 + dofs) of `mb` to the joint-space Jacobian `jac` acting at `link`,
+  /// computed in lanes with the other requests before the joint rows are built. False if the
+  /// lane path does not apply to `mb` (the caller then uses Bullet's own row filling).
+  bool request_response(const btMultiBody* mb, int link, const btScalar* jac, btScalar* delta);
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override;
@@ -57,11 +66,19 @@ class ContactSolver : public btMultiBodyConstraintSolver {
   bool lane_path_applies(btPersistentManifold* manifold, const btContactSolverInfo& info);
   void convert_manifold(btPersistentManifold* manifold, const btContactSolverInfo& info);
   void fill_jacobians(const btMultiBody& mb, int link, const btVector3& point, const LaneVec3& dir, Lanes* jac);
-  void unit_responses(const Body& b, int link, const Lanes* jac, Lanes* delta);
+  void unit_responses(const Body& b, const int* links, int count, const Lanes* jac, Lanes* delta);
+  void answer_requests();
   void size_scratch(const btMultiBody& mb);
   void log_rows() const;
 
+  struct Request {
+    const btMultiBody* mb;
+    int link;
+    const btScalar* jac;
+    btScalar* delta;
+  };
   std::vector<Body> bodies_;
+  std::vector<Request> requests_;
   // Scratch: Jacobians and responses (6 + dofs lanes per side), the walk's frames.
   std::vector<Lanes> jac_, delta_, y_, results_;
   std::vector<LaneVec3> n_local_;

@@ -420,9 +420,18 @@ class LimitConstraint : public btMultiBodyJointLimitConstraint {
   // Rows only for the limits reached (see the class comment), filled against body A only.
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
+  // Called by ContactSolver before the joint rows: which rows this step needs, and their unit
+  // responses asked of the solver's lane pass (filled in before createConstraintRows runs).
+  void request_responses(ContactSolver& solver);
 
  private:
+  void prepare_rows();
+  btScalar fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data, const btScalar* jac,
+                    const btScalar* delta);
   std::vector<btScalar> upper_jacobian_;
+  std::vector<btScalar> delta_[2];  // unit responses from the lane pass, when have_delta_
+  bool need_[2] = {false, false};
+  bool prepared_ = false, have_delta_[2] = {false, false};
 };
 
 }  // namespace world_detail

@@ -21,12 +21,86 @@ int LimitConstraint::island_of(const btMultiBody* mb, int link) const {
   return anchor ? anchor->getIslandTag() : -1;  // every collider of a merged body is an extra one
 }
 
-void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
-                                           const btContactSolverInfo& info) {
+void LimitConstraint::prepare_rows() {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   setPosition(0, m_bodyA->getJointPos(m_linkA) - m_lowerBound);
   setPosition(1, m_upperBound - m_bodyA->getJointPos(m_linkA));
-  const bool need[2] = {getPosition(0) <= 0, getPosition(1) <= 0};
+  need_[0] = getPosition(0) <= 0;
+  need_[1] = getPosition(1) <= 0;
+  if (need_[1]) {  // the negated Jacobian only when the upper row exists
+    const btScalar* lower_jacobian = jacobianA(0);
+    const int ndof = m_bodyA->getNumDofs() + 6;
+    upper_jacobian_.resize(static_cast<std::size_t>(ndof));
+    for (int i = 0; i < ndof; ++i) upper_jacobian_[static_cast<std::size_t>(i)] = -lower_jacobian[i];
+  }
+  prepared_ = true;
+}
+
+void LimitConstraint::request_responses(ContactSolver& solver) {
+  prepare_rows();
+  const std::size_t ndof = static_cast<std::size_t>(m_bodyA->getNumDofs() + 6);
+  for (int row = 0; row < 2; ++row) {
+    if (!need_[row]) continue;
+    delta_[row].resize(ndof);
+    have_delta_[row] = solver.request_response(m_bodyA, m_linkA, row ? upper_jacobian_.data() : jacobianA(0),
+                                               delta_[row].data());
+  }
+}
+
+// btMultiBodyConstraint::fillMultiBodyConstraint for this row (body A only, B the fixed solver
+// body, zero normals and positions, no position error, relaxation 1) given the unit response,
+// in Bullet's operations; the right-hand side is left to the caller, which sets it anyway.
+btScalar LimitConstraint::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data, const btScalar* jac,
+                                   const btScalar* delta) {
+  c.m_multiBodyA = m_bodyA;
+  c.m_multiBodyB = nullptr;
+  c.m_linkA = m_linkA;
+  c.m_linkB = m_linkB;
+  const btVector3 zero(0, 0, 0);
+  const btVector3& origin_b = data.m_solverBodyPool->at(c.m_solverBodyIdB).getWorldTransform().getOrigin();
+  const btVector3& origin_a = m_linkA < 0 ? m_bodyA->getBasePos() : m_bodyA->getLink(m_linkA).m_cachedWorldTransform.getOrigin();
+  const btVector3 rel_pos1 = zero - origin_a, rel_pos2 = zero - origin_b;
+  const int ndof = m_bodyA->getNumDofs() + 6;
+  c.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (c.m_deltaVelAindex < 0) {
+    c.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(c.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + ndof);
+  }
+  c.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(c.m_jacAindex + ndof);
+  data.m_deltaVelocitiesUnitImpulse.resize(c.m_jacAindex + ndof);
+  for (int i = 0; i < ndof; ++i) {
+    data.m_jacobians[c.m_jacAindex + i] = jac[i];
+    data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex + i] = delta[i];
+  }
+  c.m_relpos1CrossNormal = rel_pos1.cross(zero);
+  c.m_contactNormal1 = zero;
+  c.m_angularComponentB = btVector3(0, 0, 0);
+  c.m_relpos2CrossNormal = -rel_pos2.cross(zero);
+  c.m_contactNormal2 = -zero;
+  btScalar denom0 = 0.f, denom1 = 0.f, rel_vel = 0.f;
+  for (int i = 0; i < ndof; ++i) denom0 += jac[i] * delta[i];
+  const btScalar d = denom0 + denom1;
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? btScalar(1.f) / d : btScalar(0.f);
+  const btScalar* velocity = m_bodyA->getVelocityVector();
+  for (int i = 0; i < ndof; ++i) rel_vel += velocity[i] * jac[i];
+  c.m_friction = 0.f;
+  c.m_appliedImpulse = 0.f;
+  c.m_appliedPushImpulse = 0.f;
+  c.m_cfm = 0.f;
+  c.m_lowerLimit = 0;
+  c.m_upperLimit = m_maxAppliedImpulse;
+  return rel_vel;
+}
+
+void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                                           const btContactSolverInfo& info) {
+  if (!prepared_) prepare_rows();
+  prepared_ = false;
+  const bool need[2] = {need_[0], need_[1]};
+  const bool have_delta[2] = {have_delta_[0], have_delta_[1]};
+  have_delta_[0] = have_delta_[1] = false;
   if (!need[0] && !need[1]) return;
   // Cost: the base class fills each row against body A *and* body B, which are the same
   // multibody, with one of the two Jacobians zero, so it runs two O(links) unit-impulse
@@ -34,13 +108,9 @@ void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
   // only (B = the solver's fixed body, which contributes exactly 0) with the row's nonzero
   // Jacobian (+e_dof lower, -e_dof upper). Every number the solver uses is bit-identical to
   // the base class (replayed trajectories byte-identical on all ten fidelity runs); only the
-  // signs of zero terms can differ.
+  // signs of zero terms can differ. The unit response comes from ContactSolver's lane pass
+  // when it computed it (fill_row), else from Bullet's fillMultiBodyConstraint.
   btScalar* lower_jacobian = jacobianA(0);
-  if (need[1]) {  // the negated Jacobian only when the upper row exists
-    const int ndof = m_bodyA->getNumDofs() + 6;
-    upper_jacobian_.resize(static_cast<std::size_t>(ndof));
-    for (int i = 0; i < ndof; ++i) upper_jacobian_[static_cast<std::size_t>(i)] = -lower_jacobian[i];
-  }
   const btVector3 zero(0, 0, 0);
   btMultiBody* const body_b = m_bodyB;
   for (int row = 0; row < 2; ++row) {
@@ -51,8 +121,10 @@ void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
     c.m_orgConstraint = this;
     c.m_orgDofIndex = row;
     m_bodyB = nullptr;
-    const btScalar rel_vel = fillMultiBodyConstraint(c, data, row ? upper_jacobian_.data() : lower_jacobian, nullptr,
-                                                     zero, zero, zero, zero, 0, info, 0, m_maxAppliedImpulse);
+    btScalar* jac = row ? upper_jacobian_.data() : lower_jacobian;
+    const btScalar rel_vel = have_delta[row] ? fill_row(c, data, jac, delta_[row].data())
+                                             : fillMultiBodyConstraint(c, data, jac, nullptr, zero, zero, zero, zero, 0,
+                                                                       info, 0, m_maxAppliedImpulse);
     m_bodyB = body_b;
     // Row-to-link force write-back is unused (no joint feedback); zero as the A+B pair summed to.
     c.m_contactNormal1.setZero();

@@ -2,7 +2,8 @@
 // they must be Bullet's own rows bit for bit. Two worlds of the same robot take the same random
 // actions, one with the lane rows and one with Bullet's (ContactSolver::use_bullet_rows); after
 // every step's row construction the rows' numbers, the Jacobians and the unit-impulse responses
-// (ContactSolver::row_log), and then the robots' states, must have the same bytes. A lane whose
+// (ContactSolver::row_log), the joint-limit rows (whose unit responses ContactSolver also
+// computes in lanes), and then the robots' states, must have the same bytes. A lane whose
 // rounding differed from Bullet's scalar code by one operation shows here within a few steps.
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 struct Counts {
-  long lane_points = 0, steps_with_rows = 0;
+  long lane_points = 0, lane_responses = 0, steps_with_rows = 0;
 };
 
 // Steps `steps` random actions through a lane world and a Bullet-rows world; the first step
@@ -51,7 +52,7 @@ Counts compare(const std::string& robot, int steps, std::uint64_t seed) {
   Eigen::VectorXd a(model->num_motors());
   std::vector<double> log_lanes, log_bullet;
   Counts counts;
-  const long points_before = ContactSolver::lane_points;
+  const long points_before = ContactSolver::lane_points, responses_before = ContactSolver::lane_responses;
   for (int t = 0; t < steps; ++t) {
     for (int j = 0; j < a.size(); ++j) a[j] = actions.uniform(-1, 1);
     log_lanes.clear();
@@ -59,13 +60,14 @@ Counts compare(const std::string& robot, int steps, std::uint64_t seed) {
     ContactSolver::row_log = &log_lanes;
     ContactSolver::use_bullet_rows = false;
     lanes.step(a);
-    const long points_mid = ContactSolver::lane_points;
+    const long points_mid = ContactSolver::lane_points, responses_mid = ContactSolver::lane_responses;
     ContactSolver::row_log = &log_bullet;
     ContactSolver::use_bullet_rows = true;
     bullet.step(a);
     ContactSolver::row_log = nullptr;
     ContactSolver::use_bullet_rows = false;
     EXPECT_EQ(points_mid, ContactSolver::lane_points) << "Bullet's rows were asked for, lanes ran";
+    EXPECT_EQ(responses_mid, ContactSolver::lane_responses) << "Bullet's joint rows were asked for, lanes ran";
     if (!same_bytes(log_lanes, log_bullet)) {
       ADD_FAILURE() << robot << ": contact rows differ from Bullet's at step " << t << " (" << log_lanes.size()
                     << " vs " << log_bullet.size() << " numbers)";
@@ -78,6 +80,7 @@ Counts compare(const std::string& robot, int steps, std::uint64_t seed) {
     if (log_lanes.size() > 8) ++counts.steps_with_rows;
   }
   counts.lane_points = ContactSolver::lane_points - points_before;
+  counts.lane_responses = ContactSolver::lane_responses - responses_before;
   return counts;
 }
 
@@ -94,6 +97,7 @@ TEST(ContactRows, LaneRowsAreBulletsRowsBitForBit) {
     // robot touch the ground within the first steps).
     EXPECT_GT(c.lane_points, 100) << robot;
     EXPECT_GT(c.steps_with_rows, 100) << robot;
+    if (std::string(robot) != "laikago") EXPECT_GT(c.lane_responses, 50) << robot;  // its limits stay unreached
   }
 }
 
