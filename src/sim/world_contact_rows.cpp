@@ -1,5 +1,5 @@
 // ContactSolver: a point's contact rows built side by side (see world_contact_rows.hpp). Compiled
-// without FMA contraction (CMakeLists.txt, world*.cpp): each lane's products and sums are
+// without FMA contraction and SLP vectorization (CMakeLists.txt): each lane's products and sums are
 // separate IEEE operations in the order written, which is the order of Bullet 3.24's scalar
 // code, so every row and unit response has Bullet's bits (tests/sim/contact_rows_test.cpp).
 #pragma GCC diagnostic ignored "-Wpsabi"  // vector arguments only between inline helpers here
@@ -46,7 +46,6 @@ inline Lanes all(btScalar s) { return Lanes{s, s, s, s}; }
 inline LaneVec3 add(const LaneVec3& a, const LaneVec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline LaneVec3 neg(const LaneVec3& a) { return {-a.x, -a.y, -a.z}; }
 inline LaneVec3 scaled(const btVector3& v, Lanes s) { return {all(v.x()) * s, all(v.y()) * s, all(v.z()) * s}; }
-inline LaneVec3 scaled(const LaneVec3& v, Lanes s) { return {v.x * s, v.y * s, v.z * s}; }
 // btVector3::dot, (x + y) + z, with a shared right operand.
 inline Lanes dot(const LaneVec3& a, const btVector3& b) { return a.x * all(b.x()) + a.y * all(b.y()) + a.z * all(b.z()); }
 // btVector3::cross with a shared left operand.
@@ -64,15 +63,10 @@ inline LaneVec3 mul_transposed(const btMatrix3x3& m, const LaneVec3& v) {
 }
 inline LaneVec3 zero3() { return {all(0), all(0), all(0)}; }
 
-// The numbers Bullet's setupMultiBodyContactConstraint computes from the Jacobian and unit
-// response of a row (the O(dofs) sums, taken lane by lane) plus the row's geometry.
-struct RowSums {
-  btScalar denom;    // jac . delta
-  btScalar rel_vel;  // velocity . jac
-};
-
 }  // namespace
 
+// The multibody's entry, made on first use in a row construction (a reference valid until the
+// next multibody's entry is made).
 const ContactSolver::Body& ContactSolver::body(const btMultiBody* mb) {
   for (const Body& b : bodies_)
     if (b.mb == mb) return b;

@@ -10,9 +10,11 @@
 // floating-point operations those of Bullet 3.24 in Bullet's order (so each lane rounds exactly
 // as Bullet's scalar code does); the base's inverse inertia blocks once per row construction;
 // and no downward step for links off the point's path to the root whose parent is a link (their
-// terms are exact zeros that leave the parent's sums unchanged). Manifolds it does not cover
-// (robot against robot, rolling or spinning friction, a rigid body, articulated warm starting,
-// friction-direction caching, kinematic links) go to Bullet's own code, in the same order.
+// terms are exact zeros that leave the parent's sums unchanged). The joint-limit rows
+// (LimitConstraint) get their unit responses from the same pass, four rows at a time. Robot-ground
+// and robot-robot manifolds with the robot as body A take the lanes; the others (rolling or
+// spinning friction, a rigid body, articulated warm starting, friction-direction caching,
+// kinematic links) go to Bullet's own code, in the same order.
 #include <vector>
 
 #include "sim/bullet.hpp"

@@ -97,7 +97,9 @@ TEST(ContactRows, LaneRowsAreBulletsRowsBitForBit) {
     // robot touch the ground within the first steps).
     EXPECT_GT(c.lane_points, 100) << robot;
     EXPECT_GT(c.steps_with_rows, 100) << robot;
-    if (std::string(robot) != "laikago") EXPECT_GT(c.lane_responses, 50) << robot;  // its limits stay unreached
+    if (std::string(robot) != "laikago") {  // Laikago's limits stay unreached
+      EXPECT_GT(c.lane_responses, 50) << robot;
+    }
   }
 }
 
