@@ -108,6 +108,18 @@ inline bool any_lane(VI mask) {
 #endif
 }
 
+inline bool any_lane(VL mask) {
+#if defined(__AVX512F__)
+  return _mm512_test_epi64_mask((__m512i)mask, (__m512i)mask) != 0;
+#elif defined(__AVX__)
+  return !_mm256_testz_si256((__m256i)mask, (__m256i)mask);
+#else
+  for (int i = 0; i < kLd; ++i)
+    if (mask[i]) return true;
+  return false;
+#endif
+}
+
 // Eigen 3.4's pexp_float.
 inline VF exp_f(VF x_in) {
   VF x = vmax(vmin(x_in, splat(88.723f)), splat(-88.723f));
@@ -151,6 +163,12 @@ inline VD exp_d(VD x_in) {
   qx = qx * x2 + splat(2.00000000000000000009e0);
   x = px / (qx - px);
   x = splat(2.0) * x + splat(1.0);
+  // As in exp_f: one multiply by 2^fx when every lane's 2^fx is a normal double
+  // (fx in [-1022, 1023]), the same single rounding as ldexp_d's last factor.
+  if (!any_lane((fx < splat(-1022.0)) | (fx > splat(1023.0)))) {
+    const VD magic = splat(6755399441055744.0);  // 2^52 + 2^51, as in ldexp_d
+    return vmax(x * (VD)((((VL)(fx + magic)) - (VL)magic + 1023) << 52), x_in);
+  }
   return vmax(ldexp_d(x, fx), x_in);
 }
 

@@ -117,13 +117,18 @@ std::vector<S> inputs(std::size_t n_random) {
     z.push_back(static_cast<S>(rng.normal() * std::pow(10.0, rng.uniform(-8.0, 3.2))));
   for (S v : {S(0), -S(0), std::numeric_limits<S>::infinity(), -std::numeric_limits<S>::infinity(),
               std::numeric_limits<S>::min(), std::numeric_limits<S>::denorm_min(), S(88.7), S(-88.7), S(709.7),
-              S(-709.7), S(1e30), S(-1e30), S(0.0004), S(-0.0004)})
+              S(-709.7), S(1e30), S(-1e30), S(0.0004), S(-0.0004), std::numeric_limits<S>::quiet_NaN()})
     z.push_back(v);
   // Every 1e-3 over |z| in [86, 89.5]: where exp's 2^m leaves the normal range (m = ±126..128).
   for (int i = 0; i <= 3500; ++i) {
     z.push_back(S(86) + static_cast<S>(i) * S(1e-3));
     z.push_back(-(S(86) + static_cast<S>(i) * S(1e-3)));
   }
+  if constexpr (std::is_same_v<S, double>)  // the same for the double exp: |z| in [705, 710.5]
+    for (int i = 0; i <= 5500; ++i) {
+      z.push_back(705.0 + i * 1e-3);
+      z.push_back(-(705.0 + i * 1e-3));
+    }
   while (z.size() % 64 != 0) z.push_back(S(0.5));  // whole vectors, as every width in configs/
   return z;
 }
