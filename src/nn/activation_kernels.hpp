@@ -95,26 +95,15 @@ inline VD ldexp_d(VD a, VD exponent) {
   return out * c;
 }
 
-// Whether any lane of a comparison result (0 or -1 per lane) is set.
-inline bool any_lane(VI mask) {
+// Whether any lane of a comparison result (0 or -1 per lane; 32- or 64-bit lanes) is set.
+template <typename M>
+inline bool any_lane(M mask) {
 #if defined(__AVX512F__)
-  return _mm512_test_epi32_mask((__m512i)mask, (__m512i)mask) != 0;
+  return _mm512_test_epi32_mask((__m512i)mask, (__m512i)mask) != 0;  // any set bit
 #elif defined(__AVX__)
   return !_mm256_testz_si256((__m256i)mask, (__m256i)mask);
 #else
-  for (int i = 0; i < kLf; ++i)
-    if (mask[i]) return true;
-  return false;
-#endif
-}
-
-inline bool any_lane(VL mask) {
-#if defined(__AVX512F__)
-  return _mm512_test_epi64_mask((__m512i)mask, (__m512i)mask) != 0;
-#elif defined(__AVX__)
-  return !_mm256_testz_si256((__m256i)mask, (__m256i)mask);
-#else
-  for (int i = 0; i < kLd; ++i)
+  for (int i = 0; i < static_cast<int>(sizeof(M) / sizeof(mask[0])); ++i)
     if (mask[i]) return true;
   return false;
 #endif
