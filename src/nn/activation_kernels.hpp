@@ -68,30 +68,38 @@ inline VD vfloor(VD x) {
 inline VF splat(float v) { return VF{} + v; }
 inline VD splat(double v) { return VD{} + v; }
 
+// 2^e for integer lanes e with 2^e a normal float (e in [-126, 127]).
+inline VF pow2_f(VI e) { return (VF)((e + 127) << 23); }
+
 // Eigen's pldexp_generic for float: a · 2^e as ((a·2^b)·2^b)·2^b · 2^(e−3b), b = floor(e/4),
 // e clamped to ±278 and truncated to an integer.
 inline VF ldexp_f(VF a, VF exponent) {
   const VI e = __builtin_convertvector(vmin(vmax(exponent, splat(-278.0f)), splat(278.0f)), VI);
   VI b = e >> 2;
-  VF c = (VF)((b + 127) << 23);
+  VF c = pow2_f(b);
   VF out = a * c * c * c;
   b = e - b - b - b;
-  c = (VF)((b + 127) << 23);
+  c = pow2_f(b);
   return out * c;
 }
 
+// 2^e for integral double lanes e with 2^e a normal double (e in [-1022, 1023]). The integer
+// is read from the double through the 2^52 + 2^51 bias trick (exact for integral |e| < 2^51),
+// as AVX2 has no 64-bit conversion or arithmetic shift.
+inline VD pow2_d(VD e) {
+  const VD magic = splat(6755399441055744.0);  // 2^52 + 2^51
+  return (VD)((((VL)(e + magic)) - (VL)magic + 1023) << 52);
+}
+
 // Eigen's pldexp<Packet4d> (AVX) for the exponents pexp_double produces (|e| <= 1024): the same
-// four factors. The integer e is read from the double through the 2^52 + 2^51 bias trick (exact
-// for integral |e| < 2^51), as AVX2 has no 64-bit conversion or arithmetic shift.
+// four factors.
 inline VD ldexp_d(VD a, VD exponent) {
   const VD ec = vmin(vmax(exponent, splat(-2099.0)), splat(2099.0));
   const VD b = vfloor(ec * 0.25);  // floor(e/4), exact
-  const VD magic = splat(6755399441055744.0);  // 2^52 + 2^51
-  const VL bias = (VL)magic;
-  VD c = (VD)((((VL)(b + magic)) - bias + 1023) << 52);
+  VD c = pow2_d(b);
   VD out = a * c * c * c;
   const VD r = ec - b - b - b;  // exact: small integers
-  c = (VD)((((VL)(r + magic)) - bias + 1023) << 52);
+  c = pow2_d(r);
   return out * c;
 }
 
@@ -128,7 +136,7 @@ inline VF exp_f(VF x_in) {
   // clamped tails), y · 2^m is one multiply: it rounds the exact product once, as the last of
   // ldexp_f's four factors does (the first three are exact), so the bits are the same.
   const VI mi = __builtin_convertvector(m, VI);
-  if (!any_lane((mi < -126) | (mi > 127))) return vmax(y * (VF)((mi + 127) << 23), x_in);
+  if (!any_lane((mi < -126) | (mi > 127))) return vmax(y * pow2_f(mi), x_in);
   return vmax(ldexp_f(y, m), x_in);
 }
 
@@ -154,10 +162,7 @@ inline VD exp_d(VD x_in) {
   x = splat(2.0) * x + splat(1.0);
   // As in exp_f: one multiply by 2^fx when every lane's 2^fx is a normal double
   // (fx in [-1022, 1023]), the same single rounding as ldexp_d's last factor.
-  if (!any_lane((fx < splat(-1022.0)) | (fx > splat(1023.0)))) {
-    const VD magic = splat(6755399441055744.0);  // 2^52 + 2^51, as in ldexp_d
-    return vmax(x * (VD)((((VL)(fx + magic)) - (VL)magic + 1023) << 52), x_in);
-  }
+  if (!any_lane((fx < splat(-1022.0)) | (fx > splat(1023.0)))) return vmax(x * pow2_d(fx), x_in);
   return vmax(ldexp_d(x, fx), x_in);
 }
 
