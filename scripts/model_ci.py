@@ -9,23 +9,14 @@ For each robot: the fit's open-loop error relative to the base fit's (fit / base
 H = 1, 10, 25 and the fit's error minus the linear model's at H = 10, 25, 100 (state-variance
 units; below 0 = better than linear), on the evaluation collections (the "eval" block of
 DIR/ROBOT.sSEED.dSIZE.VARIANT.model.metrics.json). Defaults: the seven robots and test seeds
-0-4 of docs/runs/horizon_test. Only the standard library (t quantiles from a table).
+0-4 of docs/runs/horizon_test. Only the standard library (t intervals from paired_arms.py).
 """
 import json
-import math
-import statistics
+import os
 import sys
 
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
-
-
-def interval(xs):
-    m = statistics.mean(xs)
-    if len(xs) < 2 or len(xs) - 1 not in T975:
-        return m, float("nan"), float("nan")
-    half = T975[len(xs) - 1] * statistics.stdev(xs) / math.sqrt(len(xs))
-    return m, m - half, m + half
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paired_arms import t_interval  # noqa: E402
 
 def option(argv, name, default):
     if name not in argv:
@@ -71,10 +62,10 @@ def main(argv):
                 lin[h].append(at(m, "model", h) - at(m, "linear", h))
         cells = []
         for h in (1, 10, 25):
-            mu, lo, hi = interval(rel[h])
+            mu, lo, hi = t_interval(rel[h])
             cells.append("%+.0f %% [%+.0f, %+.0f]" % (100 * mu, 100 * lo, 100 * hi))
         for h in (10, 25, 100):
-            mu, lo, hi = interval(lin[h])
+            mu, lo, hi = t_interval(lin[h])
             cells.append("%+.3f [%+.3f, %+.3f]" % (mu, lo, hi))
         print("| %s | %s |" % (r, " | ".join(cells)))
 
