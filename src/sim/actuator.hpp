@@ -13,6 +13,17 @@
 
 namespace selfmodel::world_detail {
 
+class ContactSolver;
+
+/// btMultiBodyConstraint::fillMultiBodyConstraint for a joint row with Jacobian `jac` (6 +
+/// dofs) and its unit response `delta` precomputed (ContactSolver::request_response), filled
+/// against body A only (B the solver's fixed body; zero normals and positions, no position
+/// error, relaxation 1), in Bullet's operations, so the numbers are those of Bullet's own fill.
+/// The right-hand side is left to the caller. Returns the row's relative velocity J·v.
+btScalar fill_joint_row(btMultiBody* body_a, int link_a, int link_b, btMultiBodySolverConstraint& c,
+                        btMultiBodyJacobianData& data, const btScalar* jac, const btScalar* delta,
+                        btScalar upper_limit);
+
 /// One motor's actuator as a constraint on its joint coordinate. Rows are rebuilt by Bullet at
 /// every substep from the current q and ω, so the law is evaluated at the substep rate.
 class ActuatorConstraint : public btMultiBodyConstraint {
@@ -34,6 +45,9 @@ class ActuatorConstraint : public btMultiBodyConstraint {
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
   void debugDraw(btIDebugDraw*) override {}
+  /// Called by ContactSolver before the joint rows: asks for this row's unit response from the
+  /// solver's lane pass (filled in before createConstraintRows runs).
+  void request_response(ContactSolver& solver);
 
   const btCollisionObject* anchor = nullptr;  // any robot collider (all share one island)
 
@@ -58,6 +72,8 @@ class ActuatorConstraint : public btMultiBodyConstraint {
   double action_ = 0.0;
   double impulse_sum_ = 0.0;
   int rows_built_ = 0;  // substeps of this control step whose rows were built
+  std::vector<btScalar> delta_;  // the row's unit response from the lane pass, when have_delta_
+  bool have_delta_ = false;
 };
 
 }  // namespace selfmodel::world_detail

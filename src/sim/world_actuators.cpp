@@ -71,12 +71,20 @@ ActuatorConstraint::Row ActuatorConstraint::fill_row(btMultiBodyConstraintArray&
   c.m_orgConstraint = this;
   c.m_orgDofIndex = row;
   // Filled against body A only (as LimitConstraint does): body B is the same multibody with a
-  // zero Jacobian and would only cost a second unit-impulse response.
-  const btVector3 zero(0, 0, 0);
-  btMultiBody* const body_b = m_bodyB;
-  m_bodyB = nullptr;
-  const btScalar vel = fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, 0, info, 0, 0);
-  m_bodyB = body_b;
+  // zero Jacobian and would only cost a second unit-impulse response. The response comes from
+  // ContactSolver's lane pass when it computed it, else from Bullet's fillMultiBodyConstraint.
+  const bool have_delta = have_delta_;
+  have_delta_ = false;
+  btScalar vel;
+  if (have_delta) {
+    vel = fill_joint_row(m_bodyA, m_linkA, m_linkB, c, data, jacobianA(row), delta_.data(), 0);
+  } else {
+    const btVector3 zero(0, 0, 0);
+    btMultiBody* const body_b = m_bodyB;
+    m_bodyB = nullptr;
+    vel = fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, 0, info, 0, 0);
+    m_bodyB = body_b;
+  }
   c.m_contactNormal1.setZero();
   c.m_contactNormal2.setZero();
   c.m_relpos1CrossNormal.setZero();
@@ -84,6 +92,12 @@ ActuatorConstraint::Row ActuatorConstraint::fill_row(btMultiBodyConstraintArray&
   c.m_angularComponentA.setZero();
   c.m_angularComponentB.setZero();
   return {&c, vel, c.m_jacDiagABInv > 0 ? 1.0 / c.m_jacDiagABInv : 0.0};
+}
+
+void ActuatorConstraint::request_response(ContactSolver& solver) {
+  if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+  delta_.resize(static_cast<std::size_t>(m_bodyA->getNumDofs() + 6));
+  have_delta_ = solver.request_response(m_bodyA, m_linkA, jacobianA(0), delta_.data());
 }
 
 void ActuatorConstraint::make_soft(const Row& r, double v_target, double c_impulse, double lower, double upper) {

@@ -489,12 +489,17 @@ void ContactSolver::convertContacts(btPersistentManifold** manifolds, int count,
       convertMultiBodyContact(m, info);
     }
   }
-  // The joint limits' unit responses in lanes, then Bullet's joint-row pass (no contacts), which
-  // calls LimitConstraint::createConstraintRows with them ready.
+  // The joint limits' and actuators' unit responses in lanes, then Bullet's joint-row pass (no
+  // contacts), which calls their createConstraintRows with them ready.
   requests_.clear();
   if (!use_bullet_rows)
-    for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i)
-      if (auto* limit = dynamic_cast<LimitConstraint*>(m_tmpMultiBodyConstraints[i])) limit->request_responses(*this);
+    for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
+      btMultiBodyConstraint* joint = m_tmpMultiBodyConstraints[i];
+      if (auto* limit = dynamic_cast<LimitConstraint*>(joint))
+        limit->request_responses(*this);
+      else if (auto* actuator = dynamic_cast<ActuatorConstraint*>(joint))
+        actuator->request_response(*this);
+    }
   answer_requests();
   btMultiBodyConstraintSolver::convertContacts(manifolds, 0, info);
   if (row_log) log_rows();

@@ -11,7 +11,8 @@
 // as Bullet's scalar code does); the base's inverse inertia blocks once per row construction;
 // and no downward step for links off the point's path to the root whose parent is a link (their
 // terms are exact zeros that leave the parent's sums unchanged). The joint-limit rows
-// (LimitConstraint) get their unit responses from the same pass, four rows at a time. Robot-ground
+// (LimitConstraint) and the actuators' rows (ActuatorConstraint) get their unit responses from the
+// same pass, four rows at a time. Robot-ground
 // and robot-robot manifolds with the robot as body A take the lanes; the others (rolling or
 // spinning friction, a rigid body, articulated warm starting, friction-direction caching,
 // kinematic links) go to Bullet's own code, in the same order.
@@ -46,7 +47,7 @@ class ContactSolver : public btMultiBodyConstraintSolver {
   /// lanes (request_response), this thread.
   static thread_local long lane_points, lane_responses;
 
-  /// During a row construction, before the joint rows (LimitConstraint): asks for the unit
+  /// During a row construction, before the joint rows (LimitConstraint, ActuatorConstraint): asks for the unit
   /// response `delta` (6 + dofs) of `mb` to the joint-space Jacobian `jac` acting at `link`,
   /// computed in lanes with the other requests before the joint rows are built. False if the
   /// lane path does not apply to `mb` (the caller then uses Bullet's own row filling).

@@ -426,8 +426,6 @@ class LimitConstraint : public btMultiBodyJointLimitConstraint {
 
  private:
   void prepare_rows();
-  btScalar fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data, const btScalar* jac,
-                    const btScalar* delta);
   std::vector<btScalar> upper_jacobian_;
   std::vector<btScalar> delta_[2];  // unit responses from the lane pass, when have_delta_
   bool need_[2] = {false, false};

@@ -47,24 +47,22 @@ void LimitConstraint::request_responses(ContactSolver& solver) {
   }
 }
 
-// btMultiBodyConstraint::fillMultiBodyConstraint for this row (body A only, B the fixed solver
-// body, zero normals and positions, no position error, relaxation 1) given the unit response,
-// in Bullet's operations; the right-hand side is left to the caller, which sets it anyway.
-btScalar LimitConstraint::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJacobianData& data, const btScalar* jac,
-                                   const btScalar* delta) {
-  c.m_multiBodyA = m_bodyA;
+btScalar fill_joint_row(btMultiBody* body_a, int link_a, int link_b, btMultiBodySolverConstraint& c,
+                        btMultiBodyJacobianData& data, const btScalar* jac, const btScalar* delta,
+                        btScalar upper_limit) {
+  c.m_multiBodyA = body_a;
   c.m_multiBodyB = nullptr;
-  c.m_linkA = m_linkA;
-  c.m_linkB = m_linkB;
+  c.m_linkA = link_a;
+  c.m_linkB = link_b;
   const btVector3 zero(0, 0, 0);
   const btVector3& origin_b = data.m_solverBodyPool->at(c.m_solverBodyIdB).getWorldTransform().getOrigin();
-  const btVector3& origin_a = m_linkA < 0 ? m_bodyA->getBasePos() : m_bodyA->getLink(m_linkA).m_cachedWorldTransform.getOrigin();
+  const btVector3& origin_a = link_a < 0 ? body_a->getBasePos() : body_a->getLink(link_a).m_cachedWorldTransform.getOrigin();
   const btVector3 rel_pos1 = zero - origin_a, rel_pos2 = zero - origin_b;
-  const int ndof = m_bodyA->getNumDofs() + 6;
-  c.m_deltaVelAindex = m_bodyA->getCompanionId();
+  const int ndof = body_a->getNumDofs() + 6;
+  c.m_deltaVelAindex = body_a->getCompanionId();
   if (c.m_deltaVelAindex < 0) {
     c.m_deltaVelAindex = data.m_deltaVelocities.size();
-    m_bodyA->setCompanionId(c.m_deltaVelAindex);
+    body_a->setCompanionId(c.m_deltaVelAindex);
     data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + ndof);
   }
   c.m_jacAindex = data.m_jacobians.size();
@@ -83,14 +81,14 @@ btScalar LimitConstraint::fill_row(btMultiBodySolverConstraint& c, btMultiBodyJa
   for (int i = 0; i < ndof; ++i) denom0 += jac[i] * delta[i];
   const btScalar d = denom0 + denom1;
   c.m_jacDiagABInv = d > SIMD_EPSILON ? btScalar(1.f) / d : btScalar(0.f);
-  const btScalar* velocity = m_bodyA->getVelocityVector();
+  const btScalar* velocity = body_a->getVelocityVector();
   for (int i = 0; i < ndof; ++i) rel_vel += velocity[i] * jac[i];
   c.m_friction = 0.f;
   c.m_appliedImpulse = 0.f;
   c.m_appliedPushImpulse = 0.f;
   c.m_cfm = 0.f;
   c.m_lowerLimit = 0;
-  c.m_upperLimit = m_maxAppliedImpulse;
+  c.m_upperLimit = upper_limit;
   return rel_vel;
 }
 
@@ -109,7 +107,7 @@ void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
   // Jacobian (+e_dof lower, -e_dof upper). Every number the solver uses is bit-identical to
   // the base class (replayed trajectories byte-identical on all ten fidelity runs); only the
   // signs of zero terms can differ. The unit response comes from ContactSolver's lane pass
-  // when it computed it (fill_row), else from Bullet's fillMultiBodyConstraint.
+  // when it computed it (fill_joint_row), else from Bullet's fillMultiBodyConstraint.
   btScalar* lower_jacobian = jacobianA(0);
   const btVector3 zero(0, 0, 0);
   btMultiBody* const body_b = m_bodyB;
@@ -122,7 +120,8 @@ void LimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
     c.m_orgDofIndex = row;
     m_bodyB = nullptr;
     btScalar* jac = row ? upper_jacobian_.data() : lower_jacobian;
-    const btScalar rel_vel = have_delta[row] ? fill_row(c, data, jac, delta_[row].data())
+    const btScalar rel_vel = have_delta[row] ? fill_joint_row(m_bodyA, m_linkA, m_linkB, c, data, jac,
+                                                              delta_[row].data(), m_maxAppliedImpulse)
                                              : fillMultiBodyConstraint(c, data, jac, nullptr, zero, zero, zero, zero, 0,
                                                                        info, 0, m_maxAppliedImpulse);
     m_bodyB = body_b;

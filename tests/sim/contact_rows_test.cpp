@@ -88,9 +88,11 @@ Counts compare(const std::string& robot, int steps, std::uint64_t seed) {
 
 // Fixed-base planar robots (root joints as links), floating bases (the base's inverse inertia
 // path), Humanoid's self-collisions (robot-robot manifolds, Bullet's path, interleaved with the
-// lanes'), Laikago's merged links and hull contacts.
+// lanes'), Laikago's merged links and hull contacts; quadruped12 and laikago_position with a
+// servo row on every joint (ActuatorConstraint, lane responses every substep).
 TEST(ContactRows, LaneRowsAreBulletsRowsBitForBit) {
-  for (const char* robot : {"hopper", "walker2d", "half_cheetah", "ant", "humanoid", "laikago"}) {
+  for (const char* robot :
+       {"hopper", "walker2d", "half_cheetah", "ant", "humanoid", "laikago", "quadruped12", "laikago_position"}) {
     SCOPED_TRACE(robot);
     const Counts c = compare(robot, 400, 3);
     // The comparison means something only if the lanes built rows (random actions make every
