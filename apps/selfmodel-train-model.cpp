@@ -1,5 +1,6 @@
 // selfmodel-train-model: fits a self-model (ensemble MLP) on a random-motion dataset, writes the
-// model file and its hold-out quality metrics (MODEL.metrics.json), and prints a short table.
+// model file and its hold-out quality metrics (MODEL.metrics.json), and prints a short table;
+// with --measure, measures a saved model again instead.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,9 +42,12 @@ void print_table(std::ostream& out, const std::string& title, const selfmodel::M
   row("no_change", m.no_change);
   if (m.model_clipped) row("model_clip", *m.model_clipped);
   if (m.linear_clipped) row("linear_clip", *m.linear_clipped);
+  if (m.model_random_member) row("member", *m.model_random_member);
+  if (m.model_random_member_clipped) row("member_clip", *m.model_random_member_clipped);
   out << "  (one-step: MSE in units of Var(s'-s); H: MSE of the state after H open-loop steps in "
          "units of Var(s)";
   if (m.model_clipped) out << "; _clip: every predicted state clipped to the training range, as the imagined env does";
+  if (m.model_random_member) out << "; member: one member drawn per step, as the imagined env's member_mode: random";
   out << ")\n";
   const selfmodel::UncertaintyMetrics& u = m.uncertainty;
   out << "  uncertainty (one step, normalised s'-s): coverage 1 sigma " << fmtnum(u.coverage_1sigma)
@@ -63,7 +67,7 @@ int main(int argc, char** argv) {
                "Fits a self-model (an ensemble of MLPs predicting s' - s from (s, a)) on a "
                "random-motion dataset and measures it on hold-out episodes.",
                app::kConfigFile | app::kSet | app::kSeed | app::kVerbosity);
-  std::string data_path, out, eval_path;
+  std::string data_path, out, eval_path, measure_path;
   bool force = false, print_config = false;
   int fit_threads = 1;
   auto* data_opt =
@@ -75,6 +79,11 @@ int main(int argc, char** argv) {
   app.cli().add_option("--eval-data", eval_path,
                        "optional second dataset (same robot) to evaluate on as well");
   app.cli().add_flag("--force", force, "overwrite an existing model file");
+  app.cli()
+      .add_option("--measure", measure_path,
+                  "measure this saved model instead of fitting one: the fit's own hold-out split of --data is "
+                  "rebuilt and the metrics (this run's metrics.* settings) go to --out (a JSON file)")
+      ->check(CLI::ExistingFile);
   app.cli().add_option("--fit-threads", fit_threads,
                        "threads of the fit: up to one per ensemble member (the same model bytes for "
                        "any value)");
@@ -91,6 +100,25 @@ int main(int argc, char** argv) {
     }
     if (data_opt->count() == 0 || out_opt->count() == 0)
       throw ConfigError("expected --data FILE and --out MODEL (see --help)");
+    if (!measure_path.empty()) {
+      // The model's own fit settings rebuild its split: settings of a new fit do not apply.
+      for (const std::string& kv : a.flags().sets)
+        if (kv.rfind("metrics.", 0) != 0)
+          throw ConfigError("--measure: expected only metrics.* settings, found --set " + kv +
+                            " (the model's recorded fit settings are used)");
+      if (a.flags().has_seed || !a.flags().config_file.empty())
+        throw ConfigError("--measure: --seed and --config do not apply (the model's recorded fit seed is used)");
+      MeasureModelFiles files;
+      files.model = measure_path;
+      files.data = data_path;
+      files.eval_data = eval_path;
+      files.out = {out, force, a.command_line()};
+      const MeasureModelResult res = measure_model_file(cfg.metrics, files);
+      std::cout << "measured " << measure_path << ", wrote " << out << "\n";
+      print_table(std::cout, "hold-out", res.holdout);
+      if (res.eval) print_table(std::cout, "eval-data", *res.eval);
+      return 0;
+    }
     TrainModelFiles files;
     files.data = data_path;
     files.eval_data = eval_path;

@@ -1,4 +1,5 @@
-// One self-model fit with its hold-out metrics (selfmodel-train-model).
+// One self-model fit with its hold-out metrics, and a saved model measured again
+// (selfmodel-train-model, --measure).
 #include "selfmodel/experiment/train_model.hpp"
 
 #include "selfmodel/core/error.hpp"
@@ -51,6 +52,53 @@ TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelF
   write_json(metrics_path, metrics);
   out.ensemble_size = model.ensemble_size();
   out.spec = model.spec().to_string();
+  return out;
+}
+
+MeasureModelResult measure_model_file(const MetricsOptions& metrics, const MeasureModelFiles& files) {
+  validate(metrics, "metrics");
+  refuse_overwrite(files.out.path, files.out.force);
+  const SelfModel model = load_self_model(files.model);
+  const std::string where = "'" + files.model.string() + "'";
+  const nlohmann::json& info = model.info();
+  if (!info.contains("provenance") || !info["provenance"].contains("config") ||
+      !info["provenance"]["config"].is_string() || !info["provenance"].contains("data"))
+    throw ConfigError(where + ": expected the fit's configuration in provenance.config and provenance.data "
+                      "(a model written by selfmodel-train-model), found none");
+  const nlohmann::json& prov = info["provenance"];
+  TrainModelConfig fit;
+  load_options(Config::from_string(prov["config"].get<std::string>(), files.model.string() + ": provenance.config"),
+               "", fit);
+  const Dataset data = load_dataset(files.data);
+  const nlohmann::json& rec = prov["data"];
+  const std::string rec_robot = rec.value("robot", std::string());
+  const std::uint64_t rec_seed = rec.value("seed", std::uint64_t{0});
+  const std::int64_t rec_n = rec.value("transitions", std::int64_t{-1});
+  if (rec_robot != data.robot || rec_seed != data.seed || rec_n != data.num_transitions())
+    throw ConfigError("--data '" + files.data.string() + "': expected the dataset " + where + " was fitted on (robot " +
+                      rec_robot + ", seed " + std::to_string(rec_seed) + ", " + std::to_string(rec_n) +
+                      " transitions), found robot " + data.robot + ", seed " + std::to_string(data.seed) + ", " +
+                      std::to_string(data.num_transitions()) + " transitions");
+  const DatasetSplit split = split_for_fit(data, fit.model, fit.seed);
+  MeasureModelResult out;
+  out.robot = data.robot;
+  out.holdout = evaluate_self_model(model, split.train, split.holdout, metrics);
+  nlohmann::json j = {{"robot", data.robot},
+                      {"model", files.model.string()},
+                      {"data", files.data.string()},
+                      {"seed", fit.seed},
+                      {"holdout", out.holdout.to_json()}};
+  if (!files.eval_data.empty()) {
+    const Dataset eval = load_dataset(files.eval_data);
+    out.eval = evaluate_self_model(model, split.train, eval, metrics);
+    j["eval"] = out.eval->to_json();
+    j["eval_data"] = files.eval_data.string();
+  }
+  nlohmann::json provenance = make_run_info(fit.seed, files.out.command_line);
+  provenance["metrics"] = to_yaml(metrics);
+  provenance["model_provenance"] = prov;
+  j["provenance"] = provenance;
+  write_json(files.out.path, j);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "selfmodel/core/error.hpp"
+#include "selfmodel/core/rng.hpp"
 #include "selfmodel/core/stats.hpp"
 #include "selfmodel/model/model_vec_env.hpp"
 #include "selfmodel/nn/loss.hpp"
@@ -335,6 +336,9 @@ nlohmann::json ModelMetrics::to_json() const {
   // Written only when computed, so that default metrics files keep their keys.
   if (model_clipped) j["model_clipped"] = errors_json(*model_clipped, state_names);
   if (linear_clipped) j["linear_clipped"] = errors_json(*linear_clipped, state_names);
+  if (model_random_member) j["model_random_member"] = errors_json(*model_random_member, state_names);
+  if (model_random_member_clipped)
+    j["model_random_member_clipped"] = errors_json(*model_random_member_clipped, state_names);
   return j;
 }
 
@@ -369,6 +373,19 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   one_step(eval, eval.states, dy_std, m.no_change);
   one_step(eval, lin.predict(eval.states, eval.actions), dy_std, m.linear);
   m.uncertainty = uncertainty_metrics(model, eval, chunk);
+  // Random-member draws: fixed streams, one for the one-step errors and one for each rollout (the
+  // clipped rollout draws the same members as the unclipped one).
+  const Rng member_draws = Rng(0).derive("metrics.random_member");
+  if (options.random_member_rollouts) {
+    Rng draws = member_draws.derive("one_step");
+    m.model_random_member.emplace();
+    for (Index at = 0; at < eval.num_transitions(); at += chunk) {
+      const Index c = std::min(chunk, eval.num_transitions() - at);
+      model.predict(eval.states.middleCols(at, c), eval.actions.middleCols(at, c), pred.middleCols(at, c), ws,
+                    PredictMode::kRandomMember, 0, &draws);
+    }
+    one_step(eval, pred, dy_std, *m.model_random_member);
+  }
 
   // Open-loop rollouts.
   const int h_max = *std::max_element(options.horizons.begin(), options.horizons.end());
@@ -395,29 +412,56 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
           [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx,
               Eigen::MatrixXd*) { nx = lin.predict(cs, ca); },
           m.linear.open_loop_mse, m.linear.open_loop_mse_per_channel, nullptr, &m.linear_curve);
+  // The imagined env's box (clipped_rollouts): model_env_data's range of the training data ±
+  // margin · range.
+  Eigen::VectorXd box_lo, box_hi;
   if (options.clipped_rollouts) {
-    // The imagined env's box: model_env_data's range of the training data ± margin · range.
     const ModelEnvData env_data = model_env_data(train);
     const Eigen::VectorXd pad = options.clip_margin * (env_data.state_max - env_data.state_min);
-    const Eigen::VectorXd box_lo = env_data.state_min - pad, box_hi = env_data.state_max + pad;
-    auto clip = [&](Eigen::MatrixXd& nx) { nx = nx.cwiseMax(box_lo.replicate(1, nx.cols())).cwiseMin(box_hi.replicate(1, nx.cols())); };
-    m.model_clipped = m.model;
-    m.linear_clipped = m.linear;
-    Eigen::MatrixXd spread;
+    box_lo = env_data.state_min - pad;
+    box_hi = env_data.state_max + pad;
+  }
+  auto clip = [&](Eigen::MatrixXd& nx) {
+    nx = nx.cwiseMax(box_lo.replicate(1, nx.cols())).cwiseMin(box_hi.replicate(1, nx.cols()));
+  };
+  // The model's open-loop errors as `predict_step` rolls it out, clipped to the box or not.
+  auto model_rollout = [&](PredictorErrors& e, bool clipped, const auto& predict_step) {
     rollout(eval, starts, options.horizons, s_inv_std,
             [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx, Eigen::MatrixXd*) {
-              // The same ensemble-mean path as the unclipped rollout (its spread unused).
-              spread.resize(nx.rows(), nx.cols());
-              model.predict_with_spread(cs, ca, nx, spread, ws);
-              clip(nx);
+              predict_step(cs, ca, nx);
+              if (clipped) clip(nx);
             },
-            m.model_clipped->open_loop_mse, m.model_clipped->open_loop_mse_per_channel, nullptr, nullptr);
+            e.open_loop_mse, e.open_loop_mse_per_channel, nullptr, nullptr);
+  };
+  Eigen::MatrixXd spread;
+  // The same ensemble-mean path as the unclipped rollout (its spread unused).
+  auto mean_step = [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx) {
+    spread.resize(nx.rows(), nx.cols());
+    model.predict_with_spread(cs, ca, nx, spread, ws);
+  };
+  Rng rollout_draws;
+  auto member_step = [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx) {
+    model.predict(cs, ca, nx, ws, PredictMode::kRandomMember, 0, &rollout_draws);
+  };
+  if (options.clipped_rollouts) {
+    m.model_clipped = m.model;
+    m.linear_clipped = m.linear;
+    model_rollout(*m.model_clipped, true, mean_step);
     rollout(eval, starts, options.horizons, s_inv_std,
             [&](const Eigen::MatrixXd& cs, const Eigen::MatrixXd& ca, Eigen::MatrixXd& nx, Eigen::MatrixXd*) {
               nx = lin.predict(cs, ca);
               clip(nx);
             },
             m.linear_clipped->open_loop_mse, m.linear_clipped->open_loop_mse_per_channel, nullptr, nullptr);
+  }
+  if (options.random_member_rollouts) {
+    rollout_draws = member_draws.derive("open_loop");
+    model_rollout(*m.model_random_member, false, member_step);
+    if (options.clipped_rollouts) {
+      m.model_random_member_clipped = m.model_random_member;
+      rollout_draws = member_draws.derive("open_loop");
+      model_rollout(*m.model_random_member_clipped, true, member_step);
+    }
   }
   m.trusted_fraction = options.trusted_fraction;
   m.trusted_horizon = trusted_horizon(m.model_curve, m.linear_curve, options.trusted_fraction);

@@ -58,6 +58,55 @@ TEST(TrainModelApp, FitsAModelWritesMetricsAndRefusesToOverwrite) {
   EXPECT_NE(selfmodel::read_file(model), before);
 }
 
+// --measure: a saved model measured again gives the fit's own hold-out figures (the split is
+// rebuilt from the recorded settings), adds what metrics.* asks for, and refuses the wrong data,
+// fit settings, an existing output and a model without a recorded fit.
+TEST(TrainModelApp, MeasureRebuildsTheSplitAndRefusesBadInput) {
+  const fs::path d = scratch_dir("train_model_measure");
+  const fs::path data = d / "hopper.data", other = d / "other.data", model = d / "hopper.model",
+                 out = d / "measured.json";
+  for (const fs::path& p : {data, other, model, out, d / "bare.model"}) fs::remove(p);
+  AppResult r = run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 0 -q --out " + q(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_app_binary("selfmodel-collect", "--robot hopper --steps 400 --seed 1 -q --out " + q(other));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_app_binary("selfmodel-train-model", "--data " + q(data) + " --out " + q(model) + " --seed 3 -q" + kTinyFit);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string measure = "--measure " + q(model) + " --data " + q(data) + " --out " + q(out) + " -q";
+  r = run_app_binary("selfmodel-train-model", measure + " --set metrics.random_member_rollouts=true");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("member"), std::string::npos) << r.out;
+  nlohmann::json fit, got;
+  std::ifstream(fs::path(model.string() + ".metrics.json")) >> fit;
+  std::ifstream(out) >> got;
+  EXPECT_EQ(got["holdout"]["model"], fit["holdout"]["model"]);
+  EXPECT_EQ(got["holdout"]["linear"], fit["holdout"]["linear"]);
+  EXPECT_TRUE(got["holdout"].contains("model_random_member"));
+  EXPECT_FALSE(fit["holdout"].contains("model_random_member"));
+  EXPECT_EQ(got["seed"], 3);
+  const std::string before = selfmodel::read_file(out);
+  r = run_app_binary("selfmodel-train-model", measure);  // exists, no --force
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_EQ(selfmodel::read_file(out), before);
+  r = run_app_binary("selfmodel-train-model", "--measure " + q(model) + " --data " + q(other) + " --out " +
+                                                  q(d / "wrong.json") + " -q");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("seed 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("seed 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "wrong.json"));
+  r = run_app_binary("selfmodel-train-model", measure + " --force --set model.ensemble=3");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("model.ensemble=3"), std::string::npos) << r.err;
+  selfmodel::SelfModel bare = selfmodel::load_self_model(model);  // as a model fitted in-process
+  bare.info().erase("provenance");
+  selfmodel::save_self_model(d / "bare.model", bare);
+  r = run_app_binary("selfmodel-train-model",
+                     "--measure " + q(d / "bare.model") + " --data " + q(data) + " --out " + q(d / "old.json") + " -q");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("provenance.config"), std::string::npos) << r.err;
+  EXPECT_EQ(selfmodel::read_file(out), before);
+}
+
 // --fit-threads: the members on 2 threads give the same model; fewer than 1 is refused before
 // anything is written.
 TEST(TrainModelApp, FitThreadsGiveTheSameModelAndZeroIsRefused) {

@@ -227,3 +227,77 @@ TEST(ModelMetrics, ClippedRolloutsAgainstHandComputedValues) {
   mo.clip_margin = -0.1;
   EXPECT_THROW(evaluate_self_model(m, split.train, split.holdout, mo), ConfigError);
 }
+
+TEST(ModelMetrics, RandomMemberRolloutsStayWithinTheMembersAndRepeat) {
+  const DatasetSplit split = hand_split();
+  const SelfModel m = hand_model(split);
+  MetricsOptions mo = hand_metrics_options();
+  mo.random_member_rollouts = true;
+  const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+  ASSERT_TRUE(mm.model_random_member);
+  EXPECT_FALSE(mm.model_random_member_clipped);  // only with clipped_rollouts
+  // H = 1 from each start (and the one-step error of each transition) is some member's own
+  // prediction: the mean over columns lies between the means of the per-column smallest and
+  // largest member errors.
+  const Dataset& ev = split.holdout;
+  const double sd_s = m.input_normalizer().stddev()(0), sd_dy = m.target_normalizer().stddev()(0);
+  double lo = 0.0, hi = 0.0;
+  for (Eigen::Index t = 0; t < ev.num_transitions(); ++t) {
+    double e_min = 1e300, e_max = -1e300;
+    for (int k = 0; k < m.ensemble_size(); ++k) {
+      const Eigen::MatrixXd p = m.predict(ev.states.col(t), ev.actions.col(t), PredictMode::kMember, k);
+      const double e = p(0, 0) - ev.next_states(0, t);
+      e_min = std::min(e_min, e * e);
+      e_max = std::max(e_max, e * e);
+    }
+    lo += e_min;
+    hi += e_max;
+  }
+  const double n = static_cast<double>(ev.num_transitions());
+  const double one = mm.model_random_member->one_step_mse * sd_dy * sd_dy * n;
+  EXPECT_GE(one, lo * (1 - 1e-9));
+  EXPECT_LE(one, hi * (1 + 1e-9));
+  const double h1 = mm.model_random_member->open_loop_mse[0] * sd_s * sd_s * n;
+  EXPECT_GE(h1, lo * (1 - 1e-9));
+  EXPECT_LE(h1, hi * (1 + 1e-9));
+  // A fixed stream: the same bytes again; the default figures and keys unchanged by the option.
+  const ModelMetrics again = evaluate_self_model(m, split.train, split.holdout, mo);
+  EXPECT_EQ(again.model_random_member->open_loop_mse, mm.model_random_member->open_loop_mse);
+  EXPECT_EQ(again.model_random_member->one_step_mse, mm.model_random_member->one_step_mse);
+  const ModelMetrics plain = evaluate_self_model(m, split.train, split.holdout, hand_metrics_options());
+  EXPECT_EQ(plain.model.open_loop_mse, mm.model.open_loop_mse);
+  EXPECT_FALSE(plain.model_random_member);
+  EXPECT_FALSE(plain.to_json().contains("model_random_member"));
+  EXPECT_TRUE(mm.to_json().contains("model_random_member"));
+  // Members differ, so some draw differs from the ensemble mean somewhere.
+  EXPECT_NE(mm.model_random_member->open_loop_mse, mm.model.open_loop_mse);
+  // With clipped_rollouts and a box nothing reaches, the clipped figures are the plain ones
+  // (the same draws), and the unclipped ones do not move.
+  mo.clipped_rollouts = true;
+  mo.clip_margin = 1e9;
+  const ModelMetrics both = evaluate_self_model(m, split.train, split.holdout, mo);
+  ASSERT_TRUE(both.model_random_member_clipped);
+  EXPECT_EQ(both.model_random_member_clipped->open_loop_mse, both.model_random_member->open_loop_mse);
+  EXPECT_EQ(both.model_random_member->open_loop_mse, mm.model_random_member->open_loop_mse);
+  EXPECT_TRUE(both.to_json().contains("model_random_member_clipped"));
+  // A box the rollouts reach changes the clipped figures only.
+  mo.clip_margin = 0.0;
+  const ModelMetrics tight = evaluate_self_model(m, split.train, split.holdout, mo);
+  EXPECT_EQ(tight.model_random_member->open_loop_mse, mm.model_random_member->open_loop_mse);
+}
+
+TEST(ModelMetrics, RandomMemberRolloutsOfOneMemberAreTheModelsOwn) {
+  const DatasetSplit split = hand_split();
+  SelfModelOptions o;
+  o.hidden = {8};
+  o.ensemble = 1;
+  o.max_epochs = 20;
+  o.batch_size = 4;
+  const SelfModel m = fit_self_model(split, o, 5);
+  MetricsOptions mo = hand_metrics_options();
+  mo.random_member_rollouts = true;
+  const ModelMetrics mm = evaluate_self_model(m, split.train, split.holdout, mo);
+  ASSERT_TRUE(mm.model_random_member);
+  EXPECT_EQ(mm.model_random_member->open_loop_mse, mm.model.open_loop_mse);
+  EXPECT_EQ(mm.model_random_member->one_step_mse, mm.model.one_step_mse);
+}

@@ -2,7 +2,8 @@
 /// @file
 /// One self-model fit, as selfmodel-train-model does it: split a random-motion dataset into
 /// training and hold-out episodes, fit the ensemble, measure it on the hold-out episodes (and
-/// optionally on a second dataset), and write the model file and its metrics JSON.
+/// optionally on a second dataset), and write the model file and its metrics JSON; or measure a
+/// saved model again, with other metric settings or on other data.
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -62,5 +63,30 @@ struct TrainModelResult {
 /// FormatError (bad dataset) or IoError.
 TrainModelResult train_model_file(const TrainModelConfig& config, const TrainModelFiles& files,
                                   const ProgressCallback& progress = {});
+
+/// Where measure_model_file reads and writes.
+struct MeasureModelFiles {
+  std::filesystem::path model;      ///< a model file written by selfmodel-train-model (.smself)
+  std::filesystem::path data;       ///< the dataset it was fitted on (its hold-out split is rebuilt)
+  std::filesystem::path eval_data;  ///< optional second dataset to evaluate on (empty: none)
+  RunOutput out;                    ///< the metrics JSON to write, --force and the command line
+};
+
+/// What measure_model_file measured.
+struct MeasureModelResult {
+  std::string robot;                 ///< the model's robot
+  ModelMetrics holdout;              ///< the metrics on the fit's own hold-out episodes
+  std::optional<ModelMetrics> eval;  ///< the metrics on files.eval_data, if given
+};
+
+/// Measures a saved model again (selfmodel-train-model --measure): reads the fit's configuration
+/// and seed from the model's provenance, checks that files.data is the dataset of that fit (robot,
+/// collection seed and size as recorded; ConfigError naming both otherwise), rebuilds the fit's
+/// split (split_for_fit) and evaluates the model on its hold-out episodes and on
+/// files.eval_data with `metrics`. Writes files.out.path (JSON: robot, model, data, holdout,
+/// optional eval/eval_data, metrics settings, provenance); refuses an existing file unless
+/// files.out.force. ConfigError if the model has no recorded fit configuration (a model not
+/// written by selfmodel-train-model), FormatError or IoError for bad files.
+MeasureModelResult measure_model_file(const MetricsOptions& metrics, const MeasureModelFiles& files);
 
 }  // namespace selfmodel

@@ -52,6 +52,12 @@ struct MetricsOptions {
   /// PPO meets it. Off by default.
   bool clipped_rollouts = false;
   double clip_margin = 0.1;  ///< fraction of each value's training range added on both sides
+  /// Also measure the model with one member drawn at random per column and step, as the
+  /// imagined env's member_mode: random predicts (the states PPO trains on), where the default
+  /// figures follow the ensemble mean, which averages the members' drifts. The draws are fixed
+  /// streams (Rng(0).derive("metrics.random_member")), so the metrics stay a function of the
+  /// model and the data. With clipped_rollouts, also clipped (the same draws). Off by default.
+  bool random_member_rollouts = false;
   /// Config reflection: visits every field with its YAML key, help text and range (core/config.hpp).
   template <class V>
   void visit(V& v) {
@@ -66,6 +72,9 @@ struct MetricsOptions {
       "clips them");
     v("clip_margin", clip_margin, "clipped_rollouts: margin as a fraction of each value's training range",
       Range::at_least(0.0));
+    v("random_member_rollouts", random_member_rollouts,
+      "also report the errors of one member drawn at random per step, as the imagined env's member_mode: random "
+      "predicts");
   }
 };
 
@@ -148,6 +157,10 @@ struct ModelMetrics {
   /// With MetricsOptions::clipped_rollouts: the model's and the linear baseline's open-loop
   /// errors with every predicted state clipped to the training range (one-step errors unclipped).
   std::optional<PredictorErrors> model_clipped, linear_clipped;
+  /// With MetricsOptions::random_member_rollouts: the model's one-step and open-loop errors with
+  /// one member drawn per column and step (the imagined env's member_mode: random), and with
+  /// clipped_rollouts also its open-loop errors clipped like model_clipped.
+  std::optional<PredictorErrors> model_random_member, model_random_member_clipped;
   /// Per horizon: mean over values and starts of the across-member variance of the predicted
   /// state along the model's open-loop rollouts, in (σ_s)² units like open_loop_mse (0 if K = 1).
   std::vector<double> disagreement;
