@@ -15,7 +15,7 @@ from ._core import ConfigError, Dataset, FormatError, IoError, RobotError, SelfM
 from ._env import VectorEnv
 
 __version__ = _core.__version__
-__all__ = ["make", "make_imagined", "fit", "collect", "load_model", "load_dataset",
+__all__ = ["make", "make_imagined", "fit", "evaluate", "collect", "load_model", "load_dataset",
            "shipped_robots", "VectorEnv", "SelfModel", "Dataset", "ConfigError", "RobotError",
            "FormatError", "IoError"]
 
@@ -108,6 +108,17 @@ def fit(data, seed=0, model=None, metrics=None, threads=1):
     config = {"seed": seed, "model": model or {}, "metrics": metrics or {}}
     fitted, report = _core.fit_json(data, json.dumps(config), threads)
     return fitted, json.loads(report)
+
+
+def evaluate(model, train, eval, metrics=None):
+    """Measures `model` on the episodes of the Dataset `eval` as selfmodel-train-model's metrics
+    do (one-step and open-loop errors, the no-change and linear baselines, the linear one fitted
+    on the Dataset `train`, uncertainty, h*). `metrics`: the `metrics` section's keys (horizons,
+    start_stride, trusted_fraction, clipped_rollouts, clip_margin, random_member_rollouts).
+    Returns the metrics as a dict, as in MODEL.metrics.json."""
+    if metrics is not None and not isinstance(metrics, dict):
+        raise TypeError(f"metrics: expected a dict of options, found {type(metrics).__name__}")
+    return json.loads(_core.evaluate_json(model, train, eval, json.dumps(metrics or {})))
 
 
 def collect(robot, steps=10000, seed=0, **options):

@@ -215,6 +215,18 @@ void bind_model(py::module_& m) {
       .def_property_readonly("num_episodes", &Dataset::num_episodes);
 
   m.def("fit_json", &fit, py::arg("data"), py::arg("config_json"), py::arg("threads") = 1);
+  m.def("evaluate_json", [](const py::handle& model, const py::handle& train, const py::handle& eval,
+                            const std::string& metrics_json) {
+    const auto opts = options_from_json<MetricsOptions>(metrics_json, "metrics");
+    const std::shared_ptr<const SelfModel> sm = model_of(model);
+    const std::shared_ptr<const Dataset> tr = dataset_of(train), ev = dataset_of(eval);
+    std::string out;
+    {
+      py::gil_scoped_release release;
+      out = evaluate_self_model(*sm, *tr, *ev, opts).to_json().dump();
+    }
+    return out;
+  }, py::arg("model"), py::arg("train"), py::arg("eval"), py::arg("metrics_json"));
   m.def("collect_json", [](const std::string& robot, const std::string& options_json, std::uint64_t seed) {
     const auto opts = options_from_json<CollectOptions>(options_json, "collect options");
     auto model = load_robot(robot);

@@ -96,3 +96,27 @@ def test_imagined_env_has_the_real_interface(tiny_model, hopper_data):
     start, _ = raw.reset()
     nxt = raw.step(actions[0])[0]
     assert nxt.tobytes() == tiny_model.predict(start, actions[0]).tobytes()
+
+
+def test_evaluate_reports_the_metrics_and_the_random_member_errors(tiny_model, hopper_data):
+    evald = selfmodel.collect("hopper", steps=500, seed=4, episode_steps=50)
+    plain = selfmodel.evaluate(tiny_model, hopper_data, evald, metrics={"horizons": [1, 10]})
+    assert plain["horizons"] == [1, 10] and plain["transitions"] == 500
+    for key in ("model", "linear", "no_change", "trusted_horizon", "uncertainty"):
+        assert key in plain
+    assert "model_random_member" not in plain
+    both = selfmodel.evaluate(tiny_model, hopper_data, evald,
+                              metrics={"horizons": [1, 10], "random_member_rollouts": True})
+    assert both == selfmodel.evaluate(tiny_model, hopper_data, evald,
+                                      metrics={"horizons": [1, 10], "random_member_rollouts": True})
+    assert both["model"] == plain["model"] and both["linear"] == plain["linear"]
+    member = both["model_random_member"]
+    assert len(member["open_loop_mse"]) == 2 and member["open_loop_mse"] != plain["model"]["open_loop_mse"]
+    with pytest.raises(ValueError, match="nope"):
+        selfmodel.evaluate(tiny_model, hopper_data, evald, metrics={"nope": 1})
+    with pytest.raises(ValueError, match="horizons"):
+        selfmodel.evaluate(tiny_model, hopper_data, evald, metrics={"horizons": []})
+    with pytest.raises(TypeError, match="metrics"):
+        selfmodel.evaluate(tiny_model, hopper_data, evald, metrics="horizons")
+    with pytest.raises(TypeError, match="Dataset"):
+        selfmodel.evaluate(tiny_model, "hopper.npz", evald)
