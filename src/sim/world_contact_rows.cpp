@@ -299,6 +299,105 @@ struct Side {
   const btScalar* velocity = nullptr;
   btVector3 origin;  // the link's (or base's) world position, for the row's torque arm
 };
+
+// What the rows of one contact point share: its sides, the solver body and origin of a side B
+// that is not a multibody, where the point's Jacobians start in the solver's arrays, and the
+// lane sums jac . delta per side (denominators) and velocity . jac (both sides).
+struct PointRows {
+  const Side* side = nullptr;  // [2]; side[1] only if two_sided
+  bool two_sided = false;
+  int id_b = -1;
+  btVector3 static_origin;
+  int ndof_ab = 0, jac_index = 0, friction_index = 0;
+  const Lanes* denom = nullptr;  // [2]
+  Lanes rel_vel;
+};
+
+// Row r (0: normal, 1-2: friction along n) of point cp: the fields convertMultiBodyContact sets,
+// then setupMultiBodyContactConstraint's, in Bullet's operations. `restitution`: Bullet's
+// restitutionCurve of the normal row's velocity (unused for friction rows); `friction_rows`: the
+// friction array's size when the row is set up (the normal row's m_frictionIndex).
+void setup_contact_row(btMultiBodySolverConstraint& c, btManifoldPoint& cp, int r, const btVector3& n,
+                       const PointRows& p, const btContactSolverInfo& info, btScalar restitution_curve,
+                       int friction_rows) {
+  const bool friction = r > 0;
+  const Side* side = p.side;
+  c.m_orgConstraint = nullptr;
+  c.m_orgDofIndex = -1;
+  if (friction) c.m_frictionIndex = p.friction_index;
+  c.m_solverBodyIdA = -1;
+  c.m_solverBodyIdB = p.id_b;
+  c.m_multiBodyA = side[0].mb;
+  c.m_linkA = side[0].link;
+  c.m_multiBodyB = p.two_sided ? side[1].mb : nullptr;
+  if (p.two_sided) c.m_linkB = side[1].link;
+  c.m_originalContactPoint = &cp;
+
+  // setupMultiBodyContactConstraint from here on.
+  const btScalar relaxation = info.m_sor;
+  btScalar cfm, erp;
+  if (friction) {
+    cfm = info.m_frictionCFM;
+    erp = info.m_frictionERP;
+  } else {
+    cfm = info.m_globalCfm;
+    erp = info.m_erp2;
+    if ((cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) || (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP)) {
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = cp.m_contactCFM;
+      if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = cp.m_contactERP;
+    } else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
+      btScalar d = info.m_timeStep * cp.m_combinedContactStiffness1 + cp.m_combinedContactDamping1;
+      if (d < SIMD_EPSILON) d = SIMD_EPSILON;
+      cfm = btScalar(1) / d;
+      erp = (info.m_timeStep * cp.m_combinedContactStiffness1) / d;
+    }
+  }
+  cfm *= btScalar(1) / info.m_timeStep;
+  const btVector3 rel_pos1 = cp.getPositionWorldOnA() - side[0].origin;
+  const btVector3 rel_pos2 = cp.getPositionWorldOnB() - (p.two_sided ? side[1].origin : p.static_origin);
+  c.m_deltaVelAindex = side[0].vel_index;
+  c.m_jacAindex = p.jac_index + r * p.ndof_ab;
+  c.m_relpos1CrossNormal = rel_pos1.cross(n);
+  c.m_contactNormal1 = n;
+  if (p.two_sided) {
+    c.m_deltaVelBindex = side[1].vel_index;
+    c.m_jacBindex = p.jac_index + r * p.ndof_ab + side[0].ndof;
+  }
+  c.m_relpos2CrossNormal = -rel_pos2.cross(n);
+  c.m_contactNormal2 = -n;
+  if (!p.two_sided) c.m_angularComponentB = btVector3(0, 0, 0);
+  const btScalar d = p.denom[0][r] + (p.two_sided ? p.denom[1][r] : btScalar(0.f)) + cfm;
+  c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : btScalar(0.f);
+
+  btScalar restitution = 0.f, distance = 0;
+  if (!friction)
+    distance = cp.getDistance() + info.m_linearSlop;
+  else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR)
+    distance = (cp.getPositionWorldOnA() - cp.getPositionWorldOnB()).dot(n);
+  const btScalar vel = p.rel_vel[r];
+  c.m_friction = cp.m_combinedFriction;
+  if (!friction) {
+    restitution = restitution_curve;
+    if (restitution <= btScalar(0.)) restitution = 0.f;
+  }
+  btScalar positional_error = 0.f, velocity_error = restitution - vel;
+  if (friction || !(distance > 0)) {
+    positional_error = -distance * erp / info.m_timeStep;
+  } else {
+    positional_error = 0;
+    velocity_error -= distance / info.m_timeStep;
+  }
+  const btScalar penetration_impulse = positional_error * c.m_jacDiagABInv;
+  const btScalar velocity_impulse = velocity_error * c.m_jacDiagABInv;
+  c.m_rhs = penetration_impulse + velocity_impulse;
+  c.m_rhsPenetration = 0.f;
+  c.m_lowerLimit = friction ? -c.m_friction : 0;
+  c.m_upperLimit = friction ? c.m_friction : 1e10f;
+  c.m_cfm = cfm * c.m_jacDiagABInv;
+  c.m_appliedImpulse = 0.f;
+  c.m_appliedPushImpulse = 0.f;
+  if (!friction) c.m_frictionIndex = friction_rows;
+}
 }  // namespace
 
 // btMultiBodyConstraintSolver::convertMultiBodyContact and the setupMultiBodyContactConstraint
@@ -327,7 +426,6 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
   if (jac_.size() < static_cast<std::size_t>(ndof_ab)) jac_.resize(ndof_ab), delta_.resize(ndof_ab);
   const bool two_dirs = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0;
   const int rows = two_dirs ? 3 : 2;
-  const btScalar inv_dt = btScalar(1) / info.m_timeStep;
 
   for (int j = 0; j < manifold->getNumContacts(); ++j) {
     btManifoldPoint& cp = manifold->getContactPoint(j);
@@ -384,86 +482,21 @@ void ContactSolver::convert_manifold(btPersistentManifold* manifold, const btCon
         m_data.m_deltaVelocitiesUnitImpulse[jac_index + r * ndof_ab + i] = delta_[i][r];
       }
 
+    PointRows point;
+    point.side = side;
+    point.two_sided = fc_b != nullptr;
+    point.id_b = id_b;
+    point.static_origin = static_origin;
+    point.ndof_ab = ndof_ab;
+    point.jac_index = jac_index;
+    point.friction_index = friction_index;
+    point.denom = denom;
+    point.rel_vel = rel_vel;
+    const btScalar restitution =
+        restitutionCurve(rel_vel[0], cp.m_combinedRestitution, info.m_restitutionVelocityThreshold);
     for (int r = 0; r < rows; ++r) {
       if (r > 0) row[r] = &m_multiBodyFrictionContactConstraints.expandNonInitializing();
-      btMultiBodySolverConstraint& c = *row[r];
-      const bool friction = r > 0;
-      const btVector3& n = dir[r];
-      c.m_orgConstraint = nullptr;
-      c.m_orgDofIndex = -1;
-      if (friction) c.m_frictionIndex = friction_index;
-      c.m_solverBodyIdA = -1;
-      c.m_solverBodyIdB = id_b;
-      c.m_multiBodyA = side[0].mb;
-      c.m_linkA = side[0].link;
-      c.m_multiBodyB = fc_b ? side[1].mb : nullptr;
-      if (fc_b) c.m_linkB = side[1].link;
-      c.m_originalContactPoint = &cp;
-
-      // setupMultiBodyContactConstraint from here on.
-      const btScalar relaxation = info.m_sor;
-      btScalar cfm, erp;
-      if (friction) {
-        cfm = info.m_frictionCFM;
-        erp = info.m_frictionERP;
-      } else {
-        cfm = info.m_globalCfm;
-        erp = info.m_erp2;
-        if ((cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) || (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP)) {
-          if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = cp.m_contactCFM;
-          if (cp.m_contactPointFlags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = cp.m_contactERP;
-        } else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
-          btScalar d = info.m_timeStep * cp.m_combinedContactStiffness1 + cp.m_combinedContactDamping1;
-          if (d < SIMD_EPSILON) d = SIMD_EPSILON;
-          cfm = btScalar(1) / d;
-          erp = (info.m_timeStep * cp.m_combinedContactStiffness1) / d;
-        }
-      }
-      cfm *= inv_dt;
-      const btVector3 rel_pos1 = cp.getPositionWorldOnA() - side[0].origin;
-      const btVector3 rel_pos2 = cp.getPositionWorldOnB() - (fc_b ? side[1].origin : static_origin);
-      c.m_deltaVelAindex = side[0].vel_index;
-      c.m_jacAindex = jac_index + r * ndof_ab;
-      c.m_relpos1CrossNormal = rel_pos1.cross(n);
-      c.m_contactNormal1 = n;
-      if (fc_b) {
-        c.m_deltaVelBindex = side[1].vel_index;
-        c.m_jacBindex = jac_index + r * ndof_ab + side[0].ndof;
-      }
-      c.m_relpos2CrossNormal = -rel_pos2.cross(n);
-      c.m_contactNormal2 = -n;
-      if (!fc_b) c.m_angularComponentB = btVector3(0, 0, 0);
-      const btScalar d = denom[0][r] + (fc_b ? denom[1][r] : btScalar(0.f)) + cfm;
-      c.m_jacDiagABInv = d > SIMD_EPSILON ? relaxation / d : btScalar(0.f);
-
-      btScalar restitution = 0.f, distance = 0;
-      if (!friction)
-        distance = cp.getDistance() + info.m_linearSlop;
-      else if (cp.m_contactPointFlags & BT_CONTACT_FLAG_FRICTION_ANCHOR)
-        distance = (cp.getPositionWorldOnA() - cp.getPositionWorldOnB()).dot(n);
-      const btScalar vel = rel_vel[r];
-      c.m_friction = cp.m_combinedFriction;
-      if (!friction) {
-        restitution = restitutionCurve(vel, cp.m_combinedRestitution, info.m_restitutionVelocityThreshold);
-        if (restitution <= btScalar(0.)) restitution = 0.f;
-      }
-      btScalar positional_error = 0.f, velocity_error = restitution - vel;
-      if (friction || !(distance > 0)) {
-        positional_error = -distance * erp / info.m_timeStep;
-      } else {
-        positional_error = 0;
-        velocity_error -= distance / info.m_timeStep;
-      }
-      const btScalar penetration_impulse = positional_error * c.m_jacDiagABInv;
-      const btScalar velocity_impulse = velocity_error * c.m_jacDiagABInv;
-      c.m_rhs = penetration_impulse + velocity_impulse;
-      c.m_rhsPenetration = 0.f;
-      c.m_lowerLimit = friction ? -c.m_friction : 0;
-      c.m_upperLimit = friction ? c.m_friction : 1e10f;
-      c.m_cfm = cfm * c.m_jacDiagABInv;
-      c.m_appliedImpulse = 0.f;
-      c.m_appliedPushImpulse = 0.f;
-      if (!friction) c.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
+      setup_contact_row(*row[r], cp, r, dir[r], point, info, restitution, m_multiBodyFrictionContactConstraints.size());
     }
     if (two_dirs && (info.m_solverMode & SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION))
       cp.m_contactPointFlags |= BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
