@@ -4,7 +4,8 @@
     /usr/bin/python3 scripts/arm_table.py RUN_DIR [--five ROBOT ...]
 
 Reads RUN_DIR/summary.json (written by selfmodel-sweep run or merge) and RUN_DIR/sweep.yaml
-(the resolved config: the order of robots and arms). For each |D| it prints a markdown table
+(the resolved config: the order of robots and arms); a group's |D| is its "transitions" (older
+summaries: "data_size"). For each |D| it prints a markdown table
 whose cells are "real return mean ± 95 % t half-width over the seeds / mean normalised score
 (R - R_rand) / (R_ref - R_rand) / imagined ÷ real" (the ratio of the seed means, n/a where the
 real mean is not above 0; arms without an imagined return show none), then per arm the mean
@@ -46,7 +47,7 @@ def main(argv):
         rows = {(e["robot"], e["arm"]): e for e in g["arm_table"]}
         print()
         print("|D| = %d: real return (m, mean ± 95 %% t half-width over seeds 0-%d) / normalised score / "
-              "imagined÷real (ratio of the seed means)" % (g["data_size"], seeds - 1))
+              "imagined÷real (ratio of the seed means)" % (g.get("transitions", g.get("data_size")), seeds - 1))
         print()
         print("| robot | " + " | ".join(arms) + " |")
         print("|---|" + "---|" * len(arms))
