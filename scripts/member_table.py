@@ -10,22 +10,15 @@ the ensemble mean (the default figure), of one member drawn per step (the imagin
 member_mode: random), of the same clipped to the data's box (what PPO trains on) and of the
 linear model; then, over all rows, how often each beats the linear model. Defaults: the seven
 robots, test seeds 0-4, |D| = 1000 and 10000, variants onestep and w1ms10 of
-docs/runs/horizon_test. Only the standard library.
+docs/runs/horizon_test. Only the standard library (the option parser of model_ci.py).
 """
 import json
+import os
 import statistics as st
 import sys
 
-
-def option(argv, name, default):
-    if name not in argv:
-        return default
-    i = argv.index(name) + 1
-    values = []
-    while i < len(argv) and not argv[i].startswith("--"):
-        values.append(argv[i])
-        i += 1
-    return values
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from model_ci import option  # noqa: E402
 
 
 def main(argv):
