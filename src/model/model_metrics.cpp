@@ -269,6 +269,19 @@ void rollout(const Dataset& d, const std::vector<Start>& starts, const std::vect
   }
 }
 
+// The model's next-state predictions (S x T) for every transition of `d`, in chunks of `chunk`
+// columns (`ws` prepared for them): the ensemble mean, or with `draws` one member drawn per column.
+Eigen::MatrixXd predict_transitions(const SelfModel& model, const Dataset& d, Index chunk, PredictWorkspace& ws,
+                                    Rng* draws) {
+  Eigen::MatrixXd pred(d.state_dim(), d.num_transitions());
+  for (Index at = 0; at < d.num_transitions(); at += chunk) {
+    const Index c = std::min(chunk, d.num_transitions() - at);
+    model.predict(d.states.middleCols(at, c), d.actions.middleCols(at, c), pred.middleCols(at, c), ws,
+                  draws ? PredictMode::kRandomMember : PredictMode::kMean, 0, draws);
+  }
+  return pred;
+}
+
 void one_step(const Dataset& d, const Eigen::MatrixXd& pred, const Eigen::VectorXd& dy_std,
               PredictorErrors& out) {
   const Eigen::ArrayXXd e =
@@ -363,13 +376,7 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   PredictWorkspace ws;
   const Index chunk = 1024;
   model.prepare(ws, chunk);
-  Eigen::MatrixXd pred(s, eval.num_transitions());
-  for (Index at = 0; at < eval.num_transitions(); at += chunk) {
-    const Index c = std::min(chunk, eval.num_transitions() - at);
-    model.predict(eval.states.middleCols(at, c), eval.actions.middleCols(at, c),
-                  pred.middleCols(at, c), ws);
-  }
-  one_step(eval, pred, dy_std, m.model);
+  one_step(eval, predict_transitions(model, eval, chunk, ws, nullptr), dy_std, m.model);
   one_step(eval, eval.states, dy_std, m.no_change);
   one_step(eval, lin.predict(eval.states, eval.actions), dy_std, m.linear);
   m.uncertainty = uncertainty_metrics(model, eval, chunk);
@@ -379,12 +386,7 @@ ModelMetrics evaluate_self_model(const SelfModel& model, const Dataset& train, c
   if (options.random_member_rollouts) {
     Rng draws = member_draws.derive("one_step");
     m.model_random_member.emplace();
-    for (Index at = 0; at < eval.num_transitions(); at += chunk) {
-      const Index c = std::min(chunk, eval.num_transitions() - at);
-      model.predict(eval.states.middleCols(at, c), eval.actions.middleCols(at, c), pred.middleCols(at, c), ws,
-                    PredictMode::kRandomMember, 0, &draws);
-    }
-    one_step(eval, pred, dy_std, *m.model_random_member);
+    one_step(eval, predict_transitions(model, eval, chunk, ws, &draws), dy_std, *m.model_random_member);
   }
 
   // Open-loop rollouts.
