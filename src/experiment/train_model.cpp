@@ -9,6 +9,21 @@
 
 namespace selfmodel {
 
+namespace {
+
+// The metrics of `model` on a second dataset, if one is given: into `eval` and, with its path,
+// into the metrics JSON `j` (keys "eval", "eval_data").
+void measure_eval_data(const SelfModel& model, const DatasetSplit& split, const std::filesystem::path& eval_path,
+                       const MetricsOptions& metrics, std::optional<ModelMetrics>& eval, nlohmann::json& j) {
+  if (eval_path.empty()) return;
+  const Dataset data = load_dataset(eval_path);
+  eval = evaluate_self_model(model, split.train, data, metrics);
+  j["eval"] = eval->to_json();
+  j["eval_data"] = eval_path.string();
+}
+
+}  // namespace
+
 TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelFiles& files,
                                   const ProgressCallback& progress) {
   const std::filesystem::path model_path = files.out.path, metrics_path = files.metrics();
@@ -34,12 +49,7 @@ TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelF
                             {"seed", cfg.seed},
                             {"fit", summary.to_json()},
                             {"holdout", out.holdout.to_json()}};
-  if (!files.eval_data.empty()) {
-    const Dataset eval = load_dataset(files.eval_data);
-    out.eval = evaluate_self_model(model, split.train, eval, cfg.metrics);
-    metrics["eval"] = out.eval->to_json();
-    metrics["eval_data"] = files.eval_data.string();
-  }
+  measure_eval_data(model, split, files.eval_data, cfg.metrics, out.eval, metrics);
 
   nlohmann::json provenance = make_run_info(cfg.seed, files.out.command_line);
   provenance["config"] = to_yaml(cfg);
@@ -88,12 +98,7 @@ MeasureModelResult measure_model_file(const MetricsOptions& metrics, const Measu
                       {"data", files.data.string()},
                       {"seed", fit.seed},
                       {"holdout", out.holdout.to_json()}};
-  if (!files.eval_data.empty()) {
-    const Dataset eval = load_dataset(files.eval_data);
-    out.eval = evaluate_self_model(model, split.train, eval, metrics);
-    j["eval"] = out.eval->to_json();
-    j["eval_data"] = files.eval_data.string();
-  }
+  measure_eval_data(model, split, files.eval_data, metrics, out.eval, j);
   nlohmann::json provenance = make_run_info(fit.seed, files.out.command_line);
   provenance["metrics"] = to_yaml(metrics);
   provenance["model_provenance"] = prov;

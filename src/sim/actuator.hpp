@@ -15,15 +15,6 @@ namespace selfmodel::world_detail {
 
 class ContactSolver;
 
-/// btMultiBodyConstraint::fillMultiBodyConstraint for a joint row with Jacobian `jac` (6 +
-/// dofs) and its unit response `delta` precomputed (ContactSolver::request_response), filled
-/// against body A only (B the solver's fixed body; zero normals and positions, no position
-/// error, relaxation 1), in Bullet's operations, so the numbers are those of Bullet's own fill.
-/// The right-hand side is left to the caller. Returns the row's relative velocity J·v.
-btScalar fill_joint_row(btMultiBody* body_a, int link_a, int link_b, btMultiBodySolverConstraint& c,
-                        btMultiBodyJacobianData& data, const btScalar* jac, const btScalar* delta,
-                        btScalar upper_limit);
-
 /// One motor's actuator as a constraint on its joint coordinate. Rows are rebuilt by Bullet at
 /// every substep from the current q and ω, so the law is evaluated at the substep rate.
 class ActuatorConstraint : public btMultiBodyConstraint {

@@ -25,6 +25,16 @@ namespace world_detail {
 
 class LimitConstraint;
 
+/// btMultiBodyConstraint::fillMultiBodyConstraint for a joint row with Jacobian `jac` (6 +
+/// dofs) and its unit response `delta` precomputed (ContactSolver::request_response), filled
+/// against body A only (B the solver's fixed body; zero normals and positions, no position
+/// error, relaxation 1), in Bullet's operations, so the numbers are those of Bullet's own fill.
+/// The right-hand side is left to the caller. Returns the row's relative velocity J·v. Used by
+/// the limit and actuator rows (defined in world_limits.cpp).
+btScalar fill_joint_row(btMultiBody* body_a, int link_a, int link_b, btMultiBodySolverConstraint& c,
+                        btMultiBodyJacobianData& data, const btScalar* jac, const btScalar* delta,
+                        btScalar upper_limit);
+
 /// Four doubles operated on lane by lane (GCC vector extension).
 using Lanes = double __attribute__((vector_size(32)));
 /// A 3-vector per lane.
