@@ -234,6 +234,8 @@ TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::
     summary["model"] = std::string("model.smself");
     write_dyna_plot(run.file("dyna.svg"), arm.curve, context.robot->name() + " / " + task_name);
     if (cell.arm == Arm::kSelfModelIterative) write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
+    // The data the last fit saw (its clip box and start states), for selfmodel-eval --model --data.
+    if (arm.real_data) save_dataset(run.file("real_data.npz"), *arm.real_data, {{"config", sweep_yaml(sweep)}});
     summary["imagined_eval"] = arm.imagined_eval->to_json();
   }
   summary["real_eval"] = arm.real_eval->to_json();

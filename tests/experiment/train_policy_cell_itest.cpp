@@ -1,7 +1,7 @@
 // selfmodel-train-policy --sweep FILE --cell KEY runs the sweep cell's own plan: its
 // result.json equals the sweep's cells/<key>/result.json byte for byte (timing aside), for a
-// model-free and a self-model cell; another seed's cell differs; bad input is refused with
-// nothing written.
+// model-free and a self-model cell; another seed's cell differs; an iterative cell keeps its real
+// data; bad input is refused with nothing written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 
 #include "selfmodel/core/run_dir.hpp"
 #include "selfmodel/experiment/sweep.hpp"
+#include "selfmodel/model/dataset.hpp"
 #include "support/app_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -64,6 +65,26 @@ TEST(TrainPolicyCell, SelfModelCellAndCliRunGiveTheSameBytes) {
   const auto [cell, cli] = cell_and_cli("hopper/walk/d200/s0/self_model", d);
   EXPECT_EQ(cell, cli);
   for (const char* f : {"dyna.csv", "dyna.svg", "model.smself"}) EXPECT_TRUE(fs::exists(d / "cli" / f)) << f;
+}
+
+// An iterative cell also keeps the data its last fit saw, so that its policy and model can be
+// diagnosed on the real robot (selfmodel-eval --model --data) as the cell trained them.
+TEST(TrainPolicyCell, IterativeCellKeepsItsRealData) {
+  const fs::path d = scratch_dir("train_policy_cell_iter");
+  const fs::path cli = d / "cli";
+  const auto r = run_app_binary("selfmodel-train-policy",
+                                "--sweep " + q(kTiny) + " --set '" + kHopperOnly +
+                                    "' --set 'arms=[self_model_iterative]' --set 'transitions=[400]'"
+                                    " --set dyna.iterative.rounds=1 --cell hopper/walk/d400/s0/self_model_iterative"
+                                    " --quiet --out " + q(cli));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"rounds.csv", "model.smself", "real_data.npz"}) EXPECT_TRUE(fs::exists(cli / f)) << f;
+  const Dataset data = load_dataset(cli / "real_data.npz");
+  EXPECT_EQ(data.num_transitions(), read_json(cli / "summary.json").at("transitions").get<std::int64_t>());
+  const auto e = run_app_binary("selfmodel-eval", "--policy " + q(cli / "policy.smpol") + " --model " +
+                                                      q(cli / "model.smself") + " --data " + q(cli / "real_data.npz") +
+                                                      " --episodes 2 --quiet --out " + q(d / "eval"));
+  EXPECT_EQ(e.code, 0) << e.err;
 }
 
 TEST(TrainPolicyCell, RefusesBadInputAndWritesNothing) {

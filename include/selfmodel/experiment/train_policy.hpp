@@ -108,7 +108,8 @@ TrainPolicyResult train_policy_to_dir(const TrainPolicyConfig& config, const Run
 /// out.path (RunDir::create), writes config.yaml (the resolved sweep config), run.json,
 /// result.json (the cell's cells/<key>/result.json without `timing`), ppo.csv, policy.smpol,
 /// learning_curve.svg, summary.json and, for the self-model arms, dyna.csv, dyna.svg,
-/// model.smself (and rounds.csv for self_model_iterative). The policy's metadata seed is the
+/// model.smself (and, for self_model_iterative, rounds.csv and real_data.npz: every real
+/// transition the last fit used, for selfmodel-eval --model --data). The policy's metadata seed is the
 /// cell's train seed. Throws ConfigError for an unknown key or a random-arm cell (it trains no
 /// policy), and as RunDir::create and run_cell_arm.
 TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::string& key,
