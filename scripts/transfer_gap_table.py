@@ -10,8 +10,9 @@ Per DIR: the cell's real and imagined return (the cell's summary.json), the mode
 error along the policy's real trajectories at steps 1-10 and 91-100 (means of
 DIR/eval/diagnostics.csv, the error over the model's Δs normaliser std, RMS over the state),
 the same model's one-step error on all of its real data (the square root of one_step_mse of
-selfmodel.evaluate(model, data, data), in the same units), their ratio, and the first step at
-which the mean open-loop error along the real trajectories exceeds 1 state std.
+selfmodel.evaluate(model, data, data), in the same units), their ratio, the first step at
+which the mean open-loop error along the real trajectories exceeds 1 state std, and on how many
+steps it does (a spike at a contact, where the error falls again, and a drift differ there).
 """
 import csv
 import json
@@ -32,6 +33,7 @@ def row(d):
     one = {int(r["step"]): float(r["one_step_error"]) for r in rows}
     open_loop = [(int(r["step"]), float(r["open_loop_error"])) for r in rows]
     first = next((s for s, e in open_loop if not e <= 1.0), None)  # NaN counts as past 1
+    above = sum(1 for _, e in open_loop if not e <= 1.0)
     model = selfmodel.load_model(os.path.join(d, "model.smself"))
     data = selfmodel.load_dataset(os.path.join(d, "real_data.npz"))
     ref = math.sqrt(selfmodel.evaluate(model, data, data)["model"]["one_step_mse"])
@@ -42,13 +44,13 @@ def row(d):
     return [cell["cell"], "%.3f" % real, "%.3f" % imagined,
             ("%.1f" % (imagined / real)) if real > 0 else "n/a",
             "%.3f" % ref, "%.3f" % early, "%.3f" % late,
-            "%.1f / %.1f" % (early / ref, late / ref), str(first) if first else "> %d" % len(rows)]
+            "%.1f / %.1f" % (early / ref, late / ref), str(first) if first else "> %d" % len(rows), "%d of %d" % (above, len(rows))]
 
 
 def main(dirs):
     head = ["cell", "real return (m)", "imagined return (m)", "imagined / real",
             "one-step error on its data", "along the policy, steps 1-10", "steps 91-100",
-            "policy / data", "open loop > 1 std at step"]
+            "policy / data", "open loop > 1 std at step", "open loop > 1 std on"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for d in dirs:
