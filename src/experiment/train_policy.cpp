@@ -32,6 +32,14 @@ struct PolicyProvenance {
 
 // policy.smpol (metadata: robot, task, its YAML, state and physics YAML, layout, env steps,
 // seed, env kind), learning_curve.svg, and the PPO summary's keys added to `summary`.
+// An iterative arm's own files: rounds.csv and real_data.npz (every real transition of the last
+// fit: its clip box and start states, for selfmodel-eval --model --data), with `config_yaml` in
+// the dataset's metadata.
+void write_iterative_files(const RunDir& run, const ArmResult& arm, const std::string& config_yaml) {
+  save_dataset(run.file("real_data.npz"), *arm.real_data, {{"config", config_yaml}});
+  write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
+}
+
 void write_policy_files(const RunDir& run, PpoResult& res, const PolicyProvenance& p, nlohmann::json& summary) {
   const bool imagined = p.trained_in == EnvKind::kModel;
   nlohmann::json& meta = res.policy.metadata();
@@ -128,8 +136,7 @@ TrainPolicyResult train_policy_run(const TrainPolicyConfig& cfg, const RunDir& r
       const std::int64_t budget = cfg.model.transitions > 0 ? cfg.model.transitions : data.num_transitions();
       arm = run_iterative_arm(context, cfg.env.bullet, data, budget, cfg.model, cfg.dyna, cfg.seed);
       save_self_model(run.file("model.smself"), *arm.model);
-      save_dataset(run.file("real_data.npz"), *arm.real_data, {{"config", to_yaml(cfg)}});
-      write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
+      write_iterative_files(run, arm, to_yaml(cfg));
       summary["rounds"] = iterative_rounds_json(arm.rounds);
       summary["model"] = std::string("model.smself");
     } else {
@@ -233,9 +240,7 @@ TrainPolicyResult train_policy_cell_to_dir(const SweepConfig& sweep, const std::
     save_self_model(run.file("model.smself"), *arm.model);
     summary["model"] = std::string("model.smself");
     write_dyna_plot(run.file("dyna.svg"), arm.curve, context.robot->name() + " / " + task_name);
-    if (cell.arm == Arm::kSelfModelIterative) write_atomic(run.file("rounds.csv"), iterative_rounds_csv(arm.rounds));
-    // The data the last fit saw (its clip box and start states), for selfmodel-eval --model --data.
-    if (arm.real_data) save_dataset(run.file("real_data.npz"), *arm.real_data, {{"config", sweep_yaml(sweep)}});
+    if (cell.arm == Arm::kSelfModelIterative) write_iterative_files(run, arm, sweep_yaml(sweep));
     summary["imagined_eval"] = arm.imagined_eval->to_json();
   }
   summary["real_eval"] = arm.real_eval->to_json();
