@@ -59,7 +59,8 @@ int trusted_rollout_length(const SelfModel& model) {
   const nlohmann::json& info = model.info();
   if (!info.contains("trusted_horizon") || !info["trusted_horizon"].is_number_integer())
     throw ConfigError("dyna.rollout_length_auto: the self-model records no trusted horizon h* (info "
-                      "'trusted_horizon'); fit it through the Dyna pipeline with rollout_length_auto set");
+                      "'trusted_horizon'); fit it with selfmodel-train-model or through the Dyna pipeline "
+                      "with rollout_length_auto set");
   return std::max(1, info["trusted_horizon"].get<int>());
 }
 

@@ -57,6 +57,9 @@ TrainModelResult train_model_file(const TrainModelConfig& cfg, const TrainModelF
                         {"transitions", data.num_transitions()}};
   model.info()["provenance"] = provenance;
   model.info()["fit"] = summary.to_json();
+  // h* on the fit's hold-out episodes, as the Dyna pipeline records it, so that a saved model
+  // can be used with dyna.rollout_length_auto (selfmodel-train-policy --env model --model M).
+  model.info()["trusted_horizon"] = out.holdout.trusted_horizon;
   save_self_model(model_path, model);
   metrics["provenance"] = provenance;
   write_json(metrics_path, metrics);

@@ -4,6 +4,7 @@
 // --force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,6 +57,31 @@ TEST(TrainModelApp, FitsAModelWritesMetricsAndRefusesToOverwrite) {
                      "--data " + q(data) + " --out " + q(model) + " --seed 1 -q --force" + kTinyFit);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(selfmodel::read_file(model), before);
+}
+
+// The saved model records its hold-out h*, and dyna.rollout_length_auto branches for it when the
+// model is used as it is (docs/self-model.md, "The trusted horizon h*").
+TEST(TrainModelApp, RecordsTheTrustedHorizonThatAutoBranchesUse) {
+  const fs::path d = scratch_dir("train_model_app_hstar");
+  const fs::path data = d / "hopper.data", model = d / "hopper.model", run = d / "policy";
+  for (const fs::path& p : {data, model}) fs::remove(p);
+  fs::remove_all(run);
+  AppResult r = run_app_binary("selfmodel-collect", "--robot hopper --steps 600 --seed 2 -q --out " + q(data));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_app_binary("selfmodel-train-model", "--data " + q(data) + " --out " + q(model) + " --seed 2 -q" + kTinyFit);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const selfmodel::SelfModel m = selfmodel::load_self_model(model);
+  std::ifstream in(fs::path(model.string() + ".metrics.json"));
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(m.info().contains("trusted_horizon"));
+  const int h = m.info()["trusted_horizon"].get<int>();
+  EXPECT_EQ(h, j["holdout"]["trusted_horizon"]["h_star"].get<int>());
+  r = run_app_binary("selfmodel-train-policy", "--env model --model " + q(model) + " --data " + q(data) +
+                                                   " --robot hopper --steps 2048 --seed 2 --out " +
+                                                   q(run) + " --set dyna.rollout_length_auto=true");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("branched rollouts of h* = " + std::to_string(std::max(1, h)) + " steps"), std::string::npos)
+      << r.err;
 }
 
 // --measure: a saved model measured again gives the fit's own hold-out figures (the split is

@@ -63,8 +63,9 @@ struct DynaOptions {
   /// task episodes from the dataset's episode starts.
   int rollout_length = 0;
   /// Branch for the model's trusted horizon: as rollout_length = max(1, h*), with h* the model's
-  /// info()["trusted_horizon"] (measured on its fit's hold-out episodes; fit_arm_self_model and
-  /// the iterative rounds record it when this is set). Excludes rollout_length > 0.
+  /// info()["trusted_horizon"] (measured on its fit's hold-out episodes; selfmodel-train-model
+  /// always records it, fit_arm_self_model and the iterative rounds when this is set). Excludes
+  /// rollout_length > 0.
   bool rollout_length_auto = false;
   /// Iterative self-modelling under the same real budget (train_dyna_iterative; rounds 0 = off).
   IterativeOptions iterative;

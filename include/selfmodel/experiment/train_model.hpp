@@ -59,7 +59,9 @@ struct TrainModelResult {
 /// evaluate_self_model) and writes files.out.path and files.metrics() (the metrics JSON: robot,
 /// data, seed, fit, holdout, optional eval/eval_data, provenance).
 /// make_run_info(config.seed, files.out.command_line) becomes the provenance of both, with the
-/// resolved config and the dataset's path, robot, seed and size added. Throws ConfigError,
+/// resolved config and the dataset's path, robot, seed and size added. The model's
+/// info()["trusted_horizon"] is the hold-out h* (metrics "holdout.trusted_horizon.h_star"), which
+/// dyna.rollout_length_auto reads. Throws ConfigError,
 /// FormatError (bad dataset) or IoError.
 TrainModelResult train_model_file(const TrainModelConfig& config, const TrainModelFiles& files,
                                   const ProgressCallback& progress = {});
