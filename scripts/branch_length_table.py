@@ -72,7 +72,8 @@ def main(root, random_path, ref_path):
             n = (m - rand[robot]) / (ref[robot] - rand[robot])
             norm.setdefault(k, {})[robot] = n
             real.setdefault(k, {})[robot] = m
-            print(f"| {robot} | {k} | {len(xs)} | {m:.3f} ± {h:.3f} | {im:.3f} | {im / m:.2f} | {n:.3f} |")
+            ratio = f"{im / m:.2f}" if m > 0 else "n/a"  # undefined for a return <= 0
+            print(f"| {robot} | {k} | {len(xs)} | {m:.3f} ± {h:.3f} | {im:.3f} | {ratio} | {n:.3f} |")
     print()
     print("| K | robots | mean normalised | minus K = 0 | robots above K = 0 (real return) |")
     print("|---|---|---|---|---|")
