@@ -12,33 +12,13 @@ per K the mean over the robots of the mean normalised score, its difference from
 how many robots the mean real return is above K = 0's.
 """
 import json
-import math
 import os
 import re
 import statistics
 import sys
 
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
-
-
-def reference(path):
-    ref, inside = {}, False
-    for line in open(path):
-        if line.startswith("reference:"):
-            inside = True
-        elif inside and re.match(r"^\s+\w+:", line):
-            k, v = line.split(":", 1)
-            ref[k.strip()] = float(v)
-        elif inside and line.strip() and not line.startswith(" "):
-            inside = False
-    return ref
-
-
-def ci(xs):
-    m = statistics.mean(xs)
-    if len(xs) < 2:
-        return m, float("nan")
-    return m, T95[len(xs) - 1] * statistics.stdev(xs) / math.sqrt(len(xs))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from transfer_summary import ci, reference  # noqa: E402  (t-interval half-width; R_ref map)
 
 
 def main(root, random_path, ref_path):

@@ -5,15 +5,14 @@ from, normalised with the same cell index's random return (R_ref: configs/refere
 T4_DIR: the sweep's --out; HORIZON_CELLS_DIR holds ROBOT_horizon/result.json."""
 import json
 import os
-import re
 import sys
 
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../..")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from transfer_summary import reference  # noqa: E402
+
 t4, cells = sys.argv[1], sys.argv[2]
-ref = {}
-for line in open(os.path.join(os.path.dirname(__file__), "../../../../configs/reference_returns.yaml")):
-    m = re.match(r"^\s+(\w+):\s*([-0-9.e]+)\s*$", line)
-    if m:
-        ref[m.group(1)] = float(m.group(2))
+ref = reference(os.path.join(ROOT, "configs/reference_returns.yaml"))
 
 
 def cell(robot, arm):
